@@ -45,15 +45,18 @@ add_library(lucent_core STATIC
     src/lucent/core/error.cpp
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
+    src/lucent/core/sampling.cpp
     src/lucent/geometry/sphere.cpp
     src/lucent/geometry/plane.cpp
     src/lucent/geometry/polygon.cpp
     src/lucent/geometry/cone.cpp
+    src/lucent/geometry/disk.cpp
     src/lucent/geometry/shape_set.cpp
     src/lucent/accel/linear_accel.cpp
     src/lucent/accel/bvh_build.cpp
     src/lucent/accel/bvh_accel.cpp
     src/lucent/scene/camera.cpp
+    src/lucent/scene/light.cpp
     src/lucent/scene/material.cpp
     src/lucent/scene/texture.cpp
     src/lucent/scene/build_scene.cpp
@@ -67,7 +70,10 @@ add_library(lucent_core STATIC
     src/lucent/io/ply_reader.cpp
     src/lucent/render/film.cpp
     src/lucent/render/whitted.cpp
-    src/lucent/render/render_job.cpp
+    src/lucent/render/progress.cpp
+    src/lucent/render/sampler.cpp
+    src/lucent/render/filter.cpp
+    src/lucent/render/distribution.cpp
 )
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
@@ -91,13 +97,20 @@ if(LUCENT_BUILD_TESTS)
     add_executable(lucent_tests
         src/lucent/core/vector_test.cpp
         src/lucent/core/transform_test.cpp
+        src/lucent/core/sampling_test.cpp
         src/lucent/geometry/sphere_test.cpp
         src/lucent/geometry/plane_test.cpp
         src/lucent/geometry/polygon_test.cpp
         src/lucent/geometry/triangle_test.cpp
         src/lucent/geometry/cone_test.cpp
+        src/lucent/geometry/disk_test.cpp
+        src/lucent/accel/motion_test.cpp
         src/lucent/accel/bvh_accel_test.cpp
         src/lucent/render/whitted_test.cpp
+        src/lucent/render/sampler_test.cpp
+        src/lucent/render/filter_test.cpp
+        src/lucent/scene/light_test.cpp
+        tests/distribution_images_test.cpp
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp

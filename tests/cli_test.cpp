@@ -319,5 +319,61 @@ TEST_F(Cli, TruncatedObjIsAnError) {
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
 }
 
+TEST_F(Cli, SamplingFlagsAreChecked) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    for (const char* bad : {"--spp 0", "--sampler halton", "--filter lanczos",
+                            "--filter-radius 0", "--light-radius -1", "--seed -3"}) {
+        RunResult r = run(std::string("render scene.nff -o out.png ") + bad);
+        EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.err;
+        EXPECT_FALSE(r.err.empty()) << bad;
+        EXPECT_EQ(listing(), std::set<std::string>{"scene.nff"}) << bad;
+    }
+}
+
+TEST_F(Cli, SampledRenderIsTheSameForAnyThreadCountAndChangesWithTheSeed) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    auto hash_of = [&](const std::string& flags) {
+        RunResult r = run("render scene.nff -o out.pfm --stats s.json --spp 8 --light-radius 0.5 "
+                          "--filter mitchell " + flags);
+        EXPECT_EQ(r.exit_code, 0) << r.err;
+        std::string stats = read_file(m_work / "s.json");
+        EXPECT_TRUE(contains(stats, "\"spp\": 8")) << stats;
+        auto at = stats.find("image_hash");
+        return at == std::string::npos ? std::string() : stats.substr(at, 32);
+    };
+    std::string one = hash_of("--threads 1"), two = hash_of("--threads 2");
+    EXPECT_FALSE(one.empty());
+    EXPECT_EQ(one, two);
+    EXPECT_NE(one, hash_of("--threads 2 --seed 5"));
+}
+
+TEST_F(Cli, BadAreaLightAndSamplingKeysNameTheirLine) {
+    struct Case {
+        const char* text;
+        const char* where;
+        const char* what;
+    };
+    const std::string head = "camera: {from: [0, 0, 5], at: [0, 0, 0]}\n";
+    for (const Case& c : {
+             Case{"lights:\n  - {type: rect, corner: [0, 0, 0], edge_u: [1, 0, 0]}\n",
+                  "scene.yaml:3:", "edge_v"},
+             Case{"lights:\n  - {type: area}\n", "scene.yaml:3:", "unknown light type"},
+             Case{"lights:\n  - {type: rect, corner: [0, 0, 0], edge_u: [1, 0, 0], edge_v: [2, 0, "
+                  "0]}\n", "scene.yaml:3:", "no area"},
+             Case{"lights:\n  - {type: sphere, center: [0, 0, 0], radius: 0}\n", "scene.yaml:3:",
+                  "radius"},
+             Case{"render:\n  sampler: halton\n", "scene.yaml:3:", "unknown sampler"},
+             Case{"render:\n  spp: 0\n", "scene.yaml:3:", "whole number"},
+             Case{"materials:\n  - {name: m, roughness: 2}\n", "scene.yaml:3:", "out of range"},
+         }) {
+        write_file(m_work / "scene.yaml", head + c.text);
+        RunResult r = run("render scene.yaml -o out.png");
+        EXPECT_EQ(r.exit_code, 1) << c.text << r.err;
+        EXPECT_TRUE(contains(r.err, c.where)) << c.text << r.err;
+        EXPECT_TRUE(contains(r.err, c.what)) << c.text << r.err;
+        EXPECT_FALSE(fs::exists(m_work / "out.png"));
+    }
+}
+
 }  // namespace
 }  // namespace lucent

@@ -6,7 +6,7 @@
 #include <string>
 
 #include "lucent/render/film.h"
-#include "lucent/render/whitted.h"
+#include "lucent/render/distribution.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent::testing {
@@ -44,7 +44,7 @@ inline Film render(const SceneDesc& desc, int threads = 1, RayStats* stats = nul
     Film film(scene->camera.width(), scene->camera.height());
     RenderOptions options;
     options.threads = threads;
-    WhittedIntegrator().render(*scene, film, options, stats);
+    DistributionIntegrator().render(*scene, film, options, stats);
     return film;
 }
 

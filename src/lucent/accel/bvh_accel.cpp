@@ -56,6 +56,21 @@ NodeRef pack_triangles(const TriangleMesh& mesh, const BuildPrims& prims, uint32
 
 }  // namespace
 
+Bounds3f instance_bounds(const MeshInstance& inst, const Bounds3f& object_bounds) {
+    // The box of the transformed corners bounds the transformed mesh. A moving instance's
+    // points move on straight lines (its matrices are interpolated entrywise), so the boxes at
+    // both ends bound every time between.
+    const Bounds3f& b = object_bounds;
+    Bounds3f world;
+    for (int end = 0; end < (inst.moving ? 2 : 1); ++end) {
+        const Transform& t = end ? inst.world_from_object_end : inst.world_from_object;
+        for (int c = 0; c < 8; ++c)
+            world.extend(t(Point3f(c & 1 ? b.max.x : b.min.x, c & 2 ? b.max.y : b.min.y,
+                                   c & 4 ? b.max.z : b.min.z)));
+    }
+    return world;
+}
+
 Bounds3f shape_bounds(const ShapeSet& s, PrimRef ref) {
     Bounds3f b;
     switch (kind_of(ref)) {
@@ -75,6 +90,19 @@ Bounds3f shape_bounds(const ShapeSet& s, PrimRef ref) {
             const Cone& c = s.cones[ref.index];
             b.extend(disc_bounds(c.base, c.w, c.base_radius));
             b.extend(disc_bounds(c.base + c.w * c.height, c.w, c.base_radius + c.slope * c.height));
+            break;
+        }
+        case PrimKind::Disk:
+            b = bounds(s.disks[ref.index]);
+            break;
+        case PrimKind::MovingSphere: {
+            // The centre moves on a segment, so the boxes at both ends bound the whole sweep.
+            const MovingSphere& sp = s.moving_spheres[ref.index];
+            Vector3f r(sp.radius, sp.radius, sp.radius);
+            for (const Point3f& c : {sp.center0, sp.center1}) {
+                b.extend(c - r);
+                b.extend(c + r);
+            }
             break;
         }
         default:
@@ -123,6 +151,8 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
     };
     add(PrimKind::Polygon, shapes.polygons.size());
     add(PrimKind::Cone, shapes.cones.size());
+    add(PrimKind::Disk, shapes.disks.size());
+    add(PrimKind::MovingSphere, shapes.moving_spheres.size());
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         m_unbounded.push_back(make_prim_ref(PrimKind::Plane, i));
     if (!refs.empty()) {
@@ -176,15 +206,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
         const WideBvh& bvh = m_meshes[inst.mesh].bvh;
         if (bvh.root == kEmptyRef) continue;
         Bounds3f b = bvh.bounds;
-        if (!inst.identity) {
-            // The box of the transformed corners bounds the transformed mesh.
-            Bounds3f world;
-            for (int c = 0; c < 8; ++c)
-                world.extend(inst.world_from_object(Point3f(c & 1 ? b.max.x : b.min.x,
-                                                            c & 2 ? b.max.y : b.min.y,
-                                                            c & 4 ? b.max.z : b.min.z)));
-            b = world;
-        }
+        if (!inst.identity) b = instance_bounds(inst, b);
         top.push_back(BuildPrim(b, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(i);
     }

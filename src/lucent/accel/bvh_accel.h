@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
-// with packed Triangle4 leaves, the spheres one with packed Sphere4 leaves, and the polygons and
-// cones one with PrimRef leaves; a top-level tree over those instances joins them. Planes are
-// unbounded and tested on their own.
+// with packed Triangle4 leaves, the spheres one with packed Sphere4 leaves, and the polygons,
+// cones, disks and moving spheres one with PrimRef leaves; a top-level tree over those instances
+// joins them. Planes are unbounded and tested on their own.
 #pragma once
 
 #include <cstdint>
@@ -16,8 +16,13 @@
 
 namespace lucent {
 
-/// Bounds of one non-mesh shape (planes give an empty box: they are not put in the hierarchy).
+/// Bounds of one non-mesh shape (planes give an empty box: they are not put in the hierarchy);
+/// for a moving shape, of its whole motion.
 Bounds3f shape_bounds(const ShapeSet& shapes, PrimRef ref);
+
+/// World bounds of a mesh placement from the mesh's own bounds; for a moving instance, of its
+/// whole motion.
+Bounds3f instance_bounds(const MeshInstance& instance, const Bounds3f& object_bounds);
 
 class BvhAccel final : public Accel {
 public:

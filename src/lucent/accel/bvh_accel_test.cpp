@@ -46,6 +46,15 @@ ShapeSet random_shapes(std::mt19937& rng, int n) {
             }
         }
     }
+    // Disks in every orientation, a few of them rings, some axis-aligned (flat boxes).
+    std::normal_distribution<float> g;
+    for (int i = 0; i < n / 8; ++i) {
+        Normal3f normal = i % 4 == 0 ? Normal3f(0, 1, 0) : Normal3f(g(rng), g(rng), g(rng));
+        Disk d;
+        EXPECT_TRUE(make_disk(Point3f(pos(rng), pos(rng), pos(rng)), normal, size(rng),
+                              i % 3 == 0 ? 0.04f : 0.0f, 0, &d));
+        s.disks.push_back(d);
+    }
     // A degenerate (zero-area) triangle must never be hit and must not upset the build.
     TriangleMesh& m = s.meshes[0];
     auto base = static_cast<uint32_t>(m.positions.size());

@@ -43,7 +43,7 @@ void bounds_function(const RTCBoundsFunctionArguments* args) {
 
 Ray to_ray(const RTCRay& r) {
     return Ray{Point3f(r.org_x, r.org_y, r.org_z), Vector3f(r.dir_x, r.dir_y, r.dir_z), r.tnear,
-               r.tfar};
+               r.tfar, r.time};
 }
 
 void intersect_function(const RTCIntersectFunctionNArguments* args) {
@@ -148,11 +148,17 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
         }
         RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_INSTANCE);
         rtcSetGeometryInstancedScene(g, child[inst.mesh]);
-        float xfm[12];  // 3x4 row-major
-        const Matrix4& m = inst.world_from_object.matrix();
-        for (int r = 0; r < 3; ++r)
-            for (int c = 0; c < 4; ++c) xfm[r * 4 + c] = m.m[r][c];
-        rtcSetGeometryTransform(g, 0, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+        // A moving instance has a transform at each end of [0, 1]; Embree interpolates the
+        // matrices entrywise, as Lucent's BVH does.
+        if (inst.moving) rtcSetGeometryTimeStepCount(g, 2);
+        for (unsigned step = 0; step < (inst.moving ? 2u : 1u); ++step) {
+            float xfm[12];  // 3x4 row-major
+            const Matrix4& m =
+                (step ? inst.world_from_object_end : inst.world_from_object).matrix();
+            for (int r = 0; r < 3; ++r)
+                for (int c = 0; c < 4; ++c) xfm[r * 4 + c] = m.m[r][c];
+            rtcSetGeometryTransform(g, step, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+        }
         attach(g, {GeometryInfo::Kind::Mesh, i});
     }
     for (RTCScene c : child)
@@ -174,6 +180,12 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
         im.user.refs.push_back(make_prim_ref(PrimKind::Polygon, i));
     for (uint32_t i = 0; i < shapes.cones.size(); ++i)
         im.user.refs.push_back(make_prim_ref(PrimKind::Cone, i));
+    for (uint32_t i = 0; i < shapes.disks.size(); ++i)
+        im.user.refs.push_back(make_prim_ref(PrimKind::Disk, i));
+    // Moving spheres: static user primitives bounded by their whole motion, tested at the
+    // ray's time by the callbacks.
+    for (uint32_t i = 0; i < shapes.moving_spheres.size(); ++i)
+        im.user.refs.push_back(make_prim_ref(PrimKind::MovingSphere, i));
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         im.planes.push_back(make_prim_ref(PrimKind::Plane, i));
     if (!im.user.refs.empty()) {
@@ -201,7 +213,7 @@ static RTCRay make_rtc_ray(const Ray& ray, float t_far) {
     // Embree's interval is closed at tnear; Lucent's is open, which only matters at t = t_min.
     r.tnear = ray.t_min;
     r.tfar = t_far;
-    r.time = 0;
+    r.time = clamp(ray.time, 0.0f, 1.0f);  // Embree's time steps span [0, 1]; Lucent clamps too
     r.mask = 0xFFFFFFFFu;
     r.id = 0;
     r.flags = 0;

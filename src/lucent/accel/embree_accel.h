@@ -15,8 +15,9 @@ bool embree_available();
 
 class EmbreeAccel final : public Accel {
 public:
-    /// Meshes become Embree triangle meshes and spheres Embree spheres; polygons and cones are
-    /// user geometry calling Lucent's own tests. Planes are tested outside Embree.
+    /// Meshes become Embree triangle meshes (moving ones instances with two time steps) and
+    /// spheres Embree spheres; polygons, cones, disks and moving spheres are user geometry
+    /// calling Lucent's own tests. Planes are tested outside Embree.
     explicit EmbreeAccel(const ShapeSet& shapes, int threads = 0);
     ~EmbreeAccel() override;
     bool intersect(const Ray& ray, PrimHit* hit) const override;

@@ -27,9 +27,18 @@ TEST(EmbreeAccel, SameClosestHitsAsTheBvhOnAMesh) {
     ShapeSet shapes;
     shapes.add_mesh(read_mesh(path));
     shapes.spheres.push_back(Sphere{Point3f(0, 0, 0), 2, 0, false});
+    Bounds3f b = shapes.meshes[0].bounds();
+    // A few disks through the mesh's box, one a ring: user geometry in Embree.
+    float r = 0.2f * length(b.diagonal());
+    for (int i = 0; i < 6; ++i) {
+        Disk d;
+        Point3f c = b.min + b.diagonal() * (0.15f * (i + 1));
+        EXPECT_TRUE(make_disk(c, Normal3f(float(i % 3 == 0), 1, float(i % 2)), r,
+                              i == 4 ? 0.5f * r : 0.0f, 0, &d));
+        shapes.disks.push_back(d);
+    }
     BvhAccel bvh(shapes);
     EmbreeAccel embree(shapes);
-    Bounds3f b = shapes.meshes[0].bounds();
     std::mt19937 rng(12111);
     std::normal_distribution<float> g;
     std::uniform_real_distribution<float> u(0, 1);

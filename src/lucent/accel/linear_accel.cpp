@@ -9,10 +9,17 @@ LinearAccel::LinearAccel(const ShapeSet& shapes) : m_shapes(shapes) {}
 // Calls f(ref) for every shape; f returns true to stop early.
 template <typename F>
 static bool for_each_shape(const ShapeSet& s, F&& f) {
-    const uint32_t counts[] = {
-        static_cast<uint32_t>(s.spheres.size()), static_cast<uint32_t>(s.planes.size()),
-        static_cast<uint32_t>(s.polygons.size()), 0u /* triangles: in meshes */,
-        static_cast<uint32_t>(s.cones.size())};
+    uint32_t counts[static_cast<uint32_t>(PrimKind::Count)] = {};
+    auto count = [&](PrimKind kind, size_t n) {
+        counts[static_cast<uint32_t>(kind)] = static_cast<uint32_t>(n);
+    };
+    count(PrimKind::Sphere, s.spheres.size());
+    count(PrimKind::Plane, s.planes.size());
+    count(PrimKind::Polygon, s.polygons.size());
+    count(PrimKind::Cone, s.cones.size());
+    count(PrimKind::Disk, s.disks.size());
+    count(PrimKind::MovingSphere, s.moving_spheres.size());
+    // Triangles are tested per mesh instance, below.
     for (uint32_t kind = 0; kind < static_cast<uint32_t>(PrimKind::Count); ++kind)
         for (uint32_t i = 0; i < counts[kind]; ++i)
             if (f(make_prim_ref(static_cast<PrimKind>(kind), i))) return true;

@@ -21,7 +21,7 @@
 #include "lucent/io/mesh_reader.h"
 #include "lucent/io/nff_reader.h"
 #include "lucent/io/yaml_reader.h"
-#include "lucent/render/whitted.h"
+#include "lucent/render/distribution.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent {
@@ -53,6 +53,10 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "  \"lights\": {},\n"
         "  \"threads\": {},\n"
         "  \"max_depth\": {},\n"
+        "  \"spp\": {},\n"
+        "  \"sampler\": \"{}\",\n"
+        "  \"filter\": \"{}\",\n"
+        "  \"seed\": {},\n"
         "  \"image_hash\": \"{:016x}\",\n"
         "  \"rays\": {{\n"
         "    \"camera\": {},\n"
@@ -67,7 +71,8 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "}}\n",
         json_escape(args.scene), json_escape(args.output), t.wall, t.load, t.render,
         scene.camera.width(), scene.camera.height(), scene.shapes.size(), scene.lights.size(),
-        threads, scene.settings.max_depth, hash, rays.camera, rays.camera_hits, rays.shadow,
+        threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
+        scene.settings.filter, scene.settings.seed, hash, rays.camera, rays.camera_hits, rays.shadow,
         rays.shadow_blocked, rays.reflected, rays.refracted, rays.total(),
         t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
 }
@@ -146,8 +151,16 @@ int run_info(const std::string& path) {
     for (uint32_t i = 0; i < s.spheres.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Sphere, i)));
     for (uint32_t i = 0; i < s.polygons.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Polygon, i)));
     for (uint32_t i = 0; i < s.cones.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Cone, i)));
-    for (const MeshInstance& inst : s.instances)
+    for (uint32_t i = 0; i < s.disks.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Disk, i)));
+    for (uint32_t i = 0; i < s.moving_spheres.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::MovingSphere, i)));
+    size_t moving_instances = 0;
+    for (const MeshInstance& inst : s.instances) {
         for (const Point3f& p : s.meshes[inst.mesh].positions) bounds.extend(inst.world_from_object(p));
+        if (!inst.moving) continue;
+        ++moving_instances;  // the ends bound the whole motion: points move on straight lines
+        for (const Point3f& p : s.meshes[inst.mesh].positions) bounds.extend(inst.world_from_object_end(p));
+    }
     // Materials nothing refers to are worth a warning: usually a misspelt name.
     std::vector<int> uses(desc.materials.size(), 0);
     for (const ShapeDesc& d : desc.shapes)
@@ -162,9 +175,12 @@ int run_info(const std::string& path) {
     std::printf("camera     from (%g, %g, %g) at (%g, %g, %g) up (%g, %g, %g), fov %g, %d x %d\n",
                 c.from.x, c.from.y, c.from.z, c.at.x, c.at.y, c.at.z, c.up.x, c.up.y, c.up.z, c.fov,
                 c.width, c.height);
-    std::printf("shapes     %zu spheres, %zu planes, %zu polygons, %zu cones, %zu triangles\n",
-                s.spheres.size(), s.planes.size(), s.polygons.size(), s.cones.size(),
+    std::printf("shapes     %zu spheres, %zu planes, %zu polygons, %zu cones, %zu disks, %zu triangles\n",
+                s.spheres.size(), s.planes.size(), s.polygons.size(), s.cones.size(), s.disks.size(),
                 s.triangle_count());
+    if (!s.moving_spheres.empty() || moving_instances > 0)
+        std::printf("motion     %zu moving spheres, %zu moving mesh placements\n",
+                    s.moving_spheres.size(), moving_instances);
     std::printf("meshes     %zu (placed %zu times)\n", s.meshes.size(), s.instances.size());
     std::printf("lights     %zu\n", scene->lights.size());
     std::printf("materials  %zu\n", desc.materials.size());
@@ -192,6 +208,17 @@ void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optiona
     }
 }
 
+void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
+    if (args.spp) settings.spp = *args.spp;
+    if (args.sampler) settings.sampler = *args.sampler;
+    if (args.seed) settings.seed = static_cast<uint32_t>(*args.seed);
+    if (args.filter) settings.filter = *args.filter;
+    if (args.filter_radius) settings.filter_radius = *args.filter_radius;
+    if (args.adaptive) settings.adaptive_threshold = *args.adaptive;
+    if (args.max_spp) settings.max_spp = *args.max_spp;
+    if (args.light_radius) settings.light_radius = *args.light_radius;
+}
+
 int run_render(const RenderArgs& args) {
     auto t_start = std::chrono::steady_clock::now();
     // Usage problems first, before any time is spent.
@@ -216,6 +243,7 @@ int run_render(const RenderArgs& args) {
                                                      "(at most 2^28 pixels)",
                                                      desc.camera.width, desc.camera.height));
         if (args.max_depth) desc.settings.max_depth = *args.max_depth;
+        apply_sampling_args(args, desc.settings);
         AccelKind accel = args.accel == "embree"   ? AccelKind::Embree
                           : args.accel == "linear" ? AccelKind::Linear
                                                    : AccelKind::Bvh;
@@ -235,7 +263,7 @@ int run_render(const RenderArgs& args) {
     Film film(scene->camera.width(), scene->camera.height());
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
-    WhittedIntegrator().render(*scene, film, options, &rays);
+    DistributionIntegrator().render(*scene, film, options, &rays);
     t.render = seconds_since(t_render);
 
     try {

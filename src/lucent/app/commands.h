@@ -23,6 +23,10 @@ struct RenderArgs {
     std::string accel = "bvh";  ///< bvh, embree or linear (brute force).
     float exposure = 0;
     bool quiet = false;
+    // Sampling; unset options keep the scene's own `render:` settings.
+    std::optional<int> spp, seed, max_spp;
+    std::optional<std::string> sampler, filter;
+    std::optional<float> filter_radius, adaptive, light_radius;
 };
 
 /// Reads a scene by its extension (.nff, .yaml, .yml), or makes one around a bare mesh file
@@ -31,6 +35,9 @@ SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings
 
 /// Applies --width/--height: one alone keeps the aspect ratio; the field of view is kept.
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);
+
+/// Applies the sampling options given on the command line over the scene's settings.
+void apply_sampling_args(const RenderArgs& args, RenderSettings& settings);
 
 /// The string with JSON's special characters escaped.
 std::string json_escape(const std::string& s);

@@ -33,6 +33,30 @@ int main(int argc, char** argv) {
                        "Ray intersection: bvh (Lucent's, default), embree (Intel Embree 3, the "
                        "reference) or linear (test every shape)")
         ->check(CLI::IsMember({"bvh", "embree", "linear"}));
+    render->add_option("--spp", args.spp, "Samples per pixel (default: the scene's, else 1)")
+        ->check(CLI::Range(1, 1 << 20));
+    render->add_option("--sampler", args.sampler,
+                       "Sample pattern: sobol (Owen-scrambled, default), stratified or independent")
+        ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
+    render->add_option("--seed", args.seed, "Seed of every random number (default: 0)")
+        ->check(CLI::Range(0, 1 << 30));
+    render->add_option("--filter", args.filter,
+                       "Pixel filter: box (default), tent, gaussian or mitchell")
+        ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
+    render->add_option("--filter-radius", args.filter_radius,
+                       "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5, "
+                       "mitchell 2)")
+        ->check(CLI::Range(0.01f, 16.0f));
+    render->add_option("--adaptive", args.adaptive,
+                       "Refine pixels whose samples disagree: more batches of --spp samples "
+                       "while the relative standard error exceeds this")
+        ->check(CLI::Range(0.0f, 100.0f));
+    render->add_option("--max-spp", args.max_spp,
+                       "Most samples an adaptively refined pixel takes (default: 16 x spp)")
+        ->check(CLI::Range(1, 1 << 20));
+    render->add_option("--light-radius", args.light_radius,
+                       "Turn point lights into spheres of this radius, for soft shadows")
+        ->check(CLI::Range(0.0f, 1e30f));
     render->add_flag("-q,--quiet", args.quiet, "No progress bar, summary or warnings");
 
     std::string info_scene;

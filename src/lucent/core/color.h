@@ -21,6 +21,7 @@ constexpr Color operator+(const Color& a, const Color& b) { return {a.r + b.r, a
 constexpr Color operator*(const Color& a, const Color& b) { return {a.r * b.r, a.g * b.g, a.b * b.b}; }
 constexpr Color operator*(const Color& a, float s) { return {a.r * s, a.g * s, a.b * s}; }
 constexpr Color operator*(float s, const Color& a) { return a * s; }
+constexpr Color operator/(const Color& a, float s) { return {a.r / s, a.g / s, a.b / s}; }
 inline Color& operator+=(Color& a, const Color& b) { return a = a + b; }
 inline Color& operator*=(Color& a, const Color& b) { return a = a * b; }
 constexpr bool operator==(const Color& a, const Color& b) {

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// A ray: origin, unit direction and the open interval (t_min, t_max) in which hits count.
+// A ray: origin, unit direction, the open interval (t_min, t_max) in which hits count, and a time.
 #pragma once
 
 #include "lucent/core/math.h"
@@ -13,6 +13,9 @@ struct Ray {
     Vector3f d;  ///< Unit length: intersection routines rely on it (t is a distance).
     float t_min = 0.0f;
     float t_max = kInfinity;
+    /// Scene time: moving objects are at their `transform` at 0 and `transform_end` at 1
+    /// (clamped outside [0, 1]); camera rays carry a time within the shutter.
+    float time = 0.0f;
 
     Point3f at(float t) const { return o + d * t; }
 };

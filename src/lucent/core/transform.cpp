@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "lucent/core/math.h"
+
 namespace lucent {
 
 Matrix4 operator*(const Matrix4& a, const Matrix4& b) {
@@ -138,6 +140,40 @@ bool Transform::is_similarity(float* scale) const {
     if (m_m.m[3][0] != 0 || m_m.m[3][1] != 0 || m_m.m[3][2] != 0 || m_m.m[3][3] != 1) return false;
     *scale = l0;
     return true;
+}
+
+Transform interpolate(const Transform& a, const Transform& b, float t) {
+    t = clamp(t, 0.0f, 1.0f);
+    Matrix4 m;
+    for (int i = 0; i < 4; ++i)
+        for (int j = 0; j < 4; ++j)
+            m.m[i][j] = (1 - t) * a.matrix().m[i][j] + t * b.matrix().m[i][j];
+    const auto& e = m.m;
+    Matrix4 inv;
+    if (e[3][0] != 0 || e[3][1] != 0 || e[3][2] != 0 || e[3][3] != 1) {
+        invert(m, &inv);  // projective: rare, so the general elimination in double
+        return Transform(m, inv);
+    }
+    // Affine [A t; 0 1]: the inverse is [A^-1, -A^-1 t], A^-1 by cofactors. This runs once per
+    // ray and moving instance, so it stays in float.
+    float c00 = e[1][1] * e[2][2] - e[1][2] * e[2][1];
+    float c01 = e[1][2] * e[2][0] - e[1][0] * e[2][2];
+    float c02 = e[1][0] * e[2][1] - e[1][1] * e[2][0];
+    float det = e[0][0] * c00 + e[0][1] * c01 + e[0][2] * c02;
+    float r = 1 / det;
+    auto& n = inv.m;
+    n[0][0] = c00 * r;
+    n[0][1] = (e[0][2] * e[2][1] - e[0][1] * e[2][2]) * r;
+    n[0][2] = (e[0][1] * e[1][2] - e[0][2] * e[1][1]) * r;
+    n[1][0] = c01 * r;
+    n[1][1] = (e[0][0] * e[2][2] - e[0][2] * e[2][0]) * r;
+    n[1][2] = (e[0][2] * e[1][0] - e[0][0] * e[1][2]) * r;
+    n[2][0] = c02 * r;
+    n[2][1] = (e[0][1] * e[2][0] - e[0][0] * e[2][1]) * r;
+    n[2][2] = (e[0][0] * e[1][1] - e[0][1] * e[1][0]) * r;
+    for (int i = 0; i < 3; ++i)
+        n[i][3] = -(n[i][0] * e[0][3] + n[i][1] * e[1][3] + n[i][2] * e[2][3]);
+    return Transform(m, inv);
 }
 
 Point3f Transform::operator()(const Point3f& p) const { return apply(m_m, p); }

@@ -63,4 +63,9 @@ private:
     Matrix4 m_m, m_inv;
 };
 
+/// The entrywise interpolation (1 - t) a + t b of the two matrices, with its inverse, for t
+/// clamped to [0, 1]: points move on straight lines and rotations follow the chord, as in
+/// Embree's linear instance motion. The caller makes sure no interpolated matrix is singular.
+Transform interpolate(const Transform& a, const Transform& b, float t);
+
 }  // namespace lucent

@@ -9,6 +9,13 @@
 
 namespace lucent {
 
+/// A point in the unit square (sample values) or on the image plane.
+struct Point2f {
+    float x = 0, y = 0;
+    constexpr Point2f() = default;
+    constexpr Point2f(float x_, float y_) : x(x_), y(y_) {}
+};
+
 /// A direction or displacement in 3D.
 struct Vector3f {
     float x = 0, y = 0, z = 0;

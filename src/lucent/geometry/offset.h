@@ -14,17 +14,17 @@ inline Point3f offset_origin(const SurfaceHit& hit, const Vector3f& w) {
     return dot(hit.ng, w) >= 0 ? hit.p + push : hit.p - push;
 }
 
-/// A ray from the hit in unit direction w, reaching to t_max.
+/// A ray from the hit in unit direction w, reaching to t_max, at the hit's time.
 inline Ray spawn_ray(const SurfaceHit& hit, const Vector3f& w, float t_max = kInfinity) {
-    return Ray{offset_origin(hit, w), w, 0.0f, t_max};
+    return Ray{offset_origin(hit, w), w, 0.0f, t_max, hit.time};
 }
 
-/// A ray from the hit towards the point `target` that stops just short of it.
+/// A ray from the hit towards the point `target` that stops just short of it, at the hit's time.
 inline Ray spawn_ray_to(const SurfaceHit& hit, const Point3f& target) {
     Point3f o = offset_origin(hit, target - hit.p);
     Vector3f d = target - o;
     float dist = length(d);
-    return Ray{o, d / dist, 0.0f, dist * (1.0f - 1e-4f)};
+    return Ray{o, d / dist, 0.0f, dist * (1.0f - 1e-4f), hit.time};
 }
 
 }  // namespace lucent

@@ -10,7 +10,17 @@
 namespace lucent {
 
 /// The closed set of shapes; a reference carries this tag and a switch dispatches on it.
-enum class PrimKind : uint32_t { Sphere = 0, Plane, Polygon, Triangle, Cone, Count };
+enum class PrimKind : uint32_t {
+    Sphere = 0,
+    Plane,
+    Polygon,
+    Triangle,
+    Cone,
+    Disk,
+    MovingSphere,
+    Count  ///< At most 16 kinds: PrimRef keeps the kind in 4 bits.
+};
+static_assert(static_cast<uint32_t>(PrimKind::Count) <= 16, "PrimRef's kind tag has 4 bits");
 
 /// A shape by kind and index into the array of that kind (as a BVH leaf stores it).
 struct PrimRef {
@@ -43,6 +53,7 @@ struct SurfaceHit {
     PrimRef prim{0, 0};
     uint32_t instance = 0;
     float b1 = 0, b2 = 0;  ///< Triangle barycentrics, for uv and vertex attributes.
+    float time = 0;        ///< The ray's scene time: where moving shapes were when it hit.
 };
 
 /// Bound on the rounding error of a point of magnitude `scale`, with a safety margin: a few

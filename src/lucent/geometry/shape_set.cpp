@@ -1,8 +1,13 @@
 // SPDX-License-Identifier: MIT
-// Completing a hit record from the shape kind it refers to.
+// Completing a hit record from the shape kind it refers to, and rays into moving instances.
 #include "lucent/geometry/shape_set.h"
 
 namespace lucent {
+
+Ray moving_to_object(const MeshInstance& inst, const Ray& ray) {
+    Transform t = world_from_object_at(inst, ray.time);
+    return Ray{t.apply_inverse(ray.o), t.apply_inverse(ray.d), ray.t_min, ray.t_max, ray.time};
+}
 
 SurfaceHit ShapeSet::surface(const Ray& ray, const PrimHit& ph) const {
     SurfaceHit hit;
@@ -27,8 +32,11 @@ SurfaceHit ShapeSet::surface(const Ray& ray, const PrimHit& ph) const {
             triangle_surface(mesh.vertex(tri, 0), mesh.vertex(tri, 1), mesh.vertex(tri, 2),
                              smooth ? n : nullptr, ph.t, ph.b1, ph.b2, &hit);
             if (!inst.identity) {
-                // Object space to world: points directly, normals by the inverse transpose.
-                const Transform& t = inst.world_from_object;
+                // Object space to world: points directly, normals by the inverse transpose;
+                // a moving instance where it was at the ray's time.
+                Transform moved;
+                if (inst.moving) moved = world_from_object_at(inst, ray.time);
+                const Transform& t = inst.moving ? moved : inst.world_from_object;
                 hit.p = t(hit.p);
                 hit.ng = normalize(t(hit.ng));
                 hit.ns = normalize(t(hit.ns));
@@ -40,6 +48,12 @@ SurfaceHit ShapeSet::surface(const Ray& ray, const PrimHit& ph) const {
         case PrimKind::Cone:
             lucent::surface(cones[ph.prim.index], ray, ph.t, &hit);
             break;
+        case PrimKind::Disk:
+            lucent::surface(disks[ph.prim.index], ray, ph.t, &hit);
+            break;
+        case PrimKind::MovingSphere:
+            lucent::surface(sphere_at(moving_spheres[ph.prim.index], ray.time), ray, ph.t, &hit);
+            break;
         default:
             break;
     }
@@ -47,6 +61,7 @@ SurfaceHit ShapeSet::surface(const Ray& ray, const PrimHit& ph) const {
     hit.instance = ph.instance;
     hit.b1 = ph.b1;
     hit.b2 = ph.b2;
+    hit.time = ray.time;
     hit.front_face = dot(hit.ng, ray.d) < 0;
     return hit;
 }

@@ -6,6 +6,7 @@
 
 #include "lucent/core/transform.h"
 #include "lucent/geometry/cone.h"
+#include "lucent/geometry/disk.h"
 #include "lucent/geometry/mesh.h"
 #include "lucent/geometry/plane.h"
 #include "lucent/geometry/polygon.h"
@@ -17,16 +18,30 @@ namespace lucent {
 /// One placement of a mesh in the scene. Meshes placed several times share one BVH.
 struct MeshInstance {
     uint32_t mesh = 0;
-    Transform world_from_object;
+    Transform world_from_object;  ///< At time 0 when moving.
     bool identity = true;  ///< world_from_object is the identity: rays need no transforming.
+    bool moving = false;   ///< At time t the placement is interpolate(start, end, t).
+    Transform world_from_object_end;  ///< At time 1; used only when moving.
 };
 
+/// Where a moving instance is at `time` (clamped to [0, 1]); the static placement otherwise.
+inline Transform world_from_object_at(const MeshInstance& inst, float time) {
+    return inst.moving ? interpolate(inst.world_from_object, inst.world_from_object_end, time)
+                       : inst.world_from_object;
+}
+
+/// to_object for a moving instance: inverts its placement at the ray's time (out of line, so
+/// that the static path's code stays as it was).
+Ray moving_to_object(const MeshInstance& inst, const Ray& ray);
+
 /// The ray in a mesh's object space: same t as in world space (the direction is not
-/// renormalised, which the triangle and box tests do not need).
+/// renormalised, which the triangle and box tests do not need). Static instances pay only for
+/// a predictable branch for motion.
 inline Ray to_object(const MeshInstance& inst, const Ray& ray) {
     if (inst.identity) return ray;
+    if (inst.moving) return moving_to_object(inst, ray);
     const Transform& t = inst.world_from_object;
-    return Ray{t.apply_inverse(ray.o), t.apply_inverse(ray.d), ray.t_min, ray.t_max};
+    return Ray{t.apply_inverse(ray.o), t.apply_inverse(ray.d), ray.t_min, ray.t_max, ray.time};
 }
 
 /// Every shape of a scene as plain data (no virtual calls): accelerators store PrimRefs into it.
@@ -36,6 +51,8 @@ struct ShapeSet {
     std::vector<Polygon> polygons;
     std::vector<Point3f> polygon_vertices;
     std::vector<Cone> cones;
+    std::vector<Disk> disks;
+    std::vector<MovingSphere> moving_spheres;
     std::vector<TriangleMesh> meshes;  ///< All triangles, NFF's and YAML's included.
     std::vector<MeshInstance> instances;  ///< Where the meshes are; a mesh may appear many times.
 
@@ -56,6 +73,17 @@ struct ShapeSet {
         }
         instances.push_back(inst);
     }
+    /// Places an existing mesh moving from `start` at time 0 to `end` at time 1 (every matrix
+    /// in between must be invertible).
+    void add_moving_instance(uint32_t mesh, const Transform& start, const Transform& end) {
+        MeshInstance inst;
+        inst.mesh = mesh;
+        inst.world_from_object = start;
+        inst.world_from_object_end = end;
+        inst.identity = false;
+        inst.moving = true;
+        instances.push_back(inst);
+    }
 
     /// Triangles in the scene, counting every instance.
     size_t triangle_count() const {
@@ -66,7 +94,8 @@ struct ShapeSet {
 
     /// Total number of shapes, counting each triangle.
     size_t size() const {
-        return spheres.size() + planes.size() + polygons.size() + cones.size() + triangle_count();
+        return spheres.size() + planes.size() + polygons.size() + cones.size() + disks.size() +
+               moving_spheres.size() + triangle_count();
     }
 
     /// Tests one triangle of a mesh instance with the ray already in object space; on a hit
@@ -100,6 +129,12 @@ struct ShapeSet {
                 break;
             case PrimKind::Cone:
                 if (!lucent::intersect(cones[ref.index], ray, hit->t, &t)) return false;
+                break;
+            case PrimKind::Disk:
+                if (!lucent::intersect(disks[ref.index], ray, hit->t, &t)) return false;
+                break;
+            case PrimKind::MovingSphere:
+                if (!lucent::intersect(moving_spheres[ref.index], ray, hit->t, &t)) return false;
                 break;
             default:
                 return false;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Ray/sphere intersection: the quadratic in t, solved in a numerically stable form.
+// Ray/sphere intersection: the quadratic in t, solved in a numerically stable form; moving spheres.
 #pragma once
 
 #include <cmath>
@@ -48,5 +48,28 @@ inline bool intersect(const Sphere& s, const Ray& ray, float t_max, float* t) {
 
 /// Point, normal and error bound of the hit at distance t.
 void surface(const Sphere& s, const Ray& ray, float t, SurfaceHit* hit);
+
+/// A sphere whose centre moves on a straight line from center0 at time 0 to center1 at time 1
+/// (and rests there before and after); the radius stays the same.
+struct MovingSphere {
+    Point3f center0, center1;
+    float radius = 1;
+    int material = 0;
+    bool inward = false;
+};
+
+/// The sphere where it is at `time`, clamped to [0, 1].
+inline Sphere sphere_at(const MovingSphere& s, float time) {
+    // (1 - t) a + t b per coordinate: exactly center0 at 0 and center1 at 1.
+    float t = clamp(time, 0.0f, 1.0f), u = 1 - t;
+    const Point3f &a = s.center0, &b = s.center1;
+    Point3f c(u * a.x + t * b.x, u * a.y + t * b.y, u * a.z + t * b.z);
+    return Sphere{c, s.radius, s.material, s.inward};
+}
+
+/// The sphere at the ray's time, tested as a static sphere there.
+inline bool intersect(const MovingSphere& s, const Ray& ray, float t_max, float* t) {
+    return intersect(sphere_at(s, ray.time), ray, t_max, t);
+}
 
 }  // namespace lucent

@@ -50,6 +50,27 @@ public:
             if (auto v = r.get("max_depth")) desc.settings.max_depth = integer(v, 1, 1000);
             if (auto v = r.get("min_weight")) desc.settings.min_weight = number(v, 0, 1);
             if (auto v = r.get("spd_rules")) desc.settings.spd_rules = boolean(v);
+            RenderSettings& st = desc.settings;
+            if (auto v = r.get("spp")) st.spp = integer(v, 1, 1 << 20);
+            if (auto v = r.get("sampler")) {
+                st.sampler = string(v);
+                if (st.sampler != "independent" && st.sampler != "stratified" &&
+                    st.sampler != "sobol")
+                    fail(v, "unknown sampler '" + st.sampler +
+                                "' (known: independent, stratified, sobol)");
+            }
+            if (auto v = r.get("seed")) st.seed = static_cast<uint32_t>(integer(v, 0, 1 << 30));
+            if (auto v = r.get("filter")) {
+                st.filter = string(v);
+                if (st.filter != "box" && st.filter != "tent" && st.filter != "gaussian" &&
+                    st.filter != "mitchell")
+                    fail(v, "unknown filter '" + st.filter +
+                                "' (known: box, tent, gaussian, mitchell)");
+            }
+            if (auto v = r.get("filter_radius")) st.filter_radius = number(v, 0.01f, 16);
+            if (auto v = r.get("adaptive")) st.adaptive_threshold = number(v, 0, 100);
+            if (auto v = r.get("max_spp")) st.max_spp = integer(v, 1, 1 << 20);
+            if (auto v = r.get("light_radius")) st.light_radius = number(v, 0);
         }
         parse_entities(keys, desc);
         return desc;
@@ -286,6 +307,17 @@ private:
             c.width = integer(v[0], 1, 65536);
             c.height = integer(v[1], 1, 65536);
         }
+        if (auto v = k.get("aperture")) c.aperture = number(v, 0);
+        if (auto v = k.get("focus_distance")) {
+            c.focus_distance = number(v, 0);
+            if (c.focus_distance <= 0) fail(v, "focus_distance must be > 0");
+        }
+        if (auto v = k.get("shutter")) {
+            auto t = numbers(v, 2, "a shutter [open, close]");
+            if (t[1] < t[0]) fail(v, "shutter closes before it opens");
+            c.shutter_open = t[0];
+            c.shutter_close = t[1];
+        }
     }
 
     void parse_texture(const YAML::Node& n, SceneDesc& desc) {
@@ -356,6 +388,8 @@ private:
         if (auto v = k.get("two_sided")) m.two_sided = boolean(v);
         if (auto v = k.get("fresnel")) m.fresnel = boolean(v);
         if (auto v = k.get("emission")) m.emission = color(v);
+        if (auto v = k.get("roughness")) m.roughness = number(v, 0, 1);
+        if (auto v = k.get("transmission_roughness")) m.transmission_roughness = number(v, 0, 1);
         desc.materials.push_back(m);
     }
 
@@ -364,36 +398,80 @@ private:
         LightDesc l;
         l.loc = loc(n);
         std::string type = k.get("type") ? string(k.get("type")) : "point";
+        auto positive = [&](const YAML::Node& v) {
+            float r = number(v, 0);
+            if (r <= 0) fail(v, "radius must be > 0");
+            return r;
+        };
         if (type == "point") {
             l.kind = LightDesc::Kind::Point;
             l.position = point(k.require("position"));
+            if (auto v = k.get("radius")) l.radius = number(v, 0);
         } else if (type == "directional") {
             l.kind = LightDesc::Kind::Directional;
             l.direction = vector(k.require("direction"));
+        } else if (type == "rect") {
+            l.kind = LightDesc::Kind::Rect;
+            l.corner = point(k.require("corner"));
+            l.edge_u = vector(k.require("edge_u"));
+            l.edge_v = vector(k.require("edge_v"));
+        } else if (type == "disk") {
+            l.kind = LightDesc::Kind::Disk;
+            l.position = point(k.require("center"));
+            l.normal = vector(k.require("normal"));
+            l.radius = positive(k.require("radius"));
+        } else if (type == "sphere") {
+            l.kind = LightDesc::Kind::Sphere;
+            l.position = point(k.require("center"));
+            l.radius = positive(k.require("radius"));
         } else {
-            fail(k.get("type"), "unknown light type '" + type + "' (known: point, directional)");
+            fail(k.get("type"), "unknown light type '" + type +
+                                    "' (known: point, directional, rect, disk, sphere)");
+        }
+        bool area = l.kind == LightDesc::Kind::Rect || l.kind == LightDesc::Kind::Disk ||
+                    l.kind == LightDesc::Kind::Sphere;
+        if (area) {
+            if (auto v = k.get("visible")) l.visible = boolean(v);
+            if (l.kind != LightDesc::Kind::Sphere)
+                if (auto v = k.get("two_sided")) l.two_sided = boolean(v);
         }
         if (auto v = k.get("color")) l.color = color(v);
         if (auto v = k.get("intensity")) l.color = l.color * number(v, 0);
         desc.lights.push_back(l);
     }
 
+    /// A shape, or a group's children, placed by the enclosing groups: parent at time 0 and
+    /// parent_end at time 1 (the same unless a group is moving).
     void parse_shape(const YAML::Node& n, SceneDesc& desc, const Transform& parent,
-                     bool parent_transformed) {
+                     bool parent_transformed, const Transform& parent_end = Transform(),
+                     bool parent_moving = false) {
         Keys k(*this, n, "shape");
         ShapeDesc s;
         s.loc = loc(n);
         std::string type = string(k.require("type"));
         s.world_from_object = parent;
         s.transformed = parent_transformed;
+        s.world_from_object_end = parent_end;
+        s.moving = parent_moving;
+        Transform own;
         if (auto t = k.get("transform")) {
-            s.world_from_object = parent * transform(t);
+            own = transform(t);
+            s.world_from_object = parent * own;
             s.transformed = true;
+        }
+        // Without its own transform_end a shape keeps its transform at time 1 too, within its
+        // (possibly moving) parent.
+        if (auto t = k.get("transform_end")) {
+            s.world_from_object_end = parent_end * transform(t);
+            s.moving = true;
+        } else {
+            s.world_from_object_end = parent_end * own;
         }
         if (type == "group") {
             YAML::Node children = k.require("children");
             for (const YAML::Node& c : list(children, "children"))
-                parse_shape(c, desc, s.world_from_object, s.transformed);
+                parse_shape(c, desc, s.world_from_object, s.transformed, s.world_from_object_end,
+                            s.moving);
             return;
         }
         if (type == "mesh") {
@@ -441,6 +519,12 @@ private:
                 s.base_radius = number(k.require("base_radius"));
                 s.apex_radius = number(k.require("apex_radius"));
             }
+        } else if (type == "disk") {
+            s.kind = Kind::Disk;
+            s.center = point(k.require("center"));
+            s.normal = Normal3f(vector(k.require("normal")));
+            s.radius = number(k.require("radius"));
+            if (auto v = k.get("inner_radius")) s.inner_radius = number(v);
         } else if (type == "mesh") {
             s.kind = Kind::Mesh;
             s.file = resolve(string(k.require("file")));
@@ -450,7 +534,7 @@ private:
         } else {
             fail(k.get("type"), "unknown shape type '" + type +
                                     "' (known: sphere, plane, polygon, triangle, patch, cone, "
-                                    "cylinder, box, mesh, group)");
+                                    "cylinder, disk, box, mesh, group)");
         }
         desc.shapes.push_back(std::move(s));
     }

@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -540,6 +542,168 @@ TEST(YamlReaderErrors, DegenerateTransform) {
         "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nshapes:\n"
         "  - {type: sphere, center: [0, 0, 0], radius: 1, material: m, transform: {spin: 3}}\n");
     EXPECT_TRUE(contains(unknown.message(), "unknown transform 'spin'")) << unknown.message();
+}
+
+}  // namespace
+}  // namespace lucent
+
+namespace lucent {
+namespace {
+
+TEST(YamlReader, DiskParsesAndBuilds) {
+    const std::string text =
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: disk, center: [1, 2, 3], normal: [0, 0, 2], radius: 1.5, material: m}\n"
+        "  - {type: disk, center: [0, 0, 0], normal: [0, 1, 0], radius: 2, inner_radius: 0.5,\n"
+        "     material: m, transform: [{scale: 2}, {translate: [0, 1, 0]}]}\n";
+    SceneDesc d = parse_yaml_scene(text, "t.yaml");
+    ASSERT_EQ(d.shapes.size(), 2u);
+    EXPECT_EQ(d.shapes[0].kind, ShapeDesc::Kind::Disk);
+    EXPECT_FLOAT_EQ(d.shapes[0].radius, 1.5f);
+    EXPECT_FLOAT_EQ(d.shapes[0].inner_radius, 0);
+    EXPECT_FLOAT_EQ(d.shapes[1].inner_radius, 0.5f);
+    EXPECT_EQ(d.shapes[1].loc.line, 5);
+    auto scene = build_scene(d);
+    ASSERT_EQ(scene->shapes.disks.size(), 2u);
+    const Disk& a = scene->shapes.disks[0];
+    EXPECT_FLOAT_EQ(a.center.z, 3);
+    EXPECT_FLOAT_EQ(a.normal.z, 1);
+    // Transformed: scaled by 2 about the origin, then moved up by 1.
+    const Disk& b = scene->shapes.disks[1];
+    EXPECT_NEAR(b.center.y, 1, 1e-6f);
+    EXPECT_NEAR(b.normal.y, 1, 1e-6f);
+    EXPECT_NEAR(b.radius, 4, 1e-5f);
+    EXPECT_NEAR(b.inner_radius, 1, 1e-5f);
+}
+
+TEST(YamlReaderErrors, BadDisksFailAtTheirLine) {
+    auto error = [](const std::string& disk) {
+        return build_error("camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\n"
+                           "shapes:\n  - {type: disk, material: m, " + disk + "}\n");
+    };
+    Error zero = error("center: [0, 0, 0], normal: [0, 0, 0], radius: 1");
+    EXPECT_EQ(zero.loc().line, 4);
+    EXPECT_TRUE(contains(zero.message(), "normal is zero")) << zero.message();
+    Error flat = error("center: [0, 0, 0], normal: [0, 0, 1], radius: 0");
+    EXPECT_TRUE(contains(flat.message(), "radius must be > 0")) << flat.message();
+    Error hole = error("center: [0, 0, 0], normal: [0, 0, 1], radius: 1, inner_radius: 1");
+    EXPECT_TRUE(contains(hole.message(), "inner_radius")) << hole.message();
+    Error negative = error("center: [0, 0, 0], normal: [0, 0, 1], radius: 1, inner_radius: -0.1");
+    EXPECT_TRUE(contains(negative.message(), "inner_radius")) << negative.message();
+    Error sheared = error("center: [0, 0, 0], normal: [0, 0, 1], radius: 1, "
+                          "transform: {scale: [1, 2, 1]}");
+    EXPECT_TRUE(contains(sheared.message(), "a disk cannot take a non-uniform scale"))
+        << sheared.message();
+    Error missing = parse_error("camera: {from: [0, 0, 9], at: [0, 0, 0]}\nshapes:\n"
+                                "  - {type: disk, center: [0, 0, 0], radius: 1, material: m}\n");
+    EXPECT_TRUE(contains(missing.message(), "needs 'normal'")) << missing.message();
+}
+
+// A one-triangle OBJ file in the temporary folder.
+std::string triangle_obj() {
+    auto path = std::filesystem::temp_directory_path() / "lucent_yaml_motion_triangle.obj";
+    std::ofstream(path) << "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n";
+    return path.string();
+}
+
+TEST(YamlReader, TransformEndMovesSpheresAndMeshesAndComposesThroughGroups) {
+    const std::string text =
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: sphere, center: [0, 0, 0], radius: 1, material: m,\n"
+        "     transform: {translate: [1, 0, 0]}, transform_end: {translate: [5, 0, 0]}}\n"
+        "  - type: group\n"
+        "    transform: {translate: [0, 10, 0]}\n"
+        "    transform_end: {translate: [0, 20, 0]}\n"
+        "    children:\n"
+        "      - {type: sphere, center: [0, 0, 0], radius: 2, material: m,\n"
+        "         transform: {translate: [1, 0, 0]}}\n"
+        "      - {type: mesh, file: '" + triangle_obj() + "', material: m,\n"
+        "         transform: {scale: 2}, transform_end: {scale: 3}}\n"
+        "  - {type: sphere, center: [0, 0, 0], radius: 1, material: m}\n";
+    SceneDesc d = parse_yaml_scene(text, "t.yaml");
+    ASSERT_EQ(d.shapes.size(), 4u);
+    EXPECT_TRUE(d.shapes[0].moving);
+    EXPECT_TRUE(d.shapes[1].moving) << "in a moving group";
+    EXPECT_TRUE(d.shapes[2].moving);
+    EXPECT_FALSE(d.shapes[3].moving);
+    // The group's end placement, then the child's own transform (it has no transform_end).
+    Point3f end = d.shapes[1].world_from_object_end(Point3f(0, 0, 0));
+    EXPECT_FLOAT_EQ(end.x, 1);
+    EXPECT_FLOAT_EQ(end.y, 20);
+    Point3f mesh_end = d.shapes[2].world_from_object_end(Point3f(1, 0, 0));
+    EXPECT_FLOAT_EQ(mesh_end.x, 3);
+    EXPECT_FLOAT_EQ(mesh_end.y, 20);
+    auto scene = build_scene(d);
+    const ShapeSet& s = scene->shapes;
+    ASSERT_EQ(s.moving_spheres.size(), 2u);
+    ASSERT_EQ(s.spheres.size(), 1u);
+    EXPECT_FLOAT_EQ(s.moving_spheres[0].center0.x, 1);
+    EXPECT_FLOAT_EQ(s.moving_spheres[0].center1.x, 5);
+    EXPECT_FLOAT_EQ(s.moving_spheres[1].center0.y, 10);
+    EXPECT_FLOAT_EQ(s.moving_spheres[1].center1.y, 20);
+    EXPECT_FLOAT_EQ(s.moving_spheres[1].radius, 2);
+    ASSERT_EQ(s.instances.size(), 1u);
+    EXPECT_TRUE(s.instances[0].moving);
+    EXPECT_FLOAT_EQ(s.instances[0].world_from_object(Point3f(1, 0, 0)).x, 2);
+    EXPECT_FLOAT_EQ(s.instances[0].world_from_object_end(Point3f(1, 0, 0)).x, 3);
+    // A ray at time 0.5 meets the first sphere at its halfway centre, (3, 0, 0).
+    Ray ray{Point3f(3, 0, -5), Vector3f(0, 0, 1)};
+    ray.time = 0.5f;
+    SurfaceHit hit;
+    ASSERT_TRUE(scene->intersect(ray, &hit));
+    EXPECT_NEAR(hit.t, 4, 1e-5f);
+    EXPECT_EQ(kind_of(hit.prim), PrimKind::MovingSphere);
+}
+
+TEST(YamlReaderErrors, MotionOnlyOnSpheresAndMeshes) {
+    const std::string text =
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - type: group\n"
+        "    transform_end: {translate: [0, 1, 0]}\n"
+        "    children:\n"
+        "      - {type: sphere, center: [0, 0, 0], radius: 1, material: m}\n"
+        "      - {type: box, min: [0, 0, 0], max: [1, 1, 1], material: m}\n";
+    Error e = build_error(text);
+    EXPECT_EQ(e.loc().line, 8);
+    EXPECT_TRUE(contains(e.message(), "motion (transform_end) is supported on spheres and meshes"))
+        << e.message();
+    Error disk = build_error(
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: disk, center: [0, 0, 0], normal: [0, 0, 1], radius: 1, material: m,\n"
+        "     transform_end: {translate: [1, 0, 0]}}\n");
+    EXPECT_EQ(disk.loc().line, 4);
+    EXPECT_TRUE(contains(disk.message(), "supported on spheres and meshes")) << disk.message();
+}
+
+TEST(YamlReaderErrors, MovingSphereKeepsItsRadius) {
+    Error e = build_error(
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: sphere, center: [0, 0, 0], radius: 1, material: m,\n"
+        "     transform_end: [{scale: 2}, {translate: [1, 0, 0]}]}\n");
+    EXPECT_EQ(e.loc().line, 4);
+    EXPECT_TRUE(contains(e.message(), "a moving sphere keeps its radius")) << e.message();
+}
+
+TEST(YamlReaderErrors, MeshMotionThroughAHalfTurnFlattensTheMesh) {
+    // The chord between a rotation by 0 and by 180 degrees passes through a flat matrix.
+    const std::string head =
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: mesh, file: '" + triangle_obj() + "', material: m,\n";
+    Error e = build_error(head + "     transform_end: {rotate: {axis: [0, 0, 1], angle: 180}}}\n");
+    EXPECT_EQ(e.loc().line, 4);
+    EXPECT_TRUE(contains(e.message(), "flattens")) << e.message();
+    // A sphere only moves its centre: turning it is fine.
+    SceneDesc d = parse_yaml_scene(
+        "camera: {from: [0, 0, 9], at: [0, 0, 0]}\nmaterials: [{name: m}]\nshapes:\n"
+        "  - {type: sphere, center: [1, 0, 0], radius: 1, material: m,\n"
+        "     transform_end: {rotate: {axis: [0, 0, 1], angle: 180}}}\n",
+        "t.yaml");
+    auto scene = build_scene(d);
+    ASSERT_EQ(scene->shapes.moving_spheres.size(), 1u);
+    EXPECT_NEAR(scene->shapes.moving_spheres[0].center1.x, -1, 1e-6f);
+    // A turn of 120 degrees keeps every matrix on the way invertible.
+    EXPECT_NO_THROW(build_scene(parse_yaml_scene(
+        head + "     transform_end: {rotate: {axis: [0, 0, 1], angle: 120}}}\n", "t.yaml")));
 }
 
 }  // namespace

@@ -4,8 +4,9 @@
 
 #include <cmath>
 
+#include "lucent/core/sampling.h"
 #include "lucent/geometry/offset.h"
-#include "lucent/render/render_job.h"
+#include "lucent/render/sampler.h"
 #include "lucent/scene/scene.h"
 
 namespace lucent {
@@ -26,30 +27,30 @@ Color transmittance(const Scene& scene, Ray ray) {
         if (!m.is_transmissive()) return Color(0);
         through *= m.transmission;
         if (through.is_black()) return through;
-        ray = Ray{offset_origin(hit, ray.d), ray.d, 0.0f, ray.t_max - hit.t};
+        ray = Ray{offset_origin(hit, ray.d), ray.d, 0.0f, ray.t_max - hit.t, ray.time};
     }
     return Color(0);
 }
 
 Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
-                  const Vector3f& wo, const Material& m, const Color& base, RayStats& stats) {
+                  const Vector3f& wo, const Material& m, const Color& base, Sampler& sampler,
+                  RayStats& stats) {
     Color result = base * scene.ambient * m.ambient;
     for (const Light& light : scene.lights) {
-        Vector3f wi;
-        Color intensity;
-        Ray shadow;
-        if (const auto* point = std::get_if<PointLight>(&light)) {
-            wi = normalize(point->position - hit.p);
-            intensity = point->intensity;
-            if (dot(n, wi) <= 0) continue;  // facing away from the light: no shadow ray
-            shadow = spawn_ray_to(hit, point->position);
-        } else {
-            const auto& dir = std::get<DirectionalLight>(light);
-            wi = -dir.direction;
-            intensity = dir.intensity;
-            if (dot(n, wi) <= 0) continue;
-            shadow = spawn_ray(hit, wi);
+        // Area lights take a point of their own for every shading point: over many pixel
+        // samples, the shadow rays cover the light and the shadow's edge turns into a penumbra.
+        Point2f u;
+        float u_pick = 0;
+        if (is_area_light(light)) {
+            u = sampler.get_2d();
+            if (std::holds_alternative<TriangleLight>(light)) u_pick = sampler.get_1d();
         }
+        LightSample ls;
+        if (!sample_light(light, hit.p, u, u_pick, &ls)) continue;
+        const Vector3f& wi = ls.wi;
+        const Color& intensity = ls.intensity;
+        if (dot(n, wi) <= 0) continue;  // facing away from the light: no shadow ray
+        Ray shadow = ls.infinite ? spawn_ray(hit, wi) : spawn_ray_to(hit, ls.target);
         ++stats.shadow;
         Color visible = transmittance(scene, shadow);
         if (visible.is_black()) {
@@ -70,8 +71,16 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
 
 }  // namespace
 
-Color WhittedIntegrator::trace(const Scene& scene, const Ray& ray, int depth, const Color& weight,
-                               RayStats& stats) {
+// A direction from the Phong lobe of the given exponent about the unit direction `axis`.
+Vector3f sample_lobe(const Vector3f& axis, float exponent, Point2f u) {
+    Vector3f t, b;
+    coordinate_system(axis, &t, &b);
+    Vector3f l = sample_phong_lobe(u, exponent);
+    return normalize(t * l.x + b * l.y + axis * l.z);
+}
+
+Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& weight,
+                    Sampler& sampler, RayStats& stats) {
     SurfaceHit hit;
     if (!scene.intersect(ray, &hit)) return scene.background;
     if (depth == 1) ++stats.camera_hits;
@@ -108,7 +117,8 @@ Color WhittedIntegrator::trace(const Scene& scene, const Ray& ray, int depth, co
             mat = &textured;
         }
     }
-    Color result = local_light(scene, hit, n, wo, *mat, base, stats) + m.emission;
+    Color result = local_light(scene, hit, n, wo, *mat, base, sampler, stats);
+    if (hit.front_face || m.two_sided) result += m.emission;
     if (depth >= settings.max_depth) return result;
 
     Color kr = mat->reflection, kt = mat->transmission;
@@ -135,30 +145,31 @@ Color WhittedIntegrator::trace(const Scene& scene, const Ray& ray, int depth, co
     };
     bool spawn_reflection = settings.spd_rules ? (!m.specular.is_black() || transmissive)
                                                : worth_tracing(kr);
+    // Rough surfaces (Cook et al. 1984) send the ray into a Phong lobe around the mirror or
+    // Snell direction; the lobe is the sampling density, so the sample keeps weight kr or kt.
+    // A direction that the lobe tilts through the surface carries nothing (the lobe's energy
+    // lost at grazing angles).
     if (spawn_reflection) {
-        ++stats.reflected;
         Vector3f r = reflect(ray.d, facing);
-        result += kr * trace(scene, spawn_ray(hit, r), depth + 1, weight * kr, stats);
+        if (mat->reflection_exponent > 0)
+            r = sample_lobe(r, mat->reflection_exponent, sampler.get_2d());
+        if (dot(r, facing) > 0) {
+            ++stats.reflected;
+            result += kr * trace_whitted(scene, spawn_ray(hit, r), depth + 1, weight * kr,
+                                         sampler, stats);
+        }
     }
     if (refracts && (settings.spd_rules || worth_tracing(kt))) {
-        ++stats.refracted;
-        result += kt * trace(scene, spawn_ray(hit, normalize(refracted)), depth + 1, weight * kt,
-                             stats);
+        Vector3f t = normalize(refracted);
+        if (mat->transmission_exponent > 0)
+            t = sample_lobe(t, mat->transmission_exponent, sampler.get_2d());
+        if (dot(t, facing) < 0) {
+            ++stats.refracted;
+            result += kt * trace_whitted(scene, spawn_ray(hit, t), depth + 1, weight * kt,
+                                         sampler, stats);
+        }
     }
     return result;
-}
-
-Color WhittedIntegrator::shade_pixel(const Scene& scene, int x, int y, RayStats& stats) {
-    Ray ray = scene.camera.generate_ray(x + 0.5f, y + 0.5f);
-    ++stats.camera;
-    return trace(scene, ray, 1, Color(1), stats);
-}
-
-void WhittedIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,
-                               RayStats* stats) const {
-    render_tiles(film, options, stats, [&](int x, int y, RayStats& local) {
-        return shade_pixel(scene, x, y, local);
-    });
 }
 
 }  // namespace lucent

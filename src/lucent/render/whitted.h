@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Whitted's recursive ray tracer: local Phong shading with shadow rays, plus mirror reflection
-// and Snell refraction traced recursively.
+// and Snell refraction traced recursively; with distribution ray tracing's random choices (area
+// light points, glossy directions) taken from a sampler.
 #pragma once
 
 #include "lucent/core/ray.h"
@@ -8,20 +9,12 @@
 
 namespace lucent {
 
-struct SurfaceHit;
+class Sampler;
 
-class WhittedIntegrator final : public Integrator {
-public:
-    void render(const Scene& scene, Film& film, const RenderOptions& options,
-                RayStats* stats) const override;
-
-    /// Radiance along the ray, which is at the given depth (the eye ray is depth 1) and carries
-    /// the product of the reflection and transmission weights that led to it.
-    static Color trace(const Scene& scene, const Ray& ray, int depth, const Color& weight,
-                       RayStats& stats);
-
-    /// The colour of pixel (x, y), through its centre.
-    static Color shade_pixel(const Scene& scene, int x, int y, RayStats& stats);
-};
+/// Radiance along the ray, which is at the given depth (the eye ray is depth 1) and carries
+/// the product of the reflection and transmission weights that led to it. Point lights and
+/// mirrors use no random numbers; area lights and rough surfaces draw theirs from sampler.
+Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& weight,
+                    Sampler& sampler, RayStats& stats);
 
 }  // namespace lucent

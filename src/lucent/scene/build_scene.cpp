@@ -42,7 +42,169 @@ Camera build_camera(const CameraDesc& c) {
     check(c.width >= 1 && c.height >= 1 && c.width <= 65536 && c.height <= 65536, c.loc,
           fmt::format("resolution must be between 1 and 65536 pixels a side, got {} x {}",
                       c.width, c.height));
-    return Camera(c.from, c.at, c.up, c.fov, c.hither, c.width, c.height);
+    check(std::isfinite(c.aperture) && c.aperture >= 0, c.loc,
+          "camera aperture must be a finite radius >= 0");
+    check(std::isfinite(c.focus_distance) && c.focus_distance >= 0, c.loc,
+          "camera focus_distance must be a finite distance > 0");
+    check(std::isfinite(c.shutter_open) && std::isfinite(c.shutter_close) &&
+              c.shutter_close >= c.shutter_open,
+          c.loc, "camera shutter must be [open, close] with open <= close");
+    Camera camera(c.from, c.at, c.up, c.fov, c.hither, c.width, c.height);
+    camera.set_lens(c.aperture, c.focus_distance > 0 ? c.focus_distance : length(c.at - c.from));
+    camera.set_shutter(c.shutter_open, c.shutter_close);
+    return camera;
+}
+
+// The material of a visible area light: it only emits.
+Material emitter_material(const Color& radiance, bool two_sided) {
+    Material m;
+    m.color = Color(0);
+    m.ambient = 0;
+    m.diffuse = 0;
+    m.emission = radiance;
+    m.two_sided = two_sided;
+    return m;
+}
+
+// Adds the light of a LightDesc. Visible area lights become emitting shapes instead (appended to
+// `shapes`, with their materials appended to `materials`): the lights of emitting shapes are made
+// once all shapes exist, by add_emitter_lights.
+void build_light(const LightDesc& l, float light_radius, std::vector<Light>& lights,
+                 std::vector<Material>& materials, std::vector<std::pair<ShapeDesc, int>>& shapes) {
+    check(finite(l.color) && non_negative(l.color), l.loc,
+          "light colour must be finite and non-negative");
+    check(std::isfinite(l.radius) && l.radius >= 0, l.loc, "light radius must be a number >= 0");
+    auto emitter = [&](ShapeDesc shape) {
+        shape.loc = l.loc;
+        materials.push_back(emitter_material(l.color, l.two_sided));
+        shapes.emplace_back(std::move(shape), static_cast<int>(materials.size() - 1));
+    };
+    switch (l.kind) {
+        case LightDesc::Kind::Point: {
+            check(finite(l.position), l.loc, "light position must be finite");
+            float r = l.radius > 0 ? l.radius : light_radius;
+            if (r > 0)
+                lights.emplace_back(SphericalPointLight{l.position, r, l.color});
+            else
+                lights.emplace_back(PointLight{l.position, l.color});
+            return;
+        }
+        case LightDesc::Kind::Directional:
+            check(finite(l.direction) && length(l.direction) > 0, l.loc,
+                  "light direction must be finite and non-zero");
+            lights.emplace_back(DirectionalLight{normalize(l.direction), l.color});
+            return;
+        case LightDesc::Kind::Rect: {
+            check(finite(l.corner) && finite(l.edge_u) && finite(l.edge_v), l.loc,
+                  "rect light corner and edges must be finite");
+            check(length(cross(l.edge_u, l.edge_v)) > 0, l.loc,
+                  "rect light edges are zero or parallel: it has no area");
+            if (!l.visible) {
+                lights.emplace_back(
+                    make_rect_light(l.corner, l.edge_u, l.edge_v, l.color, l.two_sided));
+                return;
+            }
+            ShapeDesc quad;
+            quad.kind = ShapeDesc::Kind::Polygon;
+            quad.points = {l.corner, l.corner + l.edge_u, l.corner + l.edge_u + l.edge_v,
+                           l.corner + l.edge_v};
+            emitter(quad);
+            return;
+        }
+        case LightDesc::Kind::Disk: {
+            check(finite(l.position) && finite(l.normal) && length(l.normal) > 0, l.loc,
+                  "disk light centre and normal must be finite, the normal non-zero");
+            check(l.radius > 0, l.loc, "disk light needs a radius > 0");
+            if (!l.visible) {
+                lights.emplace_back(
+                    make_disk_light(l.position, l.normal, l.radius, l.color, l.two_sided));
+                return;
+            }
+            ShapeDesc disk;
+            disk.kind = ShapeDesc::Kind::Disk;
+            disk.center = l.position;
+            disk.normal = Normal3f(normalize(l.normal));
+            disk.radius = l.radius;
+            emitter(disk);
+            return;
+        }
+        case LightDesc::Kind::Sphere: {
+            check(finite(l.position), l.loc, "sphere light centre must be finite");
+            check(l.radius > 0, l.loc, "sphere light needs a radius > 0");
+            if (!l.visible) {
+                lights.emplace_back(SphereLight{l.position, l.radius, l.color});
+                return;
+            }
+            ShapeDesc sphere;
+            sphere.kind = ShapeDesc::Kind::Sphere;
+            sphere.center = l.position;
+            sphere.radius = l.radius;
+            emitter(sphere);
+            return;
+        }
+    }
+}
+
+// True if the four points are a parallelogram a, b, c, d (in order).
+bool is_parallelogram(const Point3f* p) {
+    Vector3f e1 = p[1] - p[0], e2 = p[3] - p[0];
+    Vector3f gap = (p[2] - p[0]) - (e1 + e2);
+    return length(gap) <= 1e-5f * (length(e1) + length(e2));
+}
+
+// Every shape whose material emits becomes a light too: spheres, disks and rectangles are
+// sampled by their own shape, other polygons and mesh triangles as triangle lights (one per
+// polygon, and one per mesh placement and material).
+void add_emitter_lights(const ShapeSet& s, const std::vector<Material>& materials,
+                        std::vector<Light>& lights) {
+    auto emits = [&](int material) {
+        return material >= 0 && !materials[material].emission.is_black();
+    };
+    for (const Sphere& sphere : s.spheres)
+        if (emits(sphere.material) && !sphere.inward)
+            lights.emplace_back(SphereLight{sphere.center, std::fabs(sphere.radius),
+                                            materials[sphere.material].emission});
+    for (const Disk& disk : s.disks) {
+        if (!emits(disk.material)) continue;
+        const Material& m = materials[disk.material];
+        DiskLight light = make_disk_light(disk.center, to_vector(disk.normal), disk.radius,
+                                          m.emission, m.two_sided);
+        light.inner_radius = disk.inner_radius;
+        lights.emplace_back(light);
+    }
+    for (const Polygon& poly : s.polygons) {
+        if (!emits(poly.material)) continue;
+        const Material& m = materials[poly.material];
+        const Point3f* p = &s.polygon_vertices[poly.first];
+        if (poly.count == 4 && is_parallelogram(p)) {
+            lights.emplace_back(make_rect_light(p[0], p[1] - p[0], p[3] - p[0], m.emission,
+                                                m.two_sided));
+            continue;
+        }
+        TriangleLight light;
+        light.radiance = m.emission;
+        light.two_sided = m.two_sided;
+        std::vector<Point3f> points(p, p + poly.count);
+        for (const auto& t : triangulate(points, poly.normal))
+            add_light_triangle(light, points[t[0]], points[t[1]], points[t[2]]);
+        if (finish_triangle_light(light)) lights.emplace_back(std::move(light));
+    }
+    for (const MeshInstance& inst : s.instances) {
+        const TriangleMesh& mesh = s.meshes[inst.mesh];
+        std::map<int, TriangleLight> by_material;
+        for (size_t t = 0; t < mesh.triangle_count(); ++t) {
+            int mat = mesh.material_of(t);
+            if (!emits(mat)) continue;
+            TriangleLight& light = by_material[mat];
+            light.radiance = materials[mat].emission;
+            light.two_sided = materials[mat].two_sided;
+            add_light_triangle(light, inst.world_from_object(mesh.vertex(t, 0)),
+                               inst.world_from_object(mesh.vertex(t, 1)),
+                               inst.world_from_object(mesh.vertex(t, 2)));
+        }
+        for (auto& [mat, light] : by_material)
+            if (finish_triangle_light(light)) lights.emplace_back(std::move(light));
+    }
 }
 
 // Image files are decoded once, however many textures use them.
@@ -104,6 +266,12 @@ Material build_material(const MaterialDesc& m,
               non_negative(m.transmission) && m.ambient >= 0 && m.diffuse >= 0,
           m.loc, "material '" + m.name + "' has a negative colour or coefficient");
     check(m.shininess >= 0, m.loc, "material '" + m.name + "' has a negative shininess");
+    check(std::isfinite(m.roughness) && m.roughness >= 0 && m.roughness <= 1 &&
+              std::isfinite(m.transmission_roughness) && m.transmission_roughness >= 0 &&
+              m.transmission_roughness <= 1,
+          m.loc, "material '" + m.name + "' has a roughness outside [0, 1]");
+    check(finite(m.emission) && non_negative(m.emission), m.loc,
+          "material '" + m.name + "' has an emission that is negative or not finite");
     check(m.ior >= 0, m.loc,
           fmt::format("material '{}' has a negative index of refraction ({})", m.name, m.ior));
     Material out;
@@ -118,6 +286,8 @@ Material build_material(const MaterialDesc& m,
     out.two_sided = m.two_sided;
     out.fresnel = m.fresnel;
     out.emission = m.emission;
+    out.reflection_exponent = roughness_to_exponent(m.roughness);
+    out.transmission_exponent = roughness_to_exponent(m.transmission_roughness);
     check(!out.is_transmissive() || m.ior > 0, m.loc,
           "material '" + m.name + "' transmits light but its index of refraction is 0");
     auto find_texture = [&](const std::string& name) {
@@ -249,6 +419,13 @@ ShapeDesc bake_transform(const ShapeDesc& d) {
             out.center = t(d.center);
             out.radius = d.radius * scale;
             break;
+        case Kind::Disk:
+            need_similarity("a disk");
+            out.center = t(d.center);
+            out.normal = t(d.normal);  // by the inverse transpose; make_disk normalises it
+            out.radius = d.radius * scale;
+            out.inner_radius = d.inner_radius * scale;
+            break;
         case Kind::Cone:
             need_similarity("a cone");
             out.base = t(d.base);
@@ -275,12 +452,74 @@ ShapeDesc bake_transform(const ShapeDesc& d) {
     return out;
 }
 
+// A moving shape is at the entrywise interpolation of its two matrices, which must not
+// flatten it at any time between: the chord between two rotations by nearly 180 degrees or
+// more passes through a singular matrix. The determinant of the linear part is a cubic in
+// time; sampled densely, a sign change or a near-zero value shows.
+void check_motion(const ShapeDesc& d) {
+    const Matrix4 &a = d.world_from_object.matrix(), &b = d.world_from_object_end.matrix();
+    double scale = 0;
+    for (int i = 0; i < 3; ++i)
+        for (int j = 0; j < 3; ++j)
+            scale = std::max(scale, std::max(std::fabs(double(a.m[i][j])),
+                                             std::fabs(double(b.m[i][j]))));
+    double first = 0;
+    for (int k = 0; k <= 256; ++k) {
+        double t = k / 256.0, m[3][3];
+        for (int i = 0; i < 3; ++i)
+            for (int j = 0; j < 3; ++j) m[i][j] = (1 - t) * a.m[i][j] + t * b.m[i][j];
+        double det = m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) -
+                     m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0]) +
+                     m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0]);
+        if (k == 0) first = det;
+        check(det * first > 0 && std::fabs(det) > 1e-6 * scale * scale * scale, d.loc,
+              "the motion from transform to transform_end flattens the shape on the way "
+              "(matrices are interpolated entrywise, so a turn of about 180 degrees or more "
+              "cannot be one step)");
+    }
+}
+
+// A sphere with transform_end: both placements must be similarities of the same scale.
+void build_moving_sphere(const ShapeDesc& d, int material, ShapeSet& s) {
+    check(finite(d.center) && std::isfinite(d.radius), d.loc,
+          "sphere centre and radius must be finite numbers");
+    check(d.radius != 0, d.loc, "sphere has zero radius");
+    float scale0 = 1, scale1 = 1;
+    check(d.world_from_object.is_similarity(&scale0) &&
+              d.world_from_object_end.is_similarity(&scale1),
+          d.loc, "a sphere cannot take a non-uniform scale or shear (use a mesh instead)");
+    check(std::fabs(scale0 - scale1) <= 1e-5f * std::max(scale0, scale1), d.loc,
+          "a moving sphere keeps its radius (transform and transform_end must scale it alike)");
+    MovingSphere sphere;
+    sphere.center0 = d.world_from_object(d.center);
+    sphere.center1 = d.world_from_object_end(d.center);
+    sphere.radius = std::fabs(d.radius) * scale0;
+    sphere.material = material;
+    sphere.inward = d.radius < 0;
+    check(finite(sphere.center0) && finite(sphere.center1), d.loc,
+          "the moving sphere's placement is not finite");
+    s.moving_spheres.push_back(sphere);
+}
+
 void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangles& loose,
                  MeshCache& meshes) {
     using Kind = ShapeDesc::Kind;
+    if (shape.moving) {
+        check(shape.kind == Kind::Sphere || shape.kind == Kind::Mesh, shape.loc,
+              "motion (transform_end) is supported on spheres and meshes");
+        // Only a sphere's centre moves (on a straight line), so any turn is fine for it.
+        if (shape.kind == Kind::Sphere) {
+            build_moving_sphere(shape, material, s);
+            return;
+        }
+        check_motion(shape);
+    }
     if (shape.kind == Kind::Mesh) {
         uint32_t mesh = meshes.get(shape, material, s);
-        s.add_instance(mesh, shape.transformed ? &shape.world_from_object : nullptr);
+        if (shape.moving)
+            s.add_moving_instance(mesh, shape.world_from_object, shape.world_from_object_end);
+        else
+            s.add_instance(mesh, shape.transformed ? &shape.world_from_object : nullptr);
         return;
     }
     ShapeDesc d = bake_transform(shape);
@@ -338,6 +577,22 @@ void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangl
             }
             break;
         }
+        case Kind::Disk: {
+            check(finite(d.center) && finite(d.normal) && std::isfinite(d.radius) &&
+                      std::isfinite(d.inner_radius),
+                  d.loc, "disk centre, normal and radii must be finite numbers");
+            check(length(d.normal) > 0, d.loc, "disk normal is zero");
+            check(d.radius > 0, d.loc, fmt::format("disk radius must be > 0, got {}", d.radius));
+            check(d.inner_radius >= 0 && d.inner_radius < d.radius, d.loc,
+                  fmt::format("disk inner_radius must be >= 0 and below its radius {}, got {}",
+                              d.radius, d.inner_radius));
+            Disk disk;
+            make_disk(d.center, d.normal, d.radius, d.inner_radius, material, &disk);
+            s.disks.push_back(disk);
+            break;
+        }
+        case Kind::Mesh:
+            break;  // placed as an instance above
         case Kind::Cone: {
             check(finite(d.base) && finite(d.apex) && std::isfinite(d.base_radius) &&
                       std::isfinite(d.apex_radius),
@@ -398,18 +653,11 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         scene->materials.push_back(build_material(m, texture_index));
     }
 
-    for (const LightDesc& l : desc.lights) {
-        check(finite(l.color) && non_negative(l.color), l.loc,
-              "light colour must be finite and non-negative");
-        if (l.kind == LightDesc::Kind::Point) {
-            check(finite(l.position), l.loc, "light position must be finite");
-            scene->lights.emplace_back(PointLight{l.position, l.color});
-        } else {
-            check(finite(l.direction) && length(l.direction) > 0, l.loc,
-                  "light direction must be finite and non-zero");
-            scene->lights.emplace_back(DirectionalLight{normalize(l.direction), l.color});
-        }
-    }
+    check(std::isfinite(desc.settings.light_radius) && desc.settings.light_radius >= 0, file_loc,
+          "light radius must be a number >= 0");
+    std::vector<std::pair<ShapeDesc, int>> light_shapes;
+    for (const LightDesc& l : desc.lights)
+        build_light(l, desc.settings.light_radius, scene->lights, scene->materials, light_shapes);
 
     LooseTriangles loose;
     MeshCache meshes(scene->materials, scene->textures, images, scene->warnings);
@@ -422,6 +670,8 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         }
         build_shape(d, material, scene->shapes, loose, meshes);
     }
+    for (const auto& [d, material] : light_shapes)
+        build_shape(d, material, scene->shapes, loose, meshes);
     // After the meshes: their MTL materials are appended to the scene's.
     for (const Material& m : scene->materials) scene->has_transmissive |= m.is_transmissive();
     for (TriangleMesh* m : {&loose.flat, &loose.smooth}) {
@@ -429,6 +679,7 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         m->name = m == &loose.flat ? "triangles" : "patches";
         scene->shapes.add_mesh(std::move(*m));
     }
+    add_emitter_lights(scene->shapes, scene->materials, scene->lights);
     scene->accel = make_accel(scene->shapes, accel);
     return scene;
 }

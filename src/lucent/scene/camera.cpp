@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
-// View basis by Gram-Schmidt and the mapping from pixels to the view plane.
+// View basis by Gram-Schmidt, the mapping from pixels to the view plane, and the thin lens.
 #include "lucent/scene/camera.h"
 
 #include <algorithm>
 #include <cmath>
+
+#include "lucent/core/sampling.h"
 
 namespace lucent {
 
@@ -19,13 +21,41 @@ Camera::Camera(const Point3f& from, const Point3f& at, const Vector3f& up, float
     m_half_h = half * height / shorter;
 }
 
+void Camera::set_lens(float aperture_radius, float focus_distance) {
+    m_aperture = aperture_radius;
+    m_focus = focus_distance;
+}
+
+void Camera::set_shutter(float open, float close) {
+    m_shutter_open = open;
+    m_shutter_close = close;
+}
+
 Ray Camera::generate_ray(float x, float y) const {
     float sx = (2.0f * x / m_width - 1.0f) * m_half_w;
     float sy = (1.0f - 2.0f * y / m_height) * m_half_h;
     Vector3f d = m_forward + m_right * sx + m_up * sy;
     float len = length(d);
     // The hither plane is perpendicular to the view direction, so along d it lies at hither*len.
-    return Ray{m_eye, d / len, m_hither * len, kInfinity};
+    return Ray{m_eye, d / len, m_hither * len, kInfinity, m_shutter_open};
+}
+
+Ray Camera::generate_ray(Point2f film, Point2f lens, float u_time) const {
+    Ray ray = generate_ray(film.x, film.y);
+    if (m_aperture > 0) {
+        // Every ray from the lens through the point the pinhole ray reaches on the plane of
+        // focus meets there: that plane is sharp, others blur by the circle of confusion.
+        float along = dot(ray.d, m_forward);  // cosine to the view axis
+        Point3f focus = ray.o + ray.d * (m_focus / along);
+        Point2f q = sample_uniform_disk_concentric(lens);
+        Point3f o = m_eye + (m_right * q.x + m_up * q.y) * m_aperture;
+        Vector3f d = normalize(focus - o);
+        ray.o = o;
+        ray.d = d;
+        ray.t_min = m_hither / dot(d, m_forward);
+    }
+    if (has_shutter()) ray.time = m_shutter_open + (m_shutter_close - m_shutter_open) * u_time;
+    return ray;
 }
 
 }  // namespace lucent

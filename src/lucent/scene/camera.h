@@ -1,13 +1,14 @@
 // SPDX-License-Identifier: MIT
-// Pinhole camera: eye rays through the centres of the pixels of a view plane.
+// The camera: eye rays through a view plane, from a pinhole or a thin lens, during a shutter.
 #pragma once
 
 #include "lucent/core/ray.h"
 
 namespace lucent {
 
-/// A pinhole camera. The field of view spans the image's shorter side (pbrt's convention), so
-/// square images see the same angle both ways and pixels stay square for any aspect ratio.
+/// A pinhole or thin-lens camera. The field of view spans the image's shorter side (pbrt's
+/// convention), so square images see the same angle both ways and pixels stay square for any
+/// aspect ratio.
 class Camera {
 public:
     Camera() = default;
@@ -15,19 +16,36 @@ public:
     Camera(const Point3f& from, const Point3f& at, const Vector3f& up, float fov_degrees,
            float hither, int width, int height);
 
-    /// The eye ray through image position (x, y) in pixels; (0, 0) is the top-left corner and
+    /// Makes it a thin lens of the given aperture radius, sharp at focus_distance along the
+    /// view direction (world units); radius 0 is the pinhole.
+    void set_lens(float aperture_radius, float focus_distance);
+    /// Rays carry times uniformly in [open, close]; equal values freeze time.
+    void set_shutter(float open, float close);
+
+    /// The pinhole ray through image position (x, y) in pixels; (0, 0) is the top-left corner and
     /// (x + 0.5, y + 0.5) is the centre of pixel (x, y).
     Ray generate_ray(float x, float y) const;
+    /// The ray through image position `film` (pixels) from the lens point chosen by `lens` and at
+    /// the shutter time chosen by `u_time` (both uniform in [0, 1)).
+    Ray generate_ray(Point2f film, Point2f lens, float u_time) const;
 
     int width() const { return m_width; }
     int height() const { return m_height; }
     const Point3f& eye() const { return m_eye; }
+    float aperture_radius() const { return m_aperture; }
+    float focus_distance() const { return m_focus; }
+    bool has_lens() const { return m_aperture > 0; }
+    bool has_shutter() const { return m_shutter_close > m_shutter_open; }
+    /// Width of one pixel on the view plane at distance 1 along the view direction.
+    float pixel_size() const { return 2 * m_half_w / m_width; }
 
 private:
     Point3f m_eye;
     Vector3f m_forward, m_right, m_up;  ///< w, u, v of the view basis (u = w x up).
     float m_half_w = 1, m_half_h = 1;   ///< Half extent of the view plane at distance 1.
     float m_hither = 0;
+    float m_aperture = 0, m_focus = 1;
+    float m_shutter_open = 0, m_shutter_close = 0;
     int m_width = 1, m_height = 1;
 };
 

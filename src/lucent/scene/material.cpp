@@ -2,9 +2,16 @@
 // Fresnel's equations.
 #include "lucent/scene/material.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace lucent {
+
+float roughness_to_exponent(float roughness) {
+    if (roughness <= 0) return 0;
+    // At least 1e-3 so that a roughness of 1 still leans towards the mirror direction.
+    return std::max(1e-3f, 2 / (roughness * roughness) - 2);
+}
 
 float fresnel_dielectric(float cos_i, float eta) {
     cos_i = std::fabs(cos_i);

@@ -33,9 +33,17 @@ struct Material {
     bool two_sided = true;
     bool fresnel = false;
     Color emission;
+    /// Phong exponents of the lobes that reflected and refracted rays are sampled from, about
+    /// the mirror and Snell directions; 0 means a perfect mirror or a clear refraction.
+    float reflection_exponent = 0;
+    float transmission_exponent = 0;
 
     bool is_transmissive() const { return !transmission.is_black(); }
 };
+
+/// The Phong exponent of a lobe of the given roughness in [0, 1]: 2 / r^2 - 2, the exponent
+/// whose lobe matches a Beckmann distribution of that roughness (Walter et al. 2007); 0 for r = 0.
+float roughness_to_exponent(float roughness);
 
 /// Fresnel reflectance of an unpolarised dielectric interface; eta = n_incident / n_transmitted.
 float fresnel_dielectric(float cos_incident, float eta);

@@ -15,6 +15,14 @@ TexCoord Scene::tex_coord(const SurfaceHit& hit) const {
         case PrimKind::Sphere:
             sphere_uv(s.spheres[hit.prim.index].center, hit.p, &tc.u, &tc.v);
             break;
+        case PrimKind::MovingSphere:
+            // About the centre at the hit's time: the texture travels with the sphere.
+            sphere_uv(sphere_at(s.moving_spheres[hit.prim.index], hit.time).center, hit.p, &tc.u,
+                      &tc.v);
+            break;
+        case PrimKind::Disk:
+            disk_uv(s.disks[hit.prim.index], hit.p, &tc.u, &tc.v);
+            break;
         case PrimKind::Plane:
         case PrimKind::Polygon:
             plane_uv(hit.ng, hit.p, &tc.u, &tc.v);

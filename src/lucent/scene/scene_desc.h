@@ -20,6 +20,9 @@ struct CameraDesc {
     float fov = 45;  ///< Degrees, across the shorter image side.
     float hither = 0;
     int width = 512, height = 512;
+    float aperture = 0;        ///< Lens radius (world units); 0 is a pinhole, all in focus.
+    float focus_distance = 0;  ///< Distance of the sharp plane along the view; 0: |at - from|.
+    float shutter_open = 0, shutter_close = 0;  ///< Times the eye rays are spread over.
     SourceLoc loc;
 };
 
@@ -57,27 +60,42 @@ struct MaterialDesc {
     float ior = 1;             ///< Index of refraction inside relative to outside.
     bool two_sided = true;     ///< Shade back faces as front faces (the normal turns to the viewer).
     bool fresnel = false;      ///< Split kt into reflection and refraction by Fresnel's equations.
-    Color emission{0, 0, 0};   ///< Light the surface gives off itself (added, not lit).
+    Color emission{0, 0, 0};   ///< Radiance the surface gives off; emitting shapes are lights.
+    float roughness = 0;       ///< Blur of the reflected ray: 0 a mirror, 1 very rough.
+    float transmission_roughness = 0;  ///< Blur of the refracted ray (translucency).
     SourceLoc loc;
 };
 
+/// A light. Point and directional lights follow Whitted's model (no falloff); a point light with
+/// a radius keeps its brightness but casts soft shadows. Rect, disk and sphere lights are area
+/// emitters of radiance `color`: they are visible shapes too, unless `visible` is false.
 struct LightDesc {
-    enum class Kind { Point, Directional } kind = Kind::Point;
-    Point3f position;
+    enum class Kind { Point, Directional, Rect, Disk, Sphere } kind = Kind::Point;
+    Point3f position;              ///< Point light, or the centre of a disk or sphere.
     Vector3f direction{0, 0, -1};  ///< Direction the light travels (directional lights).
-    Color color{1, 1, 1};
+    Color color{1, 1, 1};          ///< Intensity (point, directional) or radiance (area).
+    float radius = 0;              ///< Point (soft shadows), disk, sphere.
+    Point3f corner;                ///< Rect: corner + s edge_u + t edge_v, s, t in [0, 1].
+    Vector3f edge_u{1, 0, 0}, edge_v{0, 1, 0};
+    Vector3f normal{0, 0, -1};     ///< Disk: the side it emits to.
+    bool two_sided = false;        ///< Rect, disk: emit from both faces.
+    bool visible = true;           ///< Rect, disk, sphere: also a shape that rays see.
     SourceLoc loc;
 };
 
 struct ShapeDesc {
-    enum class Kind { Sphere, Plane, Polygon, Patch, Triangle, Cone, Mesh } kind = Kind::Sphere;
+    enum class Kind { Sphere, Plane, Polygon, Patch, Triangle, Cone, Mesh, Disk };
+    Kind kind = Kind::Sphere;
     std::string material;
-    Transform world_from_object;  ///< Placement (composed through groups).
+    Transform world_from_object;  ///< Placement (composed through groups); at time 0 if moving.
     bool transformed = false;     ///< world_from_object is not the identity.
+    bool moving = false;          ///< Placed at world_from_object_end at time 1 (lerped between).
+    Transform world_from_object_end;  ///< Placement at time 1 (`transform_end`); when moving.
     std::string file;             ///< Mesh: the mesh file, resolved against the scene's folder.
-    Point3f center;              ///< Sphere.
-    float radius = 1;            ///< Sphere (negative: visible from inside only).
-    Normal3f normal{0, 0, 1};    ///< Plane: A, B, C.
+    Point3f center;              ///< Sphere, disk.
+    float radius = 1;            ///< Sphere (negative: visible from inside only), disk.
+    float inner_radius = 0;      ///< Disk: radius of the hole (0: none).
+    Normal3f normal{0, 0, 1};    ///< Plane: A, B, C. Disk: the front side.
     float offset = 0;            ///< Plane: D.
     std::vector<Point3f> points;     ///< Polygon, patch, triangle.
     std::vector<Normal3f> normals;   ///< Patch: one per point.
@@ -91,6 +109,14 @@ struct RenderSettings {
     int max_depth = 8;               ///< Longest ray path, counting the eye ray as depth 1.
     float min_weight = 1.0f / 256;   ///< Rays whose accumulated weight falls below are not traced.
     bool spd_rules = false;          ///< Spawn reflection rays on every Ks > 0 or T > 0 hit.
+    int spp = 1;                     ///< Samples per pixel (1: through the pixel's centre).
+    std::string sampler = "sobol";   ///< independent, stratified or sobol.
+    uint32_t seed = 0;               ///< Changes every random number of the render.
+    std::string filter = "box";      ///< box, tent, gaussian or mitchell.
+    float filter_radius = 0;         ///< Pixels; 0 takes the filter's own default.
+    float adaptive_threshold = 0;    ///< > 0: refine pixels whose samples disagree by more.
+    int max_spp = 0;                 ///< Most samples a refined pixel takes (0: 16 x spp).
+    float light_radius = 0;          ///< > 0: point lights become spheres of this radius.
 };
 
 struct SceneDesc {

@@ -1,0 +1,211 @@
+// SPDX-License-Identifier: MIT
+// Samples per pixel, adaptive refinement, filtered splatting and a merge in a fixed order, so
+// that the image does not depend on the number of threads.
+#include "lucent/render/distribution.h"
+
+#include <algorithm>
+#include <cmath>
+#include <memory>
+#include <mutex>
+#include <stdexcept>
+#include <vector>
+
+#include "lucent/core/parallel.h"
+#include "lucent/render/progress.h"
+#include "lucent/render/whitted.h"
+#include "lucent/scene/scene.h"
+
+namespace lucent {
+namespace {
+
+constexpr int kTileSize = 16;
+
+// A filter-weighted sum of samples for one pixel.
+struct Accumulator {
+    Color sum;
+    float weight = 0;
+};
+
+// The samples of one tile, splatted into the tile grown by the filter's reach on each side.
+struct TileBuffer {
+    int x0 = 0, y0 = 0;  // image position of the buffer's first pixel (may be negative)
+    int size = 0;        // buffer edge in pixels
+    std::vector<Accumulator> pixels;
+};
+
+// Running mean and variance of a pixel's sample luminance (Welford), for adaptive refinement.
+struct Spread {
+    int n = 0;
+    double mean = 0, m2 = 0;
+    void add(double v) {
+        ++n;
+        double d = v - mean;
+        mean += d / n;
+        m2 += d * (v - mean);
+    }
+    // Standard error of the mean, relative to the mean (with a floor so that dark pixels do
+    // not ask for endless samples over noise nobody can see).
+    double relative_error() const {
+        if (n < 2) return 0;
+        double variance = m2 / (n - 1);
+        return std::sqrt(variance / n) / std::max(mean, 0.05);
+    }
+};
+
+float luminance(const Color& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
+bool is_finite(const Color& c) {
+    return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
+}
+
+}  // namespace
+
+SamplingPlan make_sampling_plan(const RenderSettings& s) {
+    SamplingPlan plan;
+    if (s.spp < 1) throw std::invalid_argument("samples per pixel must be at least 1");
+    plan.spp = s.spp;
+    if (!parse_sampler_kind(s.sampler, &plan.sampler))
+        throw std::invalid_argument("unknown sampler '" + s.sampler +
+                                    "' (known: independent, stratified, sobol)");
+    plan.seed = s.seed;
+    FilterKind filter;
+    if (!parse_filter_kind(s.filter, &filter))
+        throw std::invalid_argument("unknown filter '" + s.filter +
+                                    "' (known: box, tent, gaussian, mitchell)");
+    if (s.filter_radius < 0 || s.filter_radius > 16)
+        throw std::invalid_argument("filter radius must be in (0, 16] pixels");
+    plan.filter = make_filter(filter, s.filter_radius);
+    plan.adaptive_threshold = s.adaptive_threshold;
+    plan.max_spp = s.adaptive_threshold > 0 ? (s.max_spp > 0 ? s.max_spp : 16 * s.spp) : s.spp;
+    plan.max_spp = std::max(plan.max_spp, plan.spp);
+    return plan;
+}
+
+Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
+                         int y, int index, Point2f* film_position, RayStats& stats) {
+    sampler.start_pixel_sample(x, y, index);
+    // The pixel position is always drawn first so that the later dimensions (lens, time,
+    // lights, lobes) are the same ones at any sample count; one sample goes through the centre.
+    Point2f jitter = sampler.get_pixel_2d();
+    if (plan.max_spp == 1) jitter = Point2f(0.5f, 0.5f);
+    Point2f film(x + jitter.x, y + jitter.y);
+    Point2f lens = sampler.get_2d();
+    float u_time = sampler.get_1d();
+    *film_position = film;
+    Ray ray = scene.camera.generate_ray(film, lens, u_time);
+    ++stats.camera;
+    return trace_whitted(scene, ray, 1, Color(1), sampler, stats);
+}
+
+void DistributionIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,
+                                    RayStats* stats) const {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const FilterTable filter(plan.filter);
+    // How many pixels beyond its own a sample can reach.
+    const int reach = std::max(0, static_cast<int>(std::ceil(filter.radius() - 0.5f)));
+    const int width = film.width(), height = film.height();
+    const int tiles_x = (width + kTileSize - 1) / kTileSize;
+    const int tiles_y = (height + kTileSize - 1) / kTileSize;
+    const int tiles = tiles_x * tiles_y;
+    const int threads = std::max(1, options.threads);
+
+    // Sums for the whole image. Tiles are merged into it strictly in tile order, whichever
+    // thread finishes first, so every pixel adds its overlapping contributions in one order.
+    std::vector<Accumulator> image(size_t(width) * height);
+    std::vector<std::unique_ptr<TileBuffer>> finished(tiles);
+    int next_to_merge = 0;
+    std::mutex merge_mutex;
+    auto merge = [&](const TileBuffer& b) {
+        for (int by = 0; by < b.size; ++by) {
+            int y = b.y0 + by;
+            if (y < 0 || y >= height) continue;
+            for (int bx = 0; bx < b.size; ++bx) {
+                int x = b.x0 + bx;
+                if (x < 0 || x >= width) continue;
+                const Accumulator& a = b.pixels[size_t(by) * b.size + bx];
+                Accumulator& dst = image[size_t(y) * width + x];
+                dst.sum += a.sum;
+                dst.weight += a.weight;
+            }
+        }
+    };
+
+    std::vector<RayStats> per_thread(threads);
+    ProgressBar progress(tiles, options.progress);
+    parallel_for(tiles, threads, [&](int tile, int thread) {
+        RayStats& local = per_thread[thread];
+        Sampler sampler(plan.sampler, plan.spp, plan.seed);
+        int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
+        int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
+        auto buffer = std::make_unique<TileBuffer>();
+        buffer->x0 = tx0 - reach;
+        buffer->y0 = ty0 - reach;
+        buffer->size = kTileSize + 2 * reach;
+        buffer->pixels.resize(size_t(buffer->size) * buffer->size);
+
+        auto splat = [&](Point2f p, const Color& L) {
+            // Pixels whose centres lie within the radius: x + 0.5 - p.x in (-radius, radius].
+            int px0 = static_cast<int>(std::floor(p.x - 0.5f - filter.radius()));
+            int px1 = static_cast<int>(std::ceil(p.x - 0.5f + filter.radius()));
+            int py0 = static_cast<int>(std::floor(p.y - 0.5f - filter.radius()));
+            int py1 = static_cast<int>(std::ceil(p.y - 0.5f + filter.radius()));
+            px0 = std::max(px0, buffer->x0);
+            py0 = std::max(py0, buffer->y0);
+            px1 = std::min(px1, buffer->x0 + buffer->size - 1);
+            py1 = std::min(py1, buffer->y0 + buffer->size - 1);
+            for (int y = py0; y <= py1; ++y) {
+                float wy = filter.evaluate_1d(y + 0.5f - p.y);
+                if (wy == 0) continue;
+                for (int x = px0; x <= px1; ++x) {
+                    float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
+                    if (w == 0) continue;
+                    Accumulator& a =
+                        buffer->pixels[size_t(y - buffer->y0) * buffer->size + (x - buffer->x0)];
+                    a.sum += L * w;
+                    a.weight += w;
+                }
+            }
+        };
+
+        for (int y = ty0; y < ty1; ++y)
+            for (int x = tx0; x < tx1; ++x) {
+                Spread spread;
+                int taken = 0;
+                // Batches of spp samples; after each, a pixel whose samples disagree by more than
+                // the threshold takes another batch, up to max_spp.
+                do {
+                    for (int i = 0; i < plan.spp; ++i) {
+                        Point2f p;
+                        Color L = trace_pixel_sample(scene, plan, sampler, x, y, taken + i, &p,
+                                                     local);
+                        if (!is_finite(L)) continue;  // a broken sample must not spoil the image
+                        splat(p, L);
+                        if (plan.adaptive_threshold > 0) spread.add(luminance(L));
+                    }
+                    taken += plan.spp;
+                } while (plan.adaptive_threshold > 0 && taken + plan.spp <= plan.max_spp &&
+                         spread.relative_error() > plan.adaptive_threshold);
+            }
+
+        std::lock_guard lock(merge_mutex);
+        finished[tile] = std::move(buffer);
+        while (next_to_merge < tiles && finished[next_to_merge]) {
+            merge(*finished[next_to_merge]);
+            finished[next_to_merge].reset();
+            ++next_to_merge;
+        }
+        progress.tick();
+    });
+    progress.finish();
+
+    for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width; ++x) {
+            const Accumulator& a = image[size_t(y) * width + x];
+            // Mitchell's negative lobes can cancel a pixel's weight; such a pixel stays black.
+            film.at(x, y) = std::fabs(a.weight) > 1e-12f ? a.sum / a.weight : Color(0);
+        }
+    if (stats)
+        for (const RayStats& s : per_thread) stats->add(s);
+}
+
+}  // namespace lucent

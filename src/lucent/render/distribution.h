@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+// Distribution ray tracing (Cook, Porter and Carpenter 1984): many samples per pixel spread over
+// the pixel, the lens, the shutter, the area lights and the glossy lobes, combined by a
+// reconstruction filter.
+#pragma once
+
+#include <string>
+
+#include "lucent/render/filter.h"
+#include "lucent/render/integrator.h"
+#include "lucent/render/sampler.h"
+
+namespace lucent {
+
+struct RenderSettings;
+
+/// How the pixels are sampled, resolved from a scene's RenderSettings.
+struct SamplingPlan {
+    int spp = 1;
+    SamplerKind sampler = SamplerKind::Sobol;
+    uint32_t seed = 0;
+    Filter filter;
+    float adaptive_threshold = 0;  ///< 0: every pixel takes spp samples.
+    int max_spp = 1;
+};
+
+/// The plan for the settings; throws std::invalid_argument naming a bad sampler or filter.
+SamplingPlan make_sampling_plan(const RenderSettings& settings);
+
+/// The pixel loop of Lucent: every pixel sample is traced by Whitted's recursion and splatted
+/// through the filter into the pixels around it. With one sample per pixel and the box filter
+/// this is Whitted's tracer through the pixel centres, exactly.
+class DistributionIntegrator final : public Integrator {
+public:
+    void render(const Scene& scene, Film& film, const RenderOptions& options,
+                RayStats* stats) const override;
+};
+
+/// The image position (pixels) and radiance of sample `index` of pixel (x, y); the sampler is
+/// restarted for it. Exposed for tests that check a single sample against the image.
+Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
+                         int y, int index, Point2f* film_position, RayStats& stats);
+
+}  // namespace lucent

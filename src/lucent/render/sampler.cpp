@@ -1,0 +1,264 @@
+// SPDX-License-Identifier: MIT
+// Counter-based sample generators: every value is a hash of (pixel, sample index, dimension, seed).
+#include "lucent/render/sampler.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lucent {
+namespace {
+
+// The largest float below 1.
+constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
+// Odd multipliers that spread consecutive counters over the 64-bit hash input.
+constexpr uint64_t kDimensionStep = 0x9e3779b97f4a7c15ull;
+constexpr uint64_t kIndexStep = 0xd1b54a32d192ed03ull;
+constexpr uint64_t kBatchStep = 0x8cb92ba72f3d8dd7ull;
+
+// Stafford's "Mix13" 64-bit finaliser (the one splitmix64 uses): a bijection with full avalanche.
+inline uint64_t mix64(uint64_t v) {
+    v ^= v >> 30;
+    v *= 0xbf58476d1ce4e5b9ull;
+    v ^= v >> 27;
+    v *= 0x94d049bb133111ebull;
+    v ^= v >> 31;
+    return v;
+}
+
+// The top 24 bits as a float in [0, 1 - 2^-24]: exact, so never rounds up to 1.
+inline float bits_to_unit(uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
+
+// Bit reversal: a byte swap, then the bits within each byte.
+constexpr uint32_t reverse_bits(uint32_t v) {
+    v = __builtin_bswap32(v);
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+}
+
+// floor(v * n / 2^32): a value in [0, n) without a division (Lemire's multiply-shift).
+inline uint32_t reduce(uint32_t v, uint32_t n) { return uint32_t((uint64_t(v) * n) >> 32); }
+
+// A pseudo-random permutation of [0, n) indexed by seed: Kensler, "Correlated Multi-Jittered
+// Sampling" (2013). The hash is a bijection on the next power of two; cycle-walking (on average
+// fewer than two rounds) restricts it to [0, n). The final rotation uses a multiply-shift in place
+// of Kensler's modulo.
+inline uint32_t permute(uint32_t i, uint32_t n, uint32_t seed) {
+    uint32_t mask = n - 1;
+    mask |= mask >> 1;
+    mask |= mask >> 2;
+    mask |= mask >> 4;
+    mask |= mask >> 8;
+    mask |= mask >> 16;
+    do {
+        i ^= seed;
+        i *= 0xe170893du;
+        i ^= seed >> 16;
+        i ^= (i & mask) >> 4;
+        i ^= seed >> 8;
+        i *= 0x0929eb3fu;
+        i ^= seed >> 23;
+        i ^= (i & mask) >> 1;
+        i *= 1u | seed >> 27;
+        i *= 0x6935fa69u;
+        i ^= (i & mask) >> 11;
+        i *= 0x74dcb303u;
+        i ^= (i & mask) >> 2;
+        i *= 0x9e501cc3u;
+        i ^= (i & mask) >> 2;
+        i *= 0xc860a3dfu;
+        i &= mask;
+        i ^= i >> 5;
+    } while (i >= n);
+    i += reduce(seed, n);
+    return i >= n ? i - n : i;
+}
+
+// Burley's Laine-Karras-style hash with the constants of Vegdahl's improved variant ("Building a
+// Better LK Hash", 2021). Every bit of the result depends only on the same and lower bits of v, so
+// on bit-reversed values it is a nested uniform (Owen) scramble: each binary digit of the fraction
+// is flipped by a hash of the digits before it.
+inline uint32_t laine_karras(uint32_t v, uint32_t seed) {
+    v ^= v * 0x3d20adeau;
+    v += seed;
+    v *= (seed >> 16) | 1u;
+    v ^= v * 0x05526c56u;
+    v ^= v * 0x53a22864u;
+    return v;
+}
+
+// Owen scramble of an index: it maps every aligned block of 2^k indices onto another aligned
+// block of 2^k (the bits above k are flipped by a function of the bits above k only), so the
+// shuffled first 2^k samples of a pixel are still 2^k consecutive Sobol points.
+inline uint32_t shuffle_index(uint32_t index, uint32_t seed) {
+    return reverse_bits(laine_karras(reverse_bits(index), seed));
+}
+
+// The second Sobol dimension, bit-reversed (so ready for laine_karras), as XORs of byte tables.
+// Its direction numbers come from the primitive polynomial x + 1: v_{k+1} = v_k ^ (v_k >> 1), the
+// binary Pascal matrix. (The first dimension, van der Corput, is reverse_bits itself.)
+struct SobolTable {
+    uint32_t bytes[4][256] = {};
+};
+
+constexpr SobolTable make_sobol_table() {
+    uint32_t directions[32] = {};
+    directions[0] = 1u << 31;
+    for (int k = 1; k < 32; ++k) directions[k] = directions[k - 1] ^ (directions[k - 1] >> 1);
+    SobolTable table;
+    for (int j = 0; j < 4; ++j) {
+        for (uint32_t b = 0; b < 256; ++b) {
+            uint32_t value = 0;
+            for (int t = 0; t < 8; ++t) {
+                if ((b >> t) & 1u) value ^= directions[8 * j + t];
+            }
+            table.bytes[j][b] = reverse_bits(value);
+        }
+    }
+    return table;
+}
+
+constexpr SobolTable kSobolTable = make_sobol_table();
+
+inline uint32_t sobol_second_dimension_reversed(uint32_t index) {
+    return kSobolTable.bytes[0][index & 0xffu] ^ kSobolTable.bytes[1][(index >> 8) & 0xffu] ^
+           kSobolTable.bytes[2][(index >> 16) & 0xffu] ^ kSobolTable.bytes[3][index >> 24];
+}
+
+// A jittered value in stratum s of n equal strata of [0,1): (s + jitter) / n, kept inside
+// [s/n, (s+1)/n) despite rounding (the reciprocal and the conversion to float).
+inline float stratum_value(uint32_t stratum, uint32_t count, double inverse_count, float jitter) {
+    double lower = stratum, upper = stratum + 1.0;
+    float v = float((lower + jitter) * inverse_count);
+    if (double(v) * count >= upper) v = std::nextafter(v, 0.0f);
+    if (double(v) * count < lower) v = std::nextafter(v, 1.0f);
+    return std::min(v, kOneMinusEpsilon);
+}
+
+}  // namespace
+
+bool parse_sampler_kind(const std::string& name, SamplerKind* kind) {
+    if (name == "independent") {
+        *kind = SamplerKind::Independent;
+    } else if (name == "stratified") {
+        *kind = SamplerKind::Stratified;
+    } else if (name == "sobol") {
+        *kind = SamplerKind::Sobol;
+    } else {
+        return false;
+    }
+    return true;
+}
+
+const char* sampler_name(SamplerKind kind) {
+    switch (kind) {
+        case SamplerKind::Independent:
+            return "independent";
+        case SamplerKind::Stratified:
+            return "stratified";
+        case SamplerKind::Sobol:
+            return "sobol";
+    }
+    return "unknown";
+}
+
+Sampler::Sampler(SamplerKind kind, int samples_per_pixel, uint32_t seed)
+    : m_kind(kind), m_samples_per_pixel(std::max(samples_per_pixel, 1)), m_seed(seed) {
+    // The most nearly square factor pair, the shorter side first (12 -> 3 x 4, 7 -> 1 x 7).
+    uint32_t spp = uint32_t(m_samples_per_pixel);
+    uint32_t nx = uint32_t(std::sqrt(double(spp)));
+    while (nx > 1 && spp % nx != 0) --nx;
+    m_grid_x = std::max(nx, 1u);
+    m_grid_y = spp / m_grid_x;
+    m_inverse_spp = 1.0 / spp;
+    m_inverse_grid_x = 1.0 / m_grid_x;
+    m_inverse_grid_y = 1.0 / m_grid_y;
+}
+
+void Sampler::start_pixel_sample(int x, int y, int index) {
+    uint64_t pixel = uint64_t(uint32_t(x)) | (uint64_t(uint32_t(y)) << 32);
+    // mix64 is a bijection, so distinct pixels of one seed get distinct keys.
+    m_pixel_key = mix64(pixel ^ mix64(uint64_t(m_seed) + kDimensionStep));
+    m_index = uint32_t(std::max(index, 0));
+    uint32_t spp = uint32_t(m_samples_per_pixel);
+    m_index_in_batch = m_index % spp;
+    m_sample_key = mix64(m_pixel_key + (uint64_t(m_index) + 1) * kIndexStep);
+    m_batch_key = mix64(m_pixel_key + (uint64_t(m_index / spp) + 1) * kBatchStep);
+    m_dimension = 0;
+}
+
+float Sampler::get_1d() {
+    float v = value_1d(m_dimension);
+    m_dimension += 1;
+    return v;
+}
+
+Point2f Sampler::get_2d() {
+    Point2f v = value_2d(m_dimension);
+    m_dimension += 2;
+    return v;
+}
+
+Point2f Sampler::get_pixel_2d() {
+    m_dimension = std::max(m_dimension, 2u);
+    return value_2d(0);
+}
+
+float Sampler::value_1d(uint32_t dimension) const {
+    uint64_t step = (uint64_t(dimension) + 1) * kDimensionStep;
+    switch (m_kind) {
+        case SamplerKind::Independent:
+            break;
+        case SamplerKind::Stratified: {
+            uint32_t spp = uint32_t(m_samples_per_pixel);
+            uint32_t stratum = permute(m_index_in_batch, spp, uint32_t(mix64(m_batch_key + step)));
+            float jitter = bits_to_unit(uint32_t(mix64(m_sample_key + step) >> 32));
+            return stratum_value(stratum, spp, m_inverse_spp, jitter);
+        }
+        case SamplerKind::Sobol: {
+            // Owen-scrambled van der Corput of the shuffled index: the scramble of the reversed
+            // bits of reverse_bits(index) works on index itself.
+            uint64_t key = mix64(m_pixel_key + step);
+            uint32_t index = shuffle_index(m_index, uint32_t(key));
+            return bits_to_unit(reverse_bits(laine_karras(index, uint32_t(key >> 32))));
+        }
+    }
+    return bits_to_unit(uint32_t(mix64(m_sample_key + step) >> 32));
+}
+
+Point2f Sampler::value_2d(uint32_t dimension) const {
+    uint64_t step = (uint64_t(dimension) + 1) * kDimensionStep;
+    switch (m_kind) {
+        case SamplerKind::Independent:
+            break;
+        case SamplerKind::Stratified: {
+            uint32_t spp = uint32_t(m_samples_per_pixel);
+            uint32_t stratum = permute(m_index_in_batch, spp, uint32_t(mix64(m_batch_key + step)));
+            // stratum / grid_x without an integer division: the double quotient is off by at
+            // most one ulp, never by a whole unit, for any stratum below 2^32.
+            uint32_t row = uint32_t(double(stratum) * m_inverse_grid_x);
+            if (row * m_grid_x > stratum) --row;
+            if ((row + 1) * m_grid_x <= stratum) ++row;
+            uint32_t column = stratum - row * m_grid_x;
+            uint64_t bits = mix64(m_sample_key + step);
+            return {stratum_value(column, m_grid_x, m_inverse_grid_x,
+                                  bits_to_unit(uint32_t(bits >> 32))),
+                    stratum_value(row, m_grid_y, m_inverse_grid_y, bits_to_unit(uint32_t(bits)))};
+        }
+        case SamplerKind::Sobol: {
+            // Burley 2020: one shuffle of the index per (pixel, dimension pair), shared by both
+            // coordinates so that the pair stays a net, and an independent scramble of each.
+            uint64_t key = mix64(m_pixel_key + step);
+            uint32_t scramble_y = uint32_t(mix64(key));
+            uint32_t index = shuffle_index(m_index, uint32_t(key));
+            uint32_t x = reverse_bits(laine_karras(index, uint32_t(key >> 32)));
+            uint32_t y =
+                reverse_bits(laine_karras(sobol_second_dimension_reversed(index), scramble_y));
+            return {bits_to_unit(x), bits_to_unit(y)};
+        }
+    }
+    uint64_t bits = mix64(m_sample_key + step);
+    return {bits_to_unit(uint32_t(bits >> 32)), bits_to_unit(uint32_t(bits))};
+}
+
+}  // namespace lucent

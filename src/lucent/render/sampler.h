@@ -1,0 +1,71 @@
+// SPDX-License-Identifier: MIT
+// Per-pixel sample streams: independent, stratified (jittered) and Owen-scrambled Sobol.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include "lucent/core/vector.h"
+
+namespace lucent {
+
+/// The sample generators a render can use.
+enum class SamplerKind { Independent, Stratified, Sobol };
+
+/// "independent", "stratified", "sobol" -> kind; false for an unknown name.
+bool parse_sampler_kind(const std::string& name, SamplerKind* kind);
+/// The name parse_sampler_kind accepts for kind.
+const char* sampler_name(SamplerKind kind);
+
+/// The random numbers of one pixel sample. Every value derives only from (pixel, sample index,
+/// dimension, seed), so images do not depend on thread count or tile order. Cheap to copy, no
+/// allocation, no virtual calls: one per thread, restarted for each sample.
+///
+/// get_1d consumes one dimension and get_2d two. Independent hashes every value. Stratified gives
+/// each batch of spp consecutive indices one jittered sample per stratum, in every dimension (spp
+/// strata in 1D, the most nearly square nx x ny = spp grid in 2D), matched to indices by a hashed
+/// permutation per (pixel, batch, dimension). Sobol is Burley's shuffled, Owen-scrambled Sobol
+/// (JCGT 2020), in 2D pairs; any prefix of 2^k indices of a pixel is a (0,k,2)-net in each pair.
+class Sampler {
+public:
+    /// A sampler for renders of samples_per_pixel samples (at least 1) per pixel per batch.
+    Sampler(SamplerKind kind, int samples_per_pixel, uint32_t seed);
+
+    /// Starts sample index (>= 0) of pixel (x, y); the dimension counter restarts at 0.
+    void start_pixel_sample(int x, int y, int index);
+    /// One value in [0, 1), never 1.
+    float get_1d();
+    /// Two values in [0, 1), one 2D dimension pair.
+    Point2f get_2d();
+    /// The sample's position in its pixel: dimensions 0 and 1; call it first.
+    Point2f get_pixel_2d();
+
+    /// The generator in use.
+    SamplerKind kind() const { return m_kind; }
+    /// Samples per pixel (the size of a stratified batch).
+    int samples_per_pixel() const { return m_samples_per_pixel; }
+    /// The seed every value is hashed with.
+    uint32_t seed() const { return m_seed; }
+    /// The next dimension get_1d or get_2d will use.
+    int dimension() const { return int(m_dimension); }
+
+private:
+    // The value(s) of the current sample in `dimension` (and dimension + 1); no state change.
+    float value_1d(uint32_t dimension) const;
+    Point2f value_2d(uint32_t dimension) const;
+
+    SamplerKind m_kind;
+    int m_samples_per_pixel;
+    uint32_t m_seed;
+    uint32_t m_grid_x = 1, m_grid_y = 1;  // stratified 2D grid, m_grid_x * m_grid_y == spp
+    // Reciprocals of spp, m_grid_x and m_grid_y.
+    double m_inverse_spp = 1, m_inverse_grid_x = 1, m_inverse_grid_y = 1;
+    uint64_t m_pixel_key = 0;       // hash of (x, y, seed)
+    uint64_t m_sample_key = 0;      // hash of (pixel, index)
+    uint64_t m_batch_key = 0;       // hash of (pixel, index / spp): stratified permutations
+    uint32_t m_index = 0;           // sample index
+    uint32_t m_index_in_batch = 0;  // index % spp
+    uint32_t m_dimension = 0;
+};
+
+}  // namespace lucent
