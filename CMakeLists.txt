@@ -85,11 +85,18 @@ if(LUCENT_WITH_EMBREE)
     target_link_libraries(lucent_core PRIVATE embree)
 endif()
 
-add_executable(lucent src/lucent/app/main.cpp src/lucent/app/commands.cpp)
-target_link_libraries(lucent PRIVATE lucent_core CLI11::CLI11)
+# The subcommands, shared by the program and the benchmarks (compiled once).
+add_library(lucent_app STATIC src/lucent/app/commands.cpp)
+target_link_libraries(lucent_app PUBLIC lucent_core)
 
-add_executable(lucent-bench bench/lucent_bench.cpp src/lucent/app/commands.cpp)
-target_link_libraries(lucent-bench PRIVATE lucent_core CLI11::CLI11)
+add_executable(lucent src/lucent/app/main.cpp)
+target_link_libraries(lucent PRIVATE lucent_app CLI11::CLI11)
+
+add_executable(lucent-bench bench/lucent_bench.cpp)
+target_link_libraries(lucent-bench PRIVATE lucent_app CLI11::CLI11)
+
+add_executable(lucent-sampling-bench bench/sampling_bench.cpp)
+target_link_libraries(lucent-sampling-bench PRIVATE lucent_app CLI11::CLI11)
 
 if(LUCENT_BUILD_TESTS)
     enable_testing()

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # `make bench`: Lucent's BVH against Embree on the Stanford bunny and on about a million
-# triangles (15 copies of the bunny), then whole renders against POV-Ray 3.7 when it is installed.
+# triangles (15 copies of the bunny), then whole renders against POV-Ray 3.7 when it is installed,
+# then the cost per sample of distribution ray tracing.
 set -euo pipefail
 build=${1:-build}
 shared=$(cd "$(dirname "$0")/../.." && pwd)/shared
@@ -16,3 +17,11 @@ echo
 "$build/lucent-bench" "$bunny" --copies 15 --json "$out/bunny-x15.json"
 echo
 "$(dirname "$0")/scenes.sh" "$build"
+echo
+# Distribution ray tracing: time per sample and the sampler's share, on the Whitted scene and on
+# an SPD scene whose point lights become spheres.
+"$build/lucent-sampling-bench" "$(dirname "$0")/../scenes/whitted.yaml" --width 640 --spp 16 \
+    --runs 3 --json "$out/sampling-whitted.json"
+echo
+"$build/lucent-sampling-bench" "$shared/scenes/spd/balls-s2.nff" --spp 16 --light-radius 0.15 \
+    --runs 3 --json "$out/sampling-balls.json"

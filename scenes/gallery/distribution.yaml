@@ -11,7 +11,7 @@ camera:
   shutter: [0, 1]
 
 background: [0.05, 0.06, 0.08]
-ambient: 0.3
+ambient: 0.15
 
 render:
   spp: 64

@@ -182,7 +182,9 @@ int run_info(const std::string& path) {
         std::printf("motion     %zu moving spheres, %zu moving mesh placements\n",
                     s.moving_spheres.size(), moving_instances);
     std::printf("meshes     %zu (placed %zu times)\n", s.meshes.size(), s.instances.size());
-    std::printf("lights     %zu\n", scene->lights.size());
+    size_t area = std::count_if(scene->lights.begin(), scene->lights.end(),
+                                [](const Light& l) { return is_area_light(l); });
+    std::printf("lights     %zu (%zu with area: soft shadows)\n", scene->lights.size(), area);
     std::printf("materials  %zu\n", desc.materials.size());
     std::printf("textures   %zu\n", desc.textures.size());
     if (!bounds.empty())
@@ -190,6 +192,19 @@ int run_info(const std::string& path) {
                     bounds.min.z, bounds.max.x, bounds.max.y, bounds.max.z);
     std::printf("render     max depth %d, min weight %g%s\n", desc.settings.max_depth,
                 desc.settings.min_weight, desc.settings.spd_rules ? ", SPD rules" : "");
+    const RenderSettings& rs = desc.settings;
+    std::printf("sampling   %d spp, %s sampler, seed %u, %s filter", rs.spp, rs.sampler.c_str(),
+                rs.seed, rs.filter.c_str());
+    if (rs.filter_radius > 0) std::printf(" radius %g", rs.filter_radius);
+    if (rs.adaptive_threshold > 0)
+        std::printf(", adaptive %g up to %d spp", rs.adaptive_threshold,
+                    rs.max_spp > 0 ? rs.max_spp : 16 * rs.spp);
+    if (rs.light_radius > 0) std::printf(", light radius %g", rs.light_radius);
+    std::printf("\n");
+    if (c.aperture > 0 || c.shutter_close > c.shutter_open)
+        std::printf("lens       aperture %g, focus distance %g, shutter [%g, %g]\n", c.aperture,
+                    c.focus_distance > 0 ? c.focus_distance : length(c.at - c.from),
+                    c.shutter_open, c.shutter_close);
     for (const std::string& w : warnings) std::printf("%s\n", w.c_str());
     for (const std::string& w : scene->warnings) std::printf("%s\n", w.c_str());
     return 0;

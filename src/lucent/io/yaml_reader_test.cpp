@@ -708,3 +708,108 @@ TEST(YamlReaderErrors, MeshMotionThroughAHalfTurnFlattensTheMesh) {
 
 }  // namespace
 }  // namespace lucent
+
+namespace lucent {
+namespace {
+
+TEST(YamlReader, DistributionKeysParse) {
+    const std::string text = R"(camera:
+  from: [0, 0, 5]
+  at: [0, 0, 0]
+  aperture: 0.1
+  focus_distance: 4.5
+  shutter: [0.25, 0.75]
+render:
+  spp: 32
+  sampler: stratified
+  seed: 9
+  filter: mitchell
+  filter_radius: 1.5
+  adaptive: 0.02
+  max_spp: 256
+  light_radius: 0.3
+materials:
+  - {name: m, roughness: 0.2, transmission_roughness: 0.4, emission: 2}
+lights:
+  - {type: point, position: [0, 5, 0], radius: 0.5}
+  - {type: rect, corner: [-1, 4, -1], edge_u: [2, 0, 0], edge_v: [0, 0, 2], color: 3, two_sided: true}
+  - {type: disk, center: [0, 4, 0], normal: [0, -1, 0], radius: 0.5, visible: false}
+  - {type: sphere, center: [2, 4, 0], radius: 0.25, intensity: 4}
+shapes:
+  - {type: sphere, center: [0, 0, 0], radius: 1, material: m}
+)";
+    std::vector<std::string> warnings;
+    SceneDesc d = parse_yaml_scene(text, "d.yaml", &warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    EXPECT_FLOAT_EQ(d.camera.aperture, 0.1f);
+    EXPECT_FLOAT_EQ(d.camera.focus_distance, 4.5f);
+    EXPECT_FLOAT_EQ(d.camera.shutter_open, 0.25f);
+    EXPECT_FLOAT_EQ(d.camera.shutter_close, 0.75f);
+    EXPECT_EQ(d.settings.spp, 32);
+    EXPECT_EQ(d.settings.sampler, "stratified");
+    EXPECT_EQ(d.settings.seed, 9u);
+    EXPECT_EQ(d.settings.filter, "mitchell");
+    EXPECT_FLOAT_EQ(d.settings.filter_radius, 1.5f);
+    EXPECT_FLOAT_EQ(d.settings.adaptive_threshold, 0.02f);
+    EXPECT_EQ(d.settings.max_spp, 256);
+    EXPECT_FLOAT_EQ(d.settings.light_radius, 0.3f);
+    EXPECT_FLOAT_EQ(d.materials[0].roughness, 0.2f);
+    EXPECT_FLOAT_EQ(d.materials[0].transmission_roughness, 0.4f);
+    ASSERT_EQ(d.lights.size(), 4u);
+    EXPECT_FLOAT_EQ(d.lights[0].radius, 0.5f);
+    EXPECT_EQ(d.lights[1].kind, LightDesc::Kind::Rect);
+    EXPECT_TRUE(d.lights[1].two_sided);
+    EXPECT_EQ(d.lights[2].kind, LightDesc::Kind::Disk);
+    EXPECT_FALSE(d.lights[2].visible);
+    EXPECT_EQ(d.lights[3].kind, LightDesc::Kind::Sphere);
+    EXPECT_FLOAT_EQ(d.lights[3].color.r, 4);
+
+    // Built: the point light is soft, the visible rect and sphere lights and the emitting
+    // sphere became shapes and lights, the hidden disk a light only.
+    auto scene = build_scene(d);
+    ASSERT_EQ(scene->lights.size(), 5u);
+    EXPECT_TRUE(std::holds_alternative<SphericalPointLight>(scene->lights[0]));
+    EXPECT_TRUE(std::holds_alternative<DiskLight>(scene->lights[1]));
+    int spheres = 0, rects = 0;
+    for (const Light& l : scene->lights) {
+        spheres += std::holds_alternative<SphereLight>(l);
+        rects += std::holds_alternative<RectLight>(l);
+    }
+    EXPECT_EQ(spheres, 2);  // the sphere light and the emitting sphere shape
+    EXPECT_EQ(rects, 1);
+    EXPECT_EQ(scene->shapes.spheres.size(), 2u);
+    EXPECT_EQ(scene->shapes.polygons.size(), 1u);
+    EXPECT_TRUE(scene->camera.has_lens());
+    EXPECT_TRUE(scene->camera.has_shutter());
+}
+
+TEST(YamlReaderErrors, BadDistributionKeysFailAtTheirLine) {
+    struct Case {
+        std::string text, what;
+    };
+    for (const Case& c : std::vector<Case>{
+             {"render:\n  filter: lanczos\n", "unknown filter"},
+             {"render:\n  filter_radius: 0\n", "out of range"},
+             {"render:\n  adaptive: -1\n", "out of range"},
+             {"lights:\n  - {type: disk, center: [0, 0, 0], normal: [0, 0, 1]}\n", "radius"},
+             {"lights:\n  - {type: disk, center: [0, 0, 0], normal: [0, 0, 0], radius: 1}\n",
+              "normal"},
+         }) {
+        std::string text = kCamera + c.text;
+        Error e = testing::error_from(
+            [&] {
+                SceneDesc d = parse_yaml_scene(text, "t.yaml");
+                build_scene(d);
+            },
+            text);
+        EXPECT_TRUE(contains(e.message(), c.what)) << c.text << ": " << e.message();
+        EXPECT_GE(e.loc().line, 4) << c.text;
+    }
+    Error shutter = parse_error(
+        "camera:\n  from: [0, 0, 5]\n  at: [0, 0, 0]\n  shutter: [1, 0]\n");
+    EXPECT_EQ(shutter.loc().line, 4);
+    EXPECT_TRUE(contains(shutter.message(), "shutter")) << shutter.message();
+}
+
+}  // namespace
+}  // namespace lucent

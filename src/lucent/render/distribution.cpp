@@ -89,12 +89,24 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
     Point2f jitter = sampler.get_pixel_2d();
     if (plan.max_spp == 1) jitter = Point2f(0.5f, 0.5f);
     Point2f film(x + jitter.x, y + jitter.y);
-    Point2f lens = sampler.get_2d();
-    float u_time = sampler.get_1d();
+    // Dimensions 2-4 are the lens and the shutter, drawn only when the camera has them.
+    Point2f lens(0.5f, 0.5f);
+    float u_time = 0;
+    if (scene.camera.has_lens())
+        lens = sampler.get_2d();
+    else
+        sampler.skip(2);
+    if (scene.camera.has_shutter())
+        u_time = sampler.get_1d();
+    else
+        sampler.skip(1);
     *film_position = film;
     Ray ray = scene.camera.generate_ray(film, lens, u_time);
     ++stats.camera;
-    return trace_whitted(scene, ray, 1, Color(1), sampler, stats);
+    Color L = trace_whitted(scene, ray, 1, Color(1), sampler, stats);
+    stats.sample_dimensions += sampler.dimension() - (scene.camera.has_lens() ? 0 : 2) -
+                               (scene.camera.has_shutter() ? 0 : 1);
+    return L;
 }
 
 void DistributionIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,

@@ -18,6 +18,7 @@ struct RayStats {
     uint64_t shadow_blocked = 0;
     uint64_t reflected = 0;
     uint64_t refracted = 0;
+    uint64_t sample_dimensions = 0;  ///< Random numbers drawn from the sampler, all samples.
 
     void add(const RayStats& o) {
         camera += o.camera;
@@ -26,6 +27,7 @@ struct RayStats {
         shadow_blocked += o.shadow_blocked;
         reflected += o.reflected;
         refracted += o.refracted;
+        sample_dimensions += o.sample_dimensions;
     }
     uint64_t total() const { return camera + shadow + reflected + refracted; }
 };

@@ -25,6 +25,16 @@ inline uint64_t mix64(uint64_t v) {
     return v;
 }
 
+// Wellons' "lowbias32" integer hash: two multiplies, full avalanche on 32 bits.
+inline uint32_t hash32(uint32_t v) {
+    v ^= v >> 16;
+    v *= 0x7feb352du;
+    v ^= v >> 15;
+    v *= 0x846ca68bu;
+    v ^= v >> 16;
+    return v;
+}
+
 // The top 24 bits as a float in [0, 1 - 2^-24]: exact, so never rounds up to 1.
 inline float bits_to_unit(uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
 
@@ -85,13 +95,6 @@ inline uint32_t laine_karras(uint32_t v, uint32_t seed) {
     v ^= v * 0x05526c56u;
     v ^= v * 0x53a22864u;
     return v;
-}
-
-// Owen scramble of an index: it maps every aligned block of 2^k indices onto another aligned
-// block of 2^k (the bits above k are flipped by a function of the bits above k only), so the
-// shuffled first 2^k samples of a pixel are still 2^k consecutive Sobol points.
-inline uint32_t shuffle_index(uint32_t index, uint32_t seed) {
-    return reverse_bits(laine_karras(reverse_bits(index), seed));
 }
 
 // The second Sobol dimension, bit-reversed (so ready for laine_karras), as XORs of byte tables.
@@ -173,18 +176,45 @@ Sampler::Sampler(SamplerKind kind, int samples_per_pixel, uint32_t seed)
     m_inverse_spp = 1.0 / spp;
     m_inverse_grid_x = 1.0 / m_grid_x;
     m_inverse_grid_y = 1.0 / m_grid_y;
+    m_seed_key = mix64(uint64_t(m_seed) + kDimensionStep);
 }
 
+uint64_t Sampler::dimension_key(uint32_t dimension) const {
+    if (dimension >= kCachedDimensions)
+        return mix64(m_pixel_key + (uint64_t(dimension) + 1) * kDimensionStep);
+    uint64_t bit = uint64_t(1) << dimension;
+    if (!(m_key_valid & bit)) {
+        m_keys[dimension] = mix64(m_pixel_key + (uint64_t(dimension) + 1) * kDimensionStep);
+        m_key_valid |= bit;
+    }
+    return m_keys[dimension];
+}
+
+void Sampler::skip(int dimensions) { m_dimension += uint32_t(std::max(dimensions, 0)); }
+
 void Sampler::start_pixel_sample(int x, int y, int index) {
-    uint64_t pixel = uint64_t(uint32_t(x)) | (uint64_t(uint32_t(y)) << 32);
-    // mix64 is a bijection, so distinct pixels of one seed get distinct keys.
-    m_pixel_key = mix64(pixel ^ mix64(uint64_t(m_seed) + kDimensionStep));
+    // The pixel's key is kept while the samples of one pixel follow each other, the usual order.
+    if (x != m_pixel_x || y != m_pixel_y || !m_has_pixel) {
+        uint64_t pixel = uint64_t(uint32_t(x)) | (uint64_t(uint32_t(y)) << 32);
+        // mix64 is a bijection, so distinct pixels of one seed get distinct keys.
+        m_pixel_key = mix64(pixel ^ m_seed_key);
+        m_pixel_x = x;
+        m_pixel_y = y;
+        m_has_pixel = true;
+        m_key_valid = 0;
+    }
     m_index = uint32_t(std::max(index, 0));
-    uint32_t spp = uint32_t(m_samples_per_pixel);
-    m_index_in_batch = m_index % spp;
-    m_sample_key = mix64(m_pixel_key + (uint64_t(m_index) + 1) * kIndexStep);
-    m_batch_key = mix64(m_pixel_key + (uint64_t(m_index / spp) + 1) * kBatchStep);
     m_dimension = 0;
+    if (m_kind == SamplerKind::Sobol) {
+        m_reversed_index = reverse_bits(m_index);  // shared by every dimension pair's shuffle
+        return;
+    }
+    uint32_t spp = uint32_t(m_samples_per_pixel);
+    uint32_t batch = m_index / spp;
+    m_index_in_batch = m_index - batch * spp;
+    m_sample_key = mix64(m_pixel_key + (uint64_t(m_index) + 1) * kIndexStep);
+    if (m_kind == SamplerKind::Stratified)
+        m_batch_key = mix64(m_pixel_key + (uint64_t(batch) + 1) * kBatchStep);
 }
 
 float Sampler::get_1d() {
@@ -218,8 +248,8 @@ float Sampler::value_1d(uint32_t dimension) const {
         case SamplerKind::Sobol: {
             // Owen-scrambled van der Corput of the shuffled index: the scramble of the reversed
             // bits of reverse_bits(index) works on index itself.
-            uint64_t key = mix64(m_pixel_key + step);
-            uint32_t index = shuffle_index(m_index, uint32_t(key));
+            uint64_t key = dimension_key(dimension);
+            uint32_t index = reverse_bits(laine_karras(m_reversed_index, uint32_t(key)));
             return bits_to_unit(reverse_bits(laine_karras(index, uint32_t(key >> 32))));
         }
     }
@@ -248,9 +278,14 @@ Point2f Sampler::value_2d(uint32_t dimension) const {
         case SamplerKind::Sobol: {
             // Burley 2020: one shuffle of the index per (pixel, dimension pair), shared by both
             // coordinates so that the pair stays a net, and an independent scramble of each.
-            uint64_t key = mix64(m_pixel_key + step);
-            uint32_t scramble_y = uint32_t(mix64(key));
-            uint32_t index = shuffle_index(m_index, uint32_t(key));
+            uint64_t key = dimension_key(dimension);
+            // A third seed from a 32-bit hash of the key; it is off the shuffle's critical path.
+            uint32_t scramble_y = hash32(uint32_t(key >> 32) ^ uint32_t(key) ^ 0x9e3779b9u);
+            // The index shuffle is an Owen scramble of the index: it maps every aligned block of
+            // 2^k indices onto another aligned block of 2^k (the bits above k are flipped by a
+            // function of the bits above k only), so the shuffled first 2^k samples of a pixel
+            // are still 2^k consecutive Sobol points.
+            uint32_t index = reverse_bits(laine_karras(m_reversed_index, uint32_t(key)));
             uint32_t x = reverse_bits(laine_karras(index, uint32_t(key >> 32)));
             uint32_t y =
                 reverse_bits(laine_karras(sobol_second_dimension_reversed(index), scramble_y));

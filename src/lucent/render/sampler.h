@@ -39,6 +39,9 @@ public:
     Point2f get_2d();
     /// The sample's position in its pixel: dimensions 0 and 1; call it first.
     Point2f get_pixel_2d();
+    /// Passes over dimensions a feature does not need (no lens, no shutter) without computing
+    /// them, so that the later dimensions stay where they are.
+    void skip(int dimensions);
 
     /// The generator in use.
     SamplerKind kind() const { return m_kind; }
@@ -60,7 +63,17 @@ private:
     uint32_t m_grid_x = 1, m_grid_y = 1;  // stratified 2D grid, m_grid_x * m_grid_y == spp
     // Reciprocals of spp, m_grid_x and m_grid_y.
     double m_inverse_spp = 1, m_inverse_grid_x = 1, m_inverse_grid_y = 1;
+    uint64_t m_seed_key = 0;        // hash of the seed
     uint64_t m_pixel_key = 0;       // hash of (x, y, seed)
+    int m_pixel_x = 0, m_pixel_y = 0;  // the pixel m_pixel_key belongs to
+    bool m_has_pixel = false;
+    uint32_t m_reversed_index = 0;  // Sobol: reverse_bits(m_index)
+    // Sobol: the hash of (pixel, dimension) for the first dimensions, kept while the samples of
+    // one pixel follow each other (bit d of m_key_valid: m_keys[d] is set).
+    static constexpr uint32_t kCachedDimensions = 64;
+    mutable uint64_t m_keys[kCachedDimensions] = {};
+    mutable uint64_t m_key_valid = 0;
+    uint64_t dimension_key(uint32_t dimension) const;
     uint64_t m_sample_key = 0;      // hash of (pixel, index)
     uint64_t m_batch_key = 0;       // hash of (pixel, index / spp): stratified permutations
     uint32_t m_index = 0;           // sample index
