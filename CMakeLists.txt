@@ -74,6 +74,7 @@ add_library(lucent_core STATIC
     src/lucent/render/sampler.cpp
     src/lucent/render/filter.cpp
     src/lucent/render/distribution.cpp
+    src/lucent/render/false_color.cpp
 )
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")

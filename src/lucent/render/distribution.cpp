@@ -82,7 +82,8 @@ SamplingPlan make_sampling_plan(const RenderSettings& s) {
 }
 
 Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
-                         int y, int index, Point2f* film_position, RayStats& stats) {
+                         int y, int index, Point2f* film_position, RayStats& stats,
+                         RayObserver* observer) {
     sampler.start_pixel_sample(x, y, index);
     // The pixel position is always drawn first so that the later dimensions (lens, time,
     // lights, lobes) are the same ones at any sample count; one sample goes through the centre.
@@ -103,18 +104,89 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
     *film_position = film;
     Ray ray = scene.camera.generate_ray(film, lens, u_time);
     ++stats.camera;
-    Color L = trace_whitted(scene, ray, 1, Color(1), sampler, stats);
+    if (observer) observer->begin_ray(RayKind::Camera, ray, 1, Color(1));
+    Color L = trace_whitted(scene, ray, 1, Color(1), sampler, stats, observer);
+    if (observer) observer->end_ray(L);
     stats.sample_dimensions += sampler.dimension() - (scene.camera.has_lens() ? 0 : 2) -
                                (scene.camera.has_shutter() ? 0 : 1);
     return L;
+}
+
+namespace {
+
+// Traces every sample of pixel (x, y), adaptive batches included, and hands each finite one to
+// splat(film_position, radiance) in order. Broken samples (NaN, infinite) are counted in stats
+// with their pixel and dropped; negative ones are counted and kept.
+template <typename Splat>
+void sample_pixel(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x, int y,
+                  RayStats& stats, Splat&& splat) {
+    Spread spread;
+    int taken = 0;
+    // Batches of spp samples; after each, a pixel whose samples disagree by more than the
+    // threshold takes another batch, up to max_spp.
+    do {
+        for (int i = 0; i < plan.spp; ++i) {
+            Point2f p;
+            Color L = trace_pixel_sample(scene, plan, sampler, x, y, taken + i, &p, stats);
+            if (!is_finite(L)) {
+                bool nan = std::isnan(L.r) || std::isnan(L.g) || std::isnan(L.b);
+                stats.note_sample_problem(nan ? SampleProblem::NaN : SampleProblem::Infinite,
+                                          x, y);
+                continue;  // a broken sample must not spoil the image
+            }
+            if (L.r < 0 || L.g < 0 || L.b < 0) stats.note_sample_problem(SampleProblem::Negative, x, y);
+            splat(p, L);
+            if (plan.adaptive_threshold > 0) spread.add(luminance(L));
+        }
+        taken += plan.spp;
+    } while (plan.adaptive_threshold > 0 && taken + plan.spp <= plan.max_spp &&
+             spread.relative_error() > plan.adaptive_threshold);
+}
+
+// How many pixels beyond its own a sample can reach.
+int filter_reach(const FilterTable& filter) {
+    return std::max(0, static_cast<int>(std::ceil(filter.radius() - 0.5f)));
+}
+
+}  // namespace
+
+Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const FilterTable filter(plan.filter);
+    const int reach = filter_reach(filter);
+    const int width = scene.camera.width(), height = scene.camera.height();
+    const int tiles_x = (width + kTileSize - 1) / kTileSize;
+    const int tiles_y = (height + kTileSize - 1) / kTileSize;
+    Sampler sampler(plan.sampler, plan.spp, plan.seed);
+    // The render's order exactly: tiles in order, each summed on its own, then added in.
+    Accumulator total;
+    for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
+        int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
+        int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
+        if (tx1 + reach <= px || tx0 - reach > px || ty1 + reach <= py || ty0 - reach > py)
+            continue;
+        Accumulator in_tile;
+        for (int y = std::max(ty0, py - reach); y < std::min(ty1, py + reach + 1); ++y)
+            for (int x = std::max(tx0, px - reach); x < std::min(tx1, px + reach + 1); ++x)
+                sample_pixel(scene, plan, sampler, x, y, stats, [&](Point2f p, const Color& L) {
+                    float wy = filter.evaluate_1d(py + 0.5f - p.y);
+                    if (wy == 0) return;
+                    float w = wy * filter.evaluate_1d(px + 0.5f - p.x);
+                    if (w == 0) return;
+                    in_tile.sum += L * w;
+                    in_tile.weight += w;
+                });
+        total.sum += in_tile.sum;
+        total.weight += in_tile.weight;
+    }
+    return std::fabs(total.weight) > 1e-12f ? total.sum / total.weight : Color(0);
 }
 
 void DistributionIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,
                                     RayStats* stats) const {
     const SamplingPlan plan = make_sampling_plan(scene.settings);
     const FilterTable filter(plan.filter);
-    // How many pixels beyond its own a sample can reach.
-    const int reach = std::max(0, static_cast<int>(std::ceil(filter.radius() - 0.5f)));
+    const int reach = filter_reach(filter);
     const int width = film.width(), height = film.height();
     const int tiles_x = (width + kTileSize - 1) / kTileSize;
     const int tiles_y = (height + kTileSize - 1) / kTileSize;
@@ -180,24 +252,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
         };
 
         for (int y = ty0; y < ty1; ++y)
-            for (int x = tx0; x < tx1; ++x) {
-                Spread spread;
-                int taken = 0;
-                // Batches of spp samples; after each, a pixel whose samples disagree by more than
-                // the threshold takes another batch, up to max_spp.
-                do {
-                    for (int i = 0; i < plan.spp; ++i) {
-                        Point2f p;
-                        Color L = trace_pixel_sample(scene, plan, sampler, x, y, taken + i, &p,
-                                                     local);
-                        if (!is_finite(L)) continue;  // a broken sample must not spoil the image
-                        splat(p, L);
-                        if (plan.adaptive_threshold > 0) spread.add(luminance(L));
-                    }
-                    taken += plan.spp;
-                } while (plan.adaptive_threshold > 0 && taken + plan.spp <= plan.max_spp &&
-                         spread.relative_error() > plan.adaptive_threshold);
-            }
+            for (int x = tx0; x < tx1; ++x) sample_pixel(scene, plan, sampler, x, y, local, splat);
 
         std::lock_guard lock(merge_mutex);
         finished[tile] = std::move(buffer);
@@ -215,6 +270,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
             const Accumulator& a = image[size_t(y) * width + x];
             // Mitchell's negative lobes can cancel a pixel's weight; such a pixel stays black.
             film.at(x, y) = std::fabs(a.weight) > 1e-12f ? a.sum / a.weight : Color(0);
+            // (render_one_pixel divides the same way.)
         }
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);

@@ -8,6 +8,7 @@
 
 #include "lucent/render/filter.h"
 #include "lucent/render/integrator.h"
+#include "lucent/render/ray_observer.h"
 #include "lucent/render/sampler.h"
 
 namespace lucent {
@@ -37,8 +38,13 @@ public:
 };
 
 /// The image position (pixels) and radiance of sample `index` of pixel (x, y); the sampler is
-/// restarted for it. Exposed for tests that check a single sample against the image.
+/// restarted for it. An observer, if given, hears the sample's whole ray tree.
 Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
-                         int y, int index, Point2f* film_position, RayStats& stats);
+                         int y, int index, Point2f* film_position, RayStats& stats,
+                         RayObserver* observer = nullptr);
+
+/// The value DistributionIntegrator::render gives pixel (x, y), bit for bit: the samples of
+/// every pixel within the filter's reach, accumulated in the render's order. For `lucent explain`.
+Color render_one_pixel(const Scene& scene, int x, int y, RayStats& stats);
 
 }  // namespace lucent

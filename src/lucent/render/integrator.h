@@ -2,6 +2,7 @@
 // The interface of a rendering algorithm, and the counters every render reports.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 
 #include "lucent/render/film.h"
@@ -10,7 +11,10 @@ namespace lucent {
 
 struct Scene;
 
-/// Rays traced, by kind (the quantities SPD's statistics table reports).
+/// Samples that cannot be right: NaN and infinite ones are dropped, negative ones kept.
+enum class SampleProblem { NaN = 0, Infinite, Negative };
+
+/// Rays traced, by kind (the quantities SPD's statistics table reports), and broken samples.
 struct RayStats {
     uint64_t camera = 0;
     uint64_t camera_hits = 0;
@@ -19,6 +23,16 @@ struct RayStats {
     uint64_t reflected = 0;
     uint64_t refracted = 0;
     uint64_t sample_dimensions = 0;  ///< Random numbers drawn from the sampler, all samples.
+    uint64_t problems[3] = {0, 0, 0};  ///< Samples by SampleProblem.
+    /// The first pixel (in scan order) with each problem, as y * 2^32 + x; ~0 for none.
+    uint64_t first_problem_pixel[3] = {~uint64_t(0), ~uint64_t(0), ~uint64_t(0)};
+
+    void note_sample_problem(SampleProblem p, int x, int y) {
+        int i = static_cast<int>(p);
+        ++problems[i];
+        uint64_t key = (uint64_t(uint32_t(y)) << 32) | uint32_t(x);
+        if (key < first_problem_pixel[i]) first_problem_pixel[i] = key;
+    }
 
     void add(const RayStats& o) {
         camera += o.camera;
@@ -28,6 +42,10 @@ struct RayStats {
         reflected += o.reflected;
         refracted += o.refracted;
         sample_dimensions += o.sample_dimensions;
+        for (int i = 0; i < 3; ++i) {
+            problems[i] += o.problems[i];
+            first_problem_pixel[i] = std::min(first_problem_pixel[i], o.first_problem_pixel[i]);
+        }
     }
     uint64_t total() const { return camera + shadow + reflected + refracted; }
 };

@@ -34,9 +34,10 @@ Color transmittance(const Scene& scene, Ray ray) {
 
 Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
                   const Vector3f& wo, const Material& m, const Color& base, Sampler& sampler,
-                  RayStats& stats) {
+                  RayStats& stats, RayObserver* observer) {
     Color result = base * scene.ambient * m.ambient;
-    for (const Light& light : scene.lights) {
+    for (size_t light_index = 0; light_index < scene.lights.size(); ++light_index) {
+        const Light& light = scene.lights[light_index];
         // Area lights take a point of their own for every shading point: over many pixel
         // samples, the shadow rays cover the light and the shadow's edge turns into a penumbra.
         Point2f u;
@@ -49,12 +50,20 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
         if (!sample_light(light, hit.p, u, u_pick, &ls)) continue;
         const Vector3f& wi = ls.wi;
         const Color& intensity = ls.intensity;
-        if (dot(n, wi) <= 0) continue;  // facing away from the light: no shadow ray
-        Ray shadow = ls.infinite ? spawn_ray(hit, wi) : spawn_ray_to(hit, ls.target);
+        auto shadow_ray = [&] {
+            return ls.infinite ? spawn_ray(hit, wi) : spawn_ray_to(hit, ls.target);
+        };
+        if (dot(n, wi) <= 0) {  // facing away from the light: no shadow ray
+            if (observer)
+                observer->shadow(int(light_index), ls, shadow_ray(), false, Color(0), Color(0));
+            continue;
+        }
+        Ray shadow = shadow_ray();
         ++stats.shadow;
         Color visible = transmittance(scene, shadow);
         if (visible.is_black()) {
             ++stats.shadow_blocked;
+            if (observer) observer->shadow(int(light_index), ls, shadow, true, visible, Color(0));
             continue;
         }
         float cos_theta = dot(n, wi);
@@ -65,11 +74,11 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
             if (r_dot_v > 0) c += m.specular * std::pow(r_dot_v, m.shininess);
         }
         result += c * intensity * visible;
+        if (observer)
+            observer->shadow(int(light_index), ls, shadow, true, visible, c * intensity * visible);
     }
     return result;
 }
-
-}  // namespace
 
 // A direction from the Phong lobe of the given exponent about the unit direction `axis`.
 Vector3f sample_lobe(const Vector3f& axis, float exponent, Point2f u) {
@@ -79,10 +88,25 @@ Vector3f sample_lobe(const Vector3f& axis, float exponent, Point2f u) {
     return normalize(t * l.x + b * l.y + axis * l.z);
 }
 
+}  // namespace
+
+const char* ray_kind_name(RayKind kind) {
+    switch (kind) {
+        case RayKind::Camera: return "camera";
+        case RayKind::Shadow: return "shadow";
+        case RayKind::Reflected: return "reflected";
+        case RayKind::Transmitted: return "transmitted";
+    }
+    return "?";
+}
+
 Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& weight,
-                    Sampler& sampler, RayStats& stats) {
+                    Sampler& sampler, RayStats& stats, RayObserver* observer) {
     SurfaceHit hit;
-    if (!scene.intersect(ray, &hit)) return scene.background;
+    if (!scene.intersect(ray, &hit)) {
+        if (observer) observer->miss(scene.background);
+        return scene.background;
+    }
     if (depth == 1) ++stats.camera_hits;
     const Material& m = scene.materials[hit.material];
     const RenderSettings& settings = scene.settings;
@@ -117,9 +141,15 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
             mat = &textured;
         }
     }
-    Color result = local_light(scene, hit, n, wo, *mat, base, sampler, stats);
+    if (observer) observer->hit(hit, n, transmissive && hit.front_face);
+    Color result = local_light(scene, hit, n, wo, *mat, base, sampler, stats, observer);
     if (hit.front_face || m.two_sided) result += m.emission;
-    if (depth >= settings.max_depth) return result;
+    if (depth >= settings.max_depth) {
+        if (observer) observer->shade(result, Color(0), Color(0), Color(0), Color(0));
+        return result;
+    }
+    const Color local = result;
+    Color reflected, transmitted;  // the radiance the child rays bring back
 
     Color kr = mat->reflection, kt = mat->transmission;
     Normal3f facing = face_forward(n, wo);  // the normal on the side the ray came from
@@ -155,8 +185,12 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
             r = sample_lobe(r, mat->reflection_exponent, sampler.get_2d());
         if (dot(r, facing) > 0) {
             ++stats.reflected;
-            result += kr * trace_whitted(scene, spawn_ray(hit, r), depth + 1, weight * kr,
-                                         sampler, stats);
+            Ray child = spawn_ray(hit, r);
+            if (observer) observer->begin_ray(RayKind::Reflected, child, depth + 1, weight * kr);
+            reflected = trace_whitted(scene, child, depth + 1, weight * kr, sampler, stats,
+                                      observer);
+            if (observer) observer->end_ray(reflected);
+            result += kr * reflected;
         }
     }
     if (refracts && (settings.spd_rules || worth_tracing(kt))) {
@@ -165,10 +199,15 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
             t = sample_lobe(t, mat->transmission_exponent, sampler.get_2d());
         if (dot(t, facing) < 0) {
             ++stats.refracted;
-            result += kt * trace_whitted(scene, spawn_ray(hit, t), depth + 1, weight * kt,
-                                         sampler, stats);
+            Ray child = spawn_ray(hit, t);
+            if (observer) observer->begin_ray(RayKind::Transmitted, child, depth + 1, weight * kt);
+            transmitted = trace_whitted(scene, child, depth + 1, weight * kt, sampler, stats,
+                                        observer);
+            if (observer) observer->end_ray(transmitted);
+            result += kt * transmitted;
         }
     }
+    if (observer) observer->shade(local, kr, reflected, kt, transmitted);
     return result;
 }
 
