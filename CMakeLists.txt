@@ -36,6 +36,7 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(assimp CONFIG REQUIRED)
+find_package(OpenEXR CONFIG REQUIRED)
 option(LUCENT_WITH_EMBREE "Build the Embree 3 reference backend (--accel embree)" ON)
 if(LUCENT_WITH_EMBREE)
     find_package(embree 3 CONFIG REQUIRED)
@@ -65,6 +66,7 @@ add_library(lucent_core STATIC
     src/lucent/io/nff_reader.cpp
     src/lucent/io/yaml_reader.cpp
     src/lucent/io/image_io.cpp
+    src/lucent/io/exr_io.cpp
     src/lucent/io/mesh_reader.cpp
     src/lucent/io/assimp_reader.cpp
     src/lucent/io/ply_reader.cpp
@@ -75,11 +77,14 @@ add_library(lucent_core STATIC
     src/lucent/render/filter.cpp
     src/lucent/render/distribution.cpp
     src/lucent/render/false_color.cpp
+    src/lucent/render/ray_tree.cpp
+    src/lucent/render/aov.cpp
 )
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt
-    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB assimp::assimp)
+    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB assimp::assimp
+    OpenEXR::OpenEXR)
 if(LUCENT_WITH_EMBREE)
     target_sources(lucent_core PRIVATE src/lucent/accel/embree_accel.cpp)
     target_compile_definitions(lucent_core PUBLIC LUCENT_WITH_EMBREE=1)
@@ -87,7 +92,7 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/explain.cpp src/lucent/app/compare.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 
 add_executable(lucent src/lucent/app/main.cpp)
@@ -117,11 +122,14 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/whitted_test.cpp
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp
+        src/lucent/render/aov_test.cpp
         src/lucent/scene/light_test.cpp
         tests/distribution_images_test.cpp
+        tests/explain_test.cpp
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp
+        src/lucent/io/exr_io_test.cpp
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp
         src/lucent/scene/texture_test.cpp
@@ -129,9 +137,12 @@ if(LUCENT_BUILD_TESTS)
         tests/spd_statistics_test.cpp
         tests/gallery_test.cpp
         tests/cli_test.cpp
+        tests/aov_cli_test.cpp
+        src/lucent/app/compare_test.cpp
+        tests/compare_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
-    target_link_libraries(lucent_tests PRIVATE lucent_core GTest::gtest_main)
+    target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)
     target_compile_definitions(lucent_tests PRIVATE
         LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LUCENT_BINARY="$<TARGET_FILE:lucent>")

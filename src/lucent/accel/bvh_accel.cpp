@@ -223,12 +223,29 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
     }
 }
 
+// The leaf test itself (a reference to the temporary, which lives through the traversal call),
+// or a copy wrapped to count the nodes visited (intersect_counting).
+template <bool kCount, typename LeafFn>
+inline decltype(auto) maybe_counting(LeafFn&& leaf, uint32_t* nodes) {
+    if constexpr (kCount)
+        return CountingLeaf<std::decay_t<LeafFn>>{leaf, nodes};
+    else
+        return std::forward<LeafFn>(leaf);
+}
+
 // flatten: inline the traversal loop, the leaf lambda and the Triangle4 test into one body.
 LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                                   PrimHit* hit) const {
+    return intersect_instance_with<false>(instance, ray, sheared, hit, nullptr);
+}
+
+template <bool kCount>
+inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
+                                              const ShearedRay& sheared, PrimHit* hit,
+                                              uint32_t* nodes) const {
     bool found = false;
     if (instance == kShapesInstance) {
-        traverse_closest(m_shape_bvh, ray, hit->t, [&](uint32_t offset, uint32_t count, float& t_far) {
+        traverse_closest(m_shape_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
             for (uint32_t i = 0; i < count; ++i) {
                 hit->t = t_far;
                 if (m_shapes.intersect(m_shape_refs[offset + i], ray, hit)) {
@@ -237,15 +254,15 @@ LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& r
                 }
             }
             hit->t = t_far;
-        });
+        }, nodes));
         return found;
     }
     if (instance == kSpheresInstance) {
         uint32_t prim = 0;
-        traverse_closest(m_sphere_bvh, ray, hit->t, [&](uint32_t offset, uint32_t count, float& t_far) {
+        traverse_closest(m_sphere_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
             for (uint32_t i = 0; i < count; ++i)
                 found |= lucent::intersect(m_sphere_packets[offset + i], ray, t_far, &prim);
-        });
+        }, nodes));
         if (found) hit->prim = make_prim_ref(PrimKind::Sphere, prim);
         return found;
     }
@@ -255,11 +272,11 @@ LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& r
     float b1 = 0, b2 = 0;
     Ray object_ray = to_object(inst, ray);
     ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
-    traverse_closest(tree.bvh, object_ray, hit->t, [&](uint32_t offset, uint32_t count, float& t_far) {
+    traverse_closest(tree.bvh, object_ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
         for (uint32_t i = 0; i < count; ++i)
             found |= lucent::intersect(tree.packets[offset + i], object_sheared, object_ray, t_far,
                                        &prim, &b1, &b2);
-    });
+    }, nodes));
     if (found) {
         hit->prim = make_prim_ref(PrimKind::Triangle, prim);
         hit->instance = instance;
@@ -303,24 +320,40 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
     });
 }
 
-bool BvhAccel::intersect(const Ray& ray, PrimHit* hit) const {
+template <bool kCount>
+inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
+    // The renderer's path calls the flattened intersect_instance; counting, its twin.
+    auto instance_hit = [&](uint32_t instance, const ShearedRay& sheared) {
+        if constexpr (kCount)
+            return intersect_instance_with<true>(instance, ray, sheared, hit, nodes);
+        else
+            return intersect_instance(instance, ray, sheared, hit);
+    };
     hit->t = ray.t_max;
     bool found = false;
     for (PrimRef ref : m_unbounded) found |= m_shapes.intersect(ref, ray, hit);
     if (m_instances.empty()) return found;
     ShearedRay sheared(ray);
-    if (m_instances.size() == 1) return intersect_instance(m_instances[0], ray, sheared, hit) || found;
-    traverse_closest(m_top, ray, hit->t, [&](uint32_t offset, uint32_t count, float& t_far) {
+    if (m_instances.size() == 1) return instance_hit(m_instances[0], sheared) || found;
+    traverse_closest(m_top, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
         for (uint32_t i = 0; i < count; ++i) {
             hit->t = t_far;
-            if (intersect_instance(m_instances[offset + i], ray, sheared, hit)) {
+            if (instance_hit(m_instances[offset + i], sheared)) {
                 t_far = hit->t;
                 found = true;
             }
         }
         hit->t = t_far;
-    });
+    }, nodes));
     return found;
+}
+
+bool BvhAccel::intersect(const Ray& ray, PrimHit* hit) const {
+    return intersect_with<false>(ray, hit, nullptr);
+}
+
+bool BvhAccel::intersect_counting(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
+    return intersect_with<true>(ray, hit, nodes);
 }
 
 bool BvhAccel::occluded(const Ray& ray) const {

@@ -30,6 +30,9 @@ public:
     explicit BvhAccel(const ShapeSet& shapes, int threads = 0);
     bool intersect(const Ray& ray, PrimHit* hit) const override;
     bool occluded(const Ray& ray) const override;
+    /// intersect, also adding the nodes visited (interior and leaf, both levels; planes are
+    /// outside the tree) to *nodes: for the bvh_nodes debug image, off the rendering path.
+    bool intersect_counting(const Ray& ray, PrimHit* hit, uint32_t* nodes) const;
 
     /// Memory of nodes and leaves.
     size_t bytes() const;
@@ -46,6 +49,12 @@ private:
 
     bool intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                             PrimHit* hit) const;
+    /// intersect and intersect_instance, counting nodes into *nodes when kCount is true.
+    template <bool kCount>
+    bool intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const;
+    template <bool kCount>
+    bool intersect_instance_with(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
+                                 PrimHit* hit, uint32_t* nodes) const;
     bool occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared) const;
 
     const ShapeSet& m_shapes;

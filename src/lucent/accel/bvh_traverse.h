@@ -6,6 +6,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <utility>
 
 #if defined(__AVX2__)
 #include <immintrin.h>
@@ -94,13 +95,34 @@ inline int count_trailing_zeros(uint32_t x) { return __builtin_ctz(x); }
 /// Depth of the traversal stack: 7 entries a level for 8-wide nodes, and build depth is bounded.
 inline constexpr int kTraversalStackSize = 640;
 
+/// A leaf test that also counts the nodes a traversal visits, interior and leaf, for the
+/// bvh_nodes debug image. Plain leaf tests have no count_node(), and for them the traversal
+/// compiles exactly as it would without counting.
+template <typename LeafFn>
+struct CountingLeaf {
+    LeafFn leaf;
+    uint32_t* nodes;
+    void count_node() const { ++*nodes; }
+    template <typename... Args>
+    decltype(auto) operator()(Args&&... args) {
+        return leaf(std::forward<Args>(args)...);
+    }
+};
+
+/// Tells a counting leaf test that a node was visited; nothing for any other.
+template <typename LeafFn>
+inline void count_node(const LeafFn& leaf) {
+    if constexpr (requires { leaf.count_node(); }) leaf.count_node();
+}
+
 /// Closest-hit traversal. leaf(offset, count, t_far) tests a leaf's primitives and lowers t_far
 /// when it finds a closer hit. Children are visited nearest first and skipped once a hit is
-/// closer than their box.
+/// closer than their box. A CountingLeaf hears of every node visited.
 template <typename LeafFn>
 inline void traverse_closest(const WideBvh& bvh, const Ray& ray, float& t_far, LeafFn&& leaf) {
     if (bvh.root == kEmptyRef) return;
     if (is_leaf(bvh.root)) {
+        count_node(leaf);
         leaf(leaf_offset(bvh.root), leaf_count(bvh.root), t_far);
         return;
     }
@@ -117,6 +139,7 @@ inline void traverse_closest(const WideBvh& bvh, const Ray& ray, float& t_far, L
         if (e.t > t_far) continue;
         NodeRef ref = e.ref;
         while (!is_leaf(ref)) {
+            count_node(leaf);
             const WideNode& node = bvh.nodes[ref];
             alignas(32) float t_near[kBvhWidth];
             uint32_t mask = intersect_children(node, box_ray, t_far, t_near);
@@ -143,6 +166,7 @@ inline void traverse_closest(const WideBvh& bvh, const Ray& ray, float& t_far, L
             }
             ref = stack[--top].ref;
         }
+        count_node(leaf);
         leaf(leaf_offset(ref), leaf_count(ref), t_far);
     pop:;
     }

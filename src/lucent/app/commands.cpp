@@ -10,6 +10,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -21,6 +22,7 @@
 #include "lucent/io/mesh_reader.h"
 #include "lucent/io/nff_reader.h"
 #include "lucent/io/yaml_reader.h"
+#include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
 #include "lucent/scene/build_scene.h"
 
@@ -244,6 +246,18 @@ int run_render(const RenderArgs& args) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;
     }
+    // Debug images (render/aov.h); bvh_nodes counts Lucent's own BVH, which the others lack.
+    std::vector<AovKind> aov_kinds;
+    try {
+        aov_kinds = parse_aov_list(args.aov);
+        bool nodes = std::count(aov_kinds.begin(), aov_kinds.end(), AovKind::BvhNodes) > 0;
+        if (nodes && args.accel != "bvh")
+            throw std::invalid_argument("--aov bvh_nodes counts the nodes of Lucent's BVH: it "
+                                        "needs --accel bvh, not --accel " + args.accel);
+    } catch (const std::invalid_argument& e) {
+        std::fprintf(stderr, "lucent: error: %s\n", e.what());
+        return kExitUsage;
+    }
 
     std::unique_ptr<Scene> scene;
     try {
@@ -280,9 +294,18 @@ int run_render(const RenderArgs& args) {
     auto t_render = std::chrono::steady_clock::now();
     DistributionIntegrator().render(*scene, film, options, &rays);
     t.render = seconds_since(t_render);
+    // The debug pass, after the beauty render (which it leaves alone) and before any writing.
+    AovBuffer aovs;
+    if (!aov_kinds.empty())
+        aovs = render_aovs(*scene,
+                           std::count(aov_kinds.begin(), aov_kinds.end(), AovKind::BvhNodes) > 0,
+                           options.threads);
 
     try {
-        write_image(film, args.output, args.exposure);
+        if (aov_kinds.empty())
+            write_image(film, args.output, args.exposure);
+        else
+            write_image_with_aovs(film, args.output, args.exposure, aovs, aov_kinds);
         t.wall = seconds_since(t_start);
         if (!args.stats_path.empty())
             write_file_atomically(args.stats_path,

@@ -27,6 +27,7 @@ struct RenderArgs {
     std::optional<int> spp, seed, max_spp;
     std::optional<std::string> sampler, filter;
     std::optional<float> filter_radius, adaptive, light_radius;
+    std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
 };
 
 /// Reads a scene by its extension (.nff, .yaml, .yml), or makes one around a bare mesh file

@@ -5,6 +5,9 @@
 #include <CLI/CLI.hpp>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/explain.h"
+#include "lucent/app/compare.h"
+#include "lucent/render/aov.h"
 
 int main(int argc, char** argv) {
     using namespace lucent;
@@ -17,7 +20,8 @@ int main(int argc, char** argv) {
     render->add_option("scene", args.scene,
                        "Scene (.nff, .yaml, .yml) or mesh (.obj, .ply, .stl, .gltf, .glb)")
         ->required();
-    render->add_option("-o,--output", args.output, "Output image (.png, .pfm, .ppm)")->required();
+    render->add_option("-o,--output", args.output, "Output image (.png, .pfm, .ppm, .exr)")
+        ->required();
     render->add_option("--width", args.width, "Image width in pixels (keeps the field of view)")
         ->check(CLI::Range(1, 65536));
     render->add_option("--height", args.height, "Image height in pixels (keeps the field of view)")
@@ -57,11 +61,74 @@ int main(int argc, char** argv) {
     render->add_option("--light-radius", args.light_radius,
                        "Turn point lights into spheres of this radius, for soft shadows")
         ->check(CLI::Range(0.0f, 1e30f));
+    std::vector<std::string> aov_names;
+    for (AovKind kind : kAllAovKinds) aov_names.push_back(aov_name(kind));
+    render->add_option("--aov", args.aov,
+                       "Also write a debug image beside the output (OUT.NAME.EXT), from one "
+                       "sample through each pixel centre; repeat or list with commas: depth, "
+                       "normal, albedo, object, material, hits, ray_depth, bvh_nodes, acne")
+        ->delimiter(',')
+        ->check(CLI::IsMember(aov_names));
     render->add_flag("-q,--quiet", args.quiet, "No progress bar, summary or warnings");
 
     std::string info_scene;
     CLI::App* info = app.add_subcommand("info", "Print what a scene holds, without rendering");
     info->add_option("scene", info_scene, "Scene or mesh file")->required();
+
+    ExplainArgs explain_args;
+    CLI::App* explain = app.add_subcommand(
+        "explain", "Print the ray tree of one pixel: every ray, hit, shadow ray and term");
+    explain->add_option("scene", explain_args.render.scene, "Scene or mesh file")->required();
+    std::vector<int> pixel;
+    explain->add_option("--pixel", pixel, "The pixel X Y (0 0 is the top-left)")
+        ->expected(2)
+        ->required();
+    explain->add_option("--sample", explain_args.sample,
+                        "Which of the pixel's samples to show (default 0)")
+        ->check(CLI::NonNegativeNumber);
+    explain->add_flag("--json", explain_args.json, "Print the tree as JSON");
+    explain->add_option("--svg", explain_args.svg, "Draw the tree over a side view, to this file");
+    // The options that change the image, so that the explained pixel is the rendered one.
+    RenderArgs& ea = explain_args.render;
+    explain->add_option("--width", ea.width, "As for render")->check(CLI::Range(1, 65536));
+    explain->add_option("--height", ea.height, "As for render")->check(CLI::Range(1, 65536));
+    explain->add_option("--max-depth", ea.max_depth, "As for render")->check(CLI::Range(1, 1000));
+    explain->add_option("--spp", ea.spp, "As for render")->check(CLI::Range(1, 1 << 20));
+    explain->add_option("--sampler", ea.sampler, "As for render")
+        ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
+    explain->add_option("--seed", ea.seed, "As for render")->check(CLI::Range(0, 1 << 30));
+    explain->add_option("--filter", ea.filter, "As for render")
+        ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
+    explain->add_option("--filter-radius", ea.filter_radius, "As for render")
+        ->check(CLI::Range(0.01f, 16.0f));
+    explain->add_option("--adaptive", ea.adaptive, "As for render")->check(CLI::Range(0.0f, 100.0f));
+    explain->add_option("--max-spp", ea.max_spp, "As for render")->check(CLI::Range(1, 1 << 20));
+    explain->add_option("--light-radius", ea.light_radius, "As for render")
+        ->check(CLI::Range(0.0f, 1e30f));
+    explain->add_option("--accel", ea.accel, "As for render")
+        ->check(CLI::IsMember({"bvh", "embree", "linear"}));
+
+    CompareArgs compare_args;
+    CLI::App* compare =
+        app.add_subcommand("compare", "Measure how image A differs from reference image B");
+    compare->add_option("A", compare_args.test, "Image to check (.png, .ppm, .pfm, .exr)")
+        ->required();
+    compare->add_option("B", compare_args.reference, "Reference image, of the same size")
+        ->required();
+    compare->add_option("-o,--output", compare_args.output,
+                        "Error image: .png/.ppm in false colour (turbo over [0, max error]) with a "
+                        "legend, .pfm/.exr the raw largest channel error per pixel");
+    compare->add_option("--max-rmse", compare_args.max_rmse,
+                        "Exit with status 1 when the RMSE exceeds this")
+        ->check(CLI::NonNegativeNumber);
+    compare->add_option("--json", compare_args.json_path, "Write the figures as JSON");
+    compare->footer(
+        "PNG and PPM are decoded from sRGB to linear; PFM and EXR are linear. Metrics over all\n"
+        "pixels and channels: RMSE; relative MSE = mean of (a - b)^2 / (b^2 + 0.01), B being the\n"
+        "reference; PSNR = 20 log10(1 / RMSE) dB (peak 1, inf when identical); the largest\n"
+        "per-pixel error max(|a - b|) over channels and its pixel; pixels that differ at all.\n"
+        "Exit status: 0; 1 for an unreadable image, different sizes or RMSE above --max-rmse;\n"
+        "2 for bad usage or an output that cannot be written.");
 
     try {
         app.parse(argc, argv);
@@ -78,6 +145,12 @@ int main(int argc, char** argv) {
     try {
         if (render->parsed()) return run_render(args);
         if (info->parsed()) return run_info(info_scene);
+        if (explain->parsed()) {
+            explain_args.x = pixel[0];
+            explain_args.y = pixel[1];
+            return run_explain(explain_args);
+        }
+        if (compare->parsed()) return run_compare(compare_args);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "lucent: error: out of memory\n");
         return kExitBadInput;

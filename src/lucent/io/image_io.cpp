@@ -19,6 +19,7 @@
 
 #include "lucent/core/error.h"
 #include "lucent/core/math.h"
+#include "lucent/io/exr_io.h"
 #include "lucent/io/file_io.h"
 
 namespace lucent {
@@ -29,8 +30,9 @@ ImageFormat image_format_for(const std::string& path) {
     if (ext == ".png") return ImageFormat::Png;
     if (ext == ".pfm") return ImageFormat::Pfm;
     if (ext == ".ppm") return ImageFormat::Ppm;
+    if (ext == ".exr") return ImageFormat::Exr;
     throw Error(SourceLoc{path, 0, 0},
-                "unknown image format '" + ext + "' (use .png, .pfm or .ppm)");
+                "unknown image format '" + ext + "' (use .png, .pfm, .ppm or .exr)");
 }
 
 float linear_to_srgb(float v) {
@@ -171,6 +173,8 @@ static std::vector<unsigned char> encode(const Film& film, ImageFormat format, f
             }
             break;
         }
+        case ImageFormat::Exr:
+            break;  // written by write_exr, which encodes its own layers
     }
     return out;
 }
@@ -181,7 +185,17 @@ void check_writable(const std::string& path) {
 }
 
 void write_image(const Film& film, const std::string& path, float exposure) {
-    std::vector<unsigned char> bytes = encode(film, image_format_for(path), std::exp2(exposure));
+    ImageFormat format = image_format_for(path);
+    if (format == ImageFormat::Exr) {
+        const float scale = std::exp2(exposure);
+        ExrLayer beauty{"", 3, {}};
+        beauty.pixels.reserve(film.pixels().size() * 3);
+        for (const Color& c : film.pixels())
+            beauty.pixels.insert(beauty.pixels.end(), {c.r * scale, c.g * scale, c.b * scale});
+        write_exr(path, film.width(), film.height(), {beauty});
+        return;
+    }
+    std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure));
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
@@ -208,6 +222,7 @@ static Film read_pfm(const std::string& path, const std::string& data) {
 Film read_image(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, "cannot open image");
+    if (image_format_for(path) == ImageFormat::Exr) return read_exr(path);
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (image_format_for(path) == ImageFormat::Pfm) return read_pfm(path, data);
     int w, h, n;

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Writing images (PNG, PFM, PPM, by extension) atomically, and reading them back for tests.
+// Writing images (PNG, PFM, PPM, EXR, by extension) atomically, and reading them back.
 #pragma once
 
 #include <string>
@@ -8,7 +8,7 @@
 
 namespace lucent {
 
-enum class ImageFormat { Png, Pfm, Ppm };
+enum class ImageFormat { Png, Pfm, Ppm, Exr };
 
 /// The format named by the path's extension (case-insensitive); throws Error if unknown.
 ImageFormat image_format_for(const std::string& path);
@@ -17,7 +17,8 @@ ImageFormat image_format_for(const std::string& path);
 float linear_to_srgb(float v);
 float srgb_to_linear(float v);
 
-/// Writes film * 2^exposure to path: PNG and PPM as 8-bit sRGB, PFM as linear floats. The data
+/// Writes film * 2^exposure to path: PNG and PPM as 8-bit sRGB, PFM and EXR (one RGB layer of
+/// 32-bit floats, io/exr_io.h) as linear floats. The data
 /// goes to a temporary file in the same folder that is then renamed, so a reader never sees a
 /// half-written image. Throws Error on failure (and leaves nothing behind).
 void write_image(const Film& film, const std::string& path, float exposure = 0);
@@ -26,7 +27,7 @@ void write_image(const Film& film, const std::string& path, float exposure = 0);
 /// long render; throws Error if not.
 void check_writable(const std::string& path);
 
-/// Reads a PNG (decoded from sRGB to linear), PFM or PPM into linear floats.
+/// Reads a PNG or PPM (decoded from sRGB to linear), PFM or EXR (R, G, B or Y) into linear floats.
 Film read_image(const std::string& path);
 
 }  // namespace lucent

@@ -155,30 +155,46 @@ bool is_parallelogram(const Point3f* p) {
 // Every shape whose material emits becomes a light too: spheres, disks and rectangles are
 // sampled by their own shape, other polygons and mesh triangles as triangle lights (one per
 // polygon, and one per mesh placement and material).
-void add_emitter_lights(const ShapeSet& s, const std::vector<Material>& materials,
-                        std::vector<Light>& lights) {
+void add_emitter_lights(Scene& scene) {
+    const ShapeSet& s = scene.shapes;
+    const std::vector<Material>& materials = scene.materials;
+    std::vector<Light>& lights = scene.lights;
     auto emits = [&](int material) {
         return material >= 0 && !materials[material].emission.is_black();
     };
-    for (const Sphere& sphere : s.spheres)
-        if (emits(sphere.material) && !sphere.inward)
-            lights.emplace_back(SphereLight{sphere.center, std::fabs(sphere.radius),
-                                            materials[sphere.material].emission});
-    for (const Disk& disk : s.disks) {
+    // Each light is named after the shape it came from, for `lucent explain`.
+    auto name = [&](const std::vector<int>& origins, size_t i) {
+        int shape = i < origins.size() ? origins[i] : -1;
+        if (shape < 0) return std::string("emitting triangles");
+        const ShapeInfo& info = scene.shape_info[shape];
+        return "emitting " + info.kind + " at " + info.loc.to_string();
+    };
+    for (size_t i = 0; i < s.spheres.size(); ++i) {
+        const Sphere& sphere = s.spheres[i];
+        if (!emits(sphere.material) || sphere.inward) continue;
+        lights.emplace_back(SphereLight{sphere.center, std::fabs(sphere.radius),
+                                        materials[sphere.material].emission});
+        scene.light_names.push_back(name(scene.origins.spheres, i));
+    }
+    for (size_t i = 0; i < s.disks.size(); ++i) {
+        const Disk& disk = s.disks[i];
         if (!emits(disk.material)) continue;
+        scene.light_names.push_back(name(scene.origins.disks, i));
         const Material& m = materials[disk.material];
         DiskLight light = make_disk_light(disk.center, to_vector(disk.normal), disk.radius,
                                           m.emission, m.two_sided);
         light.inner_radius = disk.inner_radius;
         lights.emplace_back(light);
     }
-    for (const Polygon& poly : s.polygons) {
+    for (size_t i = 0; i < s.polygons.size(); ++i) {
+        const Polygon& poly = s.polygons[i];
         if (!emits(poly.material)) continue;
         const Material& m = materials[poly.material];
         const Point3f* p = &s.polygon_vertices[poly.first];
         if (poly.count == 4 && is_parallelogram(p)) {
             lights.emplace_back(make_rect_light(p[0], p[1] - p[0], p[3] - p[0], m.emission,
                                                 m.two_sided));
+            scene.light_names.push_back(name(scene.origins.polygons, i));
             continue;
         }
         TriangleLight light;
@@ -187,9 +203,13 @@ void add_emitter_lights(const ShapeSet& s, const std::vector<Material>& material
         std::vector<Point3f> points(p, p + poly.count);
         for (const auto& t : triangulate(points, poly.normal))
             add_light_triangle(light, points[t[0]], points[t[1]], points[t[2]]);
-        if (finish_triangle_light(light)) lights.emplace_back(std::move(light));
+        if (finish_triangle_light(light)) {
+            lights.emplace_back(std::move(light));
+            scene.light_names.push_back(name(scene.origins.polygons, i));
+        }
     }
-    for (const MeshInstance& inst : s.instances) {
+    for (size_t i = 0; i < s.instances.size(); ++i) {
+        const MeshInstance& inst = s.instances[i];
         const TriangleMesh& mesh = s.meshes[inst.mesh];
         std::map<int, TriangleLight> by_material;
         for (size_t t = 0; t < mesh.triangle_count(); ++t) {
@@ -203,7 +223,11 @@ void add_emitter_lights(const ShapeSet& s, const std::vector<Material>& material
                                inst.world_from_object(mesh.vertex(t, 2)));
         }
         for (auto& [mat, light] : by_material)
-            if (finish_triangle_light(light)) lights.emplace_back(std::move(light));
+            if (finish_triangle_light(light)) {
+                lights.emplace_back(std::move(light));
+                scene.light_names.push_back(name(scene.origins.instances, i) + ", material " +
+                                            scene.material_names[mat]);
+            }
     }
 }
 
@@ -334,6 +358,9 @@ public:
         return m;
     }
 
+    /// Names of the materials appended from files, "FILE:NAME", in the order appended.
+    std::vector<std::string> file_material_names;
+
     uint32_t get(const ShapeDesc& d, int material, ShapeSet& s) {
         auto key = std::make_pair(d.file, material);
         auto it = m_index.find(key);
@@ -363,8 +390,10 @@ public:
                     scene_textures.push_back(tex);
                 }
                 scene_materials.push_back(m);
+                file_material_names.push_back(d.file + ":" + f.name);
             }
             scene_materials.push_back(Material());  // for faces without a material
+            file_material_names.push_back(d.file + ":(none)");
             int fallback = static_cast<int>(scene_materials.size()) - 1;
             for (int& m : mesh.materials) m = m >= 0 ? base + m : fallback;
             mesh.material = fallback;
@@ -499,6 +528,20 @@ void build_moving_sphere(const ShapeDesc& d, int material, ShapeSet& s) {
     check(finite(sphere.center0) && finite(sphere.center1), d.loc,
           "the moving sphere's placement is not finite");
     s.moving_spheres.push_back(sphere);
+}
+
+const char* shape_kind_name(ShapeDesc::Kind kind) {
+    switch (kind) {
+        case ShapeDesc::Kind::Sphere: return "sphere";
+        case ShapeDesc::Kind::Plane: return "plane";
+        case ShapeDesc::Kind::Polygon: return "polygon";
+        case ShapeDesc::Kind::Patch: return "patch";
+        case ShapeDesc::Kind::Triangle: return "triangle";
+        case ShapeDesc::Kind::Cone: return "cone";
+        case ShapeDesc::Kind::Mesh: return "mesh";
+        case ShapeDesc::Kind::Disk: return "disk";
+    }
+    return "shape";
 }
 
 void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangles& loose,
@@ -656,11 +699,41 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     check(std::isfinite(desc.settings.light_radius) && desc.settings.light_radius >= 0, file_loc,
           "light radius must be a number >= 0");
     std::vector<std::pair<ShapeDesc, int>> light_shapes;
-    for (const LightDesc& l : desc.lights)
+    static const char* const kLightKinds[] = {"point", "directional", "rect", "disk", "sphere"};
+    for (const LightDesc& l : desc.lights) {
+        size_t before = scene->lights.size();
         build_light(l, desc.settings.light_radius, scene->lights, scene->materials, light_shapes);
+        if (scene->lights.size() > before)
+            scene->light_names.push_back(std::string(kLightKinds[int(l.kind)]) + " light at " +
+                                         l.loc.to_string());
+    }
+
+    for (const MaterialDesc& m : desc.materials) scene->material_names.push_back(m.name);
+    for (const LightDesc& l : desc.lights)
+        if (l.visible && l.kind != LightDesc::Kind::Point &&
+            l.kind != LightDesc::Kind::Directional)
+            scene->material_names.push_back("(light at " + l.loc.to_string() + ")");
 
     LooseTriangles loose;
     MeshCache meshes(scene->materials, scene->textures, images, scene->warnings);
+    ShapeOrigins& origins = scene->origins;
+    const ShapeSet& set = scene->shapes;
+    // Which described shape each new primitive came from: the arrays only grow, so what a
+    // shape added is what lies past the last recorded origin.
+    auto build_and_record = [&](const ShapeDesc& d, int material, const std::string& kind) {
+        build_shape(d, material, scene->shapes, loose, meshes);
+        int index = static_cast<int>(scene->shape_info.size());
+        scene->shape_info.push_back(ShapeInfo{kind, d.loc, d.file});
+        origins.spheres.resize(set.spheres.size(), index);
+        origins.moving_spheres.resize(set.moving_spheres.size(), index);
+        origins.planes.resize(set.planes.size(), index);
+        origins.polygons.resize(set.polygons.size(), index);
+        origins.cones.resize(set.cones.size(), index);
+        origins.disks.resize(set.disks.size(), index);
+        origins.instances.resize(set.instances.size(), index);
+        origins.flat_triangles.resize(loose.flat.triangle_count(), index);
+        origins.smooth_triangles.resize(loose.smooth.triangle_count(), index);
+    };
     for (const ShapeDesc& d : desc.shapes) {
         int material = -1;  // a mesh without one keeps its file's materials
         if (!(d.kind == ShapeDesc::Kind::Mesh && d.material.empty())) {
@@ -668,18 +741,24 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
             check(it != material_index.end(), d.loc, "unknown material '" + d.material + "'");
             material = it->second;
         }
-        build_shape(d, material, scene->shapes, loose, meshes);
+        build_and_record(d, material, shape_kind_name(d.kind));
     }
     for (const auto& [d, material] : light_shapes)
-        build_shape(d, material, scene->shapes, loose, meshes);
+        build_and_record(d, material, shape_kind_name(d.kind) + std::string(" light"));
+    for (const std::string& name : meshes.file_material_names)
+        scene->material_names.push_back(name);
     // After the meshes: their MTL materials are appended to the scene's.
     for (const Material& m : scene->materials) scene->has_transmissive |= m.is_transmissive();
     for (TriangleMesh* m : {&loose.flat, &loose.smooth}) {
         if (m->indices.empty()) continue;
         m->name = m == &loose.flat ? "triangles" : "patches";
-        scene->shapes.add_mesh(std::move(*m));
+        uint32_t mesh = scene->shapes.add_mesh(std::move(*m));
+        origins.instances.push_back(-1);  // the triangles are told apart one by one
+        origins.mesh_triangles.resize(scene->shapes.meshes.size());
+        origins.mesh_triangles[mesh] =
+            std::move(m == &loose.flat ? origins.flat_triangles : origins.smooth_triangles);
     }
-    add_emitter_lights(scene->shapes, scene->materials, scene->lights);
+    add_emitter_lights(*scene);
     scene->accel = make_accel(scene->shapes, accel);
     return scene;
 }

@@ -32,6 +32,10 @@ public:
     int width() const { return m_width; }
     int height() const { return m_height; }
     const Point3f& eye() const { return m_eye; }
+    /// The view basis: the viewing direction, the image's right and up directions (unit).
+    const Vector3f& forward() const { return m_forward; }
+    const Vector3f& right() const { return m_right; }
+    const Vector3f& up() const { return m_up; }
     float aperture_radius() const { return m_aperture; }
     float focus_distance() const { return m_focus; }
     bool has_lens() const { return m_aperture > 0; }

@@ -55,4 +55,25 @@ TexCoord Scene::tex_coord(const SurfaceHit& hit) const {
     return tc;
 }
 
+int Scene::shape_of(const SurfaceHit& hit) const {
+    auto at = [](const std::vector<int>& v, size_t i) { return i < v.size() ? v[i] : -1; };
+    uint32_t i = hit.prim.index;
+    switch (kind_of(hit.prim)) {
+        case PrimKind::Sphere: return at(origins.spheres, i);
+        case PrimKind::MovingSphere: return at(origins.moving_spheres, i);
+        case PrimKind::Plane: return at(origins.planes, i);
+        case PrimKind::Polygon: return at(origins.polygons, i);
+        case PrimKind::Cone: return at(origins.cones, i);
+        case PrimKind::Disk: return at(origins.disks, i);
+        case PrimKind::Triangle: {
+            if (hit.instance >= shapes.instances.size()) return -1;
+            uint32_t mesh = shapes.instances[hit.instance].mesh;
+            if (mesh < origins.mesh_triangles.size() && !origins.mesh_triangles[mesh].empty())
+                return at(origins.mesh_triangles[mesh], i);
+            return at(origins.instances, hit.instance);
+        }
+        default: return -1;
+    }
+}
+
 }  // namespace lucent

@@ -16,6 +16,21 @@
 
 namespace lucent {
 
+/// Where a shape of the runtime scene was described: its kind and file:line (and mesh file).
+struct ShapeInfo {
+    std::string kind;
+    SourceLoc loc;
+    std::string file;
+};
+
+/// For each runtime primitive, the index into Scene::shape_info of the shape it came from.
+struct ShapeOrigins {
+    std::vector<int> spheres, moving_spheres, planes, polygons, cones, disks;
+    std::vector<int> instances;  ///< -1 for meshes whose triangles came from different shapes
+    std::vector<std::vector<int>> mesh_triangles;  ///< by mesh: one per triangle, or empty
+    std::vector<int> flat_triangles, smooth_triangles;  ///< while building
+};
+
 struct Scene {
     ShapeSet shapes;
     std::vector<Material> materials;
@@ -26,8 +41,15 @@ struct Scene {
     Color ambient{1, 1, 1};
     RenderSettings settings;
     bool has_transmissive = false;
-    std::vector<std::string> warnings;  ///< Found while building (unsupported mesh-file fields).  ///< Some material lets light through (shadow rays must look).
+    std::vector<std::string> warnings;  ///< Found while building (unsupported mesh-file fields).
     std::unique_ptr<Accel> accel;
+    std::vector<ShapeInfo> shape_info;        ///< The described shapes, then visible lights'.
+    ShapeOrigins origins;
+    std::vector<std::string> material_names;  ///< One per material (files' as FILE:NAME).
+    std::vector<std::string> light_names;     ///< One per light: its kind and file:line.
+
+    /// The index into shape_info of the shape the hit is on; -1 if unknown.
+    int shape_of(const SurfaceHit& hit) const;
 
     /// Where textures are looked up at a hit: the point, normal and the shape's uv.
     TexCoord tex_coord(const SurfaceHit& hit) const;

@@ -1,0 +1,349 @@
+// SPDX-License-Identifier: MIT
+// Prints the rays of one pixel sample the way the lecture draws them: the eye ray, its hit, the
+// shadow rays to the lights and the reflected and transmitted rays, each with the numbers that
+// produced the pixel, which is checked against the rendered value.
+#include "lucent/app/explain.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+
+#include <fmt/format.h>
+
+#include "lucent/core/error.h"
+#include "lucent/io/file_io.h"
+#include "lucent/render/distribution.h"
+#include "lucent/render/ray_tree.h"
+#include "lucent/scene/build_scene.h"
+
+namespace lucent {
+namespace {
+
+std::string num(float v) { return fmt::format("{:.6g}", v); }
+std::string vec(float x, float y, float z) {
+    return "(" + num(x) + ", " + num(y) + ", " + num(z) + ")";
+}
+std::string vec(const Point3f& p) { return vec(p.x, p.y, p.z); }
+std::string vec(const Vector3f& v) { return vec(v.x, v.y, v.z); }
+std::string vec(const Normal3f& n) { return vec(n.x, n.y, n.z); }
+std::string vec(const Color& c) { return vec(c.r, c.g, c.b); }
+std::string jvec(float x, float y, float z) {
+    auto j = [](float v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("null"); };
+    return "[" + j(x) + ", " + j(y) + ", " + j(z) + "]";
+}
+std::string jvec(const Point3f& p) { return jvec(p.x, p.y, p.z); }
+std::string jvec(const Vector3f& v) { return jvec(v.x, v.y, v.z); }
+std::string jvec(const Normal3f& n) { return jvec(n.x, n.y, n.z); }
+std::string jvec(const Color& c) { return jvec(c.r, c.g, c.b); }
+std::string jnum(float v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "null"; }
+
+std::string shape_name(const Scene& scene, const SurfaceHit& hit) {
+    int shape = scene.shape_of(hit);
+    if (shape < 0 || shape >= int(scene.shape_info.size())) return "a shape";
+    const ShapeInfo& info = scene.shape_info[shape];
+    std::string name = info.kind + " at " + info.loc.to_string();
+    if (!info.file.empty()) name += " (" + info.file + ")";
+    return name;
+}
+
+std::string material_name(const Scene& scene, int material) {
+    if (material >= 0 && material < int(scene.material_names.size()))
+        return scene.material_names[material];
+    return "#" + std::to_string(material);
+}
+
+std::string light_name(const Scene& scene, int light) {
+    if (light >= 0 && light < int(scene.light_names.size())) return scene.light_names[light];
+    return "light " + std::to_string(light);
+}
+
+// How far the next rays start from the hit point: p_error along the geometric normal.
+float spawn_offset(const SurfaceHit& hit) { return hit.p_error; }
+
+void text_node(const Scene& scene, const std::vector<RayNode>& nodes, int index, int indent,
+               std::string& out) {
+    const RayNode& n = nodes[index];
+    std::string pad(indent, ' ');
+    out += fmt::format("{}[{}] {} ray, depth {}, from {} along {}, weight {}\n", pad, index + 1,
+                       ray_kind_name(n.kind), n.depth, vec(n.ray.o), vec(n.ray.d), vec(n.weight));
+    if (!n.has_hit) {
+        out += fmt::format("{}    misses everything: background {}\n", pad, vec(n.radiance));
+        return;
+    }
+    const SurfaceHit& h = n.hit;
+    out += fmt::format("{}    hits {}, material '{}', at t = {}\n", pad, shape_name(scene, h),
+                       material_name(scene, h.material), num(h.t));
+    std::string side = h.front_face ? "front face" : "back face";
+    if (scene.materials[h.material].is_transmissive())
+        side += n.entering ? ", entering" : ", leaving";
+    out += fmt::format("{}    point {}, normal {} ({}), next rays start {} off the surface\n", pad,
+                       vec(h.p), vec(n.normal), side, num(spawn_offset(h)));
+    for (const ShadowRecord& s : n.shadows) {
+        std::string what;
+        if (!s.traced)
+            what = "the surface faces away: no shadow ray";
+        else if (s.visible.is_black())
+            what = "blocked";
+        else if (s.visible == Color(1))
+            what = "visible, adds " + vec(s.contribution);
+        else
+            what = "partly visible " + vec(s.visible) + " (through transparent surfaces), adds " +
+                   vec(s.contribution);
+        std::string target = s.sample.infinite ? "direction " + vec(s.sample.wi)
+                                               : "point " + vec(s.sample.target);
+        out += fmt::format("{}    shadow ray to {} ({}): {}\n", pad, light_name(scene, s.light),
+                           target, what);
+    }
+    for (int child : n.children) text_node(scene, nodes, child, indent + 4, out);
+    if (n.shaded)
+        out += fmt::format("{}    I = local {} + kr {} x I_reflected {} + kt {} x I_transmitted {}"
+                           "\n{}      = {}\n",
+                           pad, vec(n.local), vec(n.kr), vec(n.reflected), vec(n.kt),
+                           vec(n.transmitted), pad, vec(n.radiance));
+}
+
+void json_node(const Scene& scene, const std::vector<RayNode>& nodes, int index, int indent,
+               std::string& out) {
+    const RayNode& n = nodes[index];
+    std::string pad(indent, ' ');
+    out += "{\n";
+    out += fmt::format("{}  \"kind\": \"{}\",\n{}  \"depth\": {},\n", pad, ray_kind_name(n.kind),
+                       pad, n.depth);
+    out += fmt::format("{}  \"origin\": {},\n{}  \"direction\": {},\n", pad, jvec(n.ray.o), pad,
+                       jvec(n.ray.d));
+    out += fmt::format("{}  \"t_min\": {},\n{}  \"t_max\": {},\n{}  \"time\": {},\n", pad,
+                       jnum(n.ray.t_min), pad, jnum(n.ray.t_max), pad, jnum(n.ray.time));
+    out += fmt::format("{}  \"weight\": {},\n", pad, jvec(n.weight));
+    if (n.has_hit) {
+        const SurfaceHit& h = n.hit;
+        int shape = scene.shape_of(h);
+        out += fmt::format(
+            "{}  \"hit\": {{\"shape\": \"{}\", \"shape_index\": {}, \"material\": \"{}\", "
+            "\"t\": {}, \"point\": {}, \"normal\": {}, \"geometric_normal\": {}, "
+            "\"front_face\": {}, \"entering\": {}, \"spawn_offset\": {}}},\n",
+            pad, json_escape(shape_name(scene, h)), shape,
+            json_escape(material_name(scene, h.material)), jnum(h.t), jvec(h.p), jvec(n.normal),
+            jvec(h.ng), h.front_face ? "true" : "false", n.entering ? "true" : "false",
+            jnum(spawn_offset(h)));
+    } else {
+        out += fmt::format("{}  \"hit\": null,\n", pad);
+    }
+    out += fmt::format("{}  \"shadows\": [", pad);
+    for (size_t i = 0; i < n.shadows.size(); ++i) {
+        const ShadowRecord& s = n.shadows[i];
+        out += fmt::format(
+            "{}\n{}    {{\"light\": \"{}\", \"light_index\": {}, \"target\": {}, "
+            "\"direction\": {}, \"traced\": {}, \"visible\": {}, \"contribution\": {}}}",
+            i ? "," : "", pad, json_escape(light_name(scene, s.light)), s.light,
+            s.sample.infinite ? "null" : jvec(s.sample.target), jvec(s.sample.wi),
+            s.traced ? "true" : "false", jvec(s.visible), jvec(s.contribution));
+    }
+    out += n.shadows.empty() ? "],\n" : "\n" + pad + "  ],\n";
+    if (n.shaded)
+        out += fmt::format(
+            "{}  \"local\": {},\n{}  \"kr\": {},\n{}  \"reflected\": {},\n{}  \"kt\": {},\n"
+            "{}  \"transmitted\": {},\n",
+            pad, jvec(n.local), pad, jvec(n.kr), pad, jvec(n.reflected), pad, jvec(n.kt), pad,
+            jvec(n.transmitted));
+    out += fmt::format("{}  \"radiance\": {},\n{}  \"children\": [", pad, jvec(n.radiance), pad);
+    for (size_t i = 0; i < n.children.size(); ++i) {
+        out += i ? ", " : "";
+        json_node(scene, nodes, n.children[i], indent + 4, out);
+    }
+    out += "]\n" + pad + "}";
+}
+
+}  // namespace
+
+std::string ray_tree_text(const Scene& scene, const std::vector<RayNode>& nodes) {
+    std::string out;
+    if (!nodes.empty()) text_node(scene, nodes, 0, 0, out);
+    return out;
+}
+
+std::string ray_tree_json(const Scene& scene, const std::vector<RayNode>& nodes) {
+    std::string out;
+    if (nodes.empty()) return "null";
+    json_node(scene, nodes, 0, 2, out);
+    return out;
+}
+
+std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) {
+    // The side view: u runs along the eye ray (made perpendicular to the camera's up), v up.
+    const Camera& cam = scene.camera;
+    Point3f eye = nodes.empty() ? cam.eye() : nodes[0].ray.o;
+    Vector3f v = cam.up();
+    Vector3f along = nodes.empty() ? cam.forward() : nodes[0].ray.d;
+    Vector3f u = along - v * dot(along, v);
+    if (length(u) < 1e-6f) u = cam.forward() - v * dot(cam.forward(), v);
+    u = normalize(u);
+    auto project = [&](const Point3f& p) {
+        return Point2f(dot(p - eye, u), dot(p - eye, v));
+    };
+    // The drawing's extent: every ray end, plus a margin.
+    float lo_x = 0, hi_x = 0, lo_y = 0, hi_y = 0;
+    auto extend = [&](const Point3f& p) {
+        Point2f q = project(p);
+        lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x);
+        lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
+    };
+    for (const RayNode& n : nodes) {
+        extend(n.ray.o);
+        if (n.has_hit) extend(n.hit.p);
+        for (const ShadowRecord& s : n.shadows)
+            if (!s.sample.infinite) extend(s.sample.target);
+    }
+    float size = std::max({hi_x - lo_x, hi_y - lo_y, 1e-3f});
+    float miss_length = 0.35f * size;
+    for (const RayNode& n : nodes)
+        if (!n.has_hit) extend(n.ray.at(miss_length));
+    size = std::max({hi_x - lo_x, hi_y - lo_y, 1e-3f});
+    float margin = 0.08f * size;
+    lo_x -= margin, hi_x += margin, lo_y -= margin, hi_y += margin;
+    const float width = 900, scale = width / (hi_x - lo_x);
+    const float height = std::max(200.0f, (hi_y - lo_y) * scale);
+    auto X = [&](const Point2f& q) { return (q.x - lo_x) * scale; };
+    auto Y = [&](const Point2f& q) { return height - (q.y - lo_y) * scale; };
+    std::string svg = fmt::format(
+        "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"{:.0f}\" height=\"{:.0f}\" "
+        "viewBox=\"0 0 {:.0f} {:.0f}\" font-family=\"sans-serif\" font-size=\"12\">\n"
+        "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
+        width, height + 40, width, height + 40);
+    // The scene, seen from the side: spheres as circles, polygons as outlines (at most a few
+    // thousand, so that big scenes stay drawable).
+    int drawn = 0;
+    const int kMaxShapes = 3000;
+    svg += "<g fill=\"#eeeeee\" stroke=\"#999999\" stroke-width=\"1\">\n";
+    for (const Sphere& s : scene.shapes.spheres) {
+        if (drawn++ >= kMaxShapes) break;
+        Point2f c = project(s.center);
+        svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"{:.2f}\"/>\n", X(c), Y(c),
+                           std::fabs(s.radius) * scale);
+    }
+    for (const Polygon& poly : scene.shapes.polygons) {
+        if (drawn++ >= kMaxShapes) break;
+        svg += "<polygon points=\"";
+        for (uint32_t i = 0; i < poly.count; ++i) {
+            Point2f q = project(scene.shapes.polygon_vertices[poly.first + i]);
+            svg += fmt::format("{:.2f},{:.2f} ", X(q), Y(q));
+        }
+        svg += "\"/>\n";
+    }
+    svg += "</g>\n";
+    // The rays: eye black, reflected blue, transmitted green, shadow orange (red when blocked).
+    auto line = [&](const Point3f& a, const Point3f& b, const char* colour, const char* dash,
+                    float w) {
+        Point2f p = project(a), q = project(b);
+        svg += fmt::format(
+            "<line x1=\"{:.2f}\" y1=\"{:.2f}\" x2=\"{:.2f}\" y2=\"{:.2f}\" stroke=\"{}\" "
+            "stroke-width=\"{}\"{}/>\n",
+            X(p), Y(p), X(q), Y(q), colour, w,
+            *dash ? fmt::format(" stroke-dasharray=\"{}\"", dash) : std::string());
+    };
+    for (size_t i = 0; i < nodes.size(); ++i) {
+        const RayNode& n = nodes[i];
+        for (const ShadowRecord& s : n.shadows) {
+            if (!n.has_hit || !s.traced) continue;
+            Point3f end = s.sample.infinite ? n.hit.p + s.sample.wi * miss_length : s.sample.target;
+            line(n.hit.p, end, s.visible.is_black() ? "#d62728" : "#ff7f0e", "6,4", 1.2f);
+        }
+        const char* colour = n.kind == RayKind::Camera      ? "#000000"
+                             : n.kind == RayKind::Reflected ? "#1f77b4"
+                                                            : "#2ca02c";
+        Point3f end = n.has_hit ? n.hit.p : n.ray.at(miss_length);
+        line(n.ray.o, end, colour, n.has_hit ? "" : "2,3", 2);
+        Point2f label = project(n.ray.at(0.5f * (n.has_hit ? n.hit.t : miss_length)));
+        svg += fmt::format("<text x=\"{:.2f}\" y=\"{:.2f}\" fill=\"{}\">[{}]</text>\n",
+                           X(label) + 4, Y(label) - 4, colour, i + 1);
+        if (n.has_hit) {
+            Point2f p = project(n.hit.p);
+            svg += fmt::format("<circle cx=\"{:.2f}\" cy=\"{:.2f}\" r=\"3\" fill=\"{}\"/>\n", X(p),
+                               Y(p), colour);
+            line(n.hit.p, n.hit.p + to_vector(n.normal) * (0.06f * size), "#9467bd", "", 1.5f);
+        }
+    }
+    svg += fmt::format(
+        "<text x=\"10\" y=\"{:.0f}\">side view: [n] ray n of the tree; black eye, blue "
+        "reflected, green transmitted, orange shadow (red: blocked), purple normals, dotted: "
+        "left the scene</text>\n</svg>\n",
+        height + 25);
+    return svg;
+}
+
+int run_explain(const ExplainArgs& args) {
+    std::unique_ptr<Scene> scene;
+    try {
+        if (!args.svg.empty()) check_output_path(args.svg);
+    } catch (const Error& e) {
+        std::fprintf(stderr, "lucent: error: %s\n", e.what());
+        return kExitUsage;
+    }
+    try {
+        std::vector<std::string> warnings;
+        SceneDesc desc = load_scene(args.render.scene, &warnings);
+        apply_resolution(desc.camera, args.render.width, args.render.height);
+        if (args.render.max_depth) desc.settings.max_depth = *args.render.max_depth;
+        apply_sampling_args(args.render, desc.settings);
+        AccelKind accel = args.render.accel == "embree"   ? AccelKind::Embree
+                          : args.render.accel == "linear" ? AccelKind::Linear
+                                                          : AccelKind::Bvh;
+        scene = build_scene(desc, accel);
+    } catch (const Error& e) {
+        std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
+        return kExitBadInput;
+    }
+    const Camera& cam = scene->camera;
+    if (args.x < 0 || args.y < 0 || args.x >= cam.width() || args.y >= cam.height()) {
+        std::fprintf(stderr, "lucent: error: pixel (%d, %d) is outside the %d x %d image\n",
+                     args.x, args.y, cam.width(), cam.height());
+        return kExitUsage;
+    }
+    SamplingPlan plan = make_sampling_plan(scene->settings);
+    if (args.sample < 0 || args.sample >= plan.max_spp) {
+        std::fprintf(stderr, "lucent: error: sample %d does not exist (the pixel has %d)\n",
+                     args.sample, plan.max_spp);
+        return kExitUsage;
+    }
+    RayStats stats;
+    RayTreeRecorder tree;
+    Sampler sampler(plan.sampler, plan.spp, plan.seed);
+    Point2f film;
+    Color sample = trace_pixel_sample(*scene, plan, sampler, args.x, args.y, args.sample, &film,
+                                      stats, &tree);
+    Color pixel = render_one_pixel(*scene, args.x, args.y, stats);
+    std::string how = fmt::format("{} sample{} per pixel, {} filter", plan.spp,
+                                  plan.spp == 1 ? "" : "s", filter_name(plan.filter.kind));
+    if (plan.adaptive_threshold > 0) how += fmt::format(", adaptive up to {}", plan.max_spp);
+    if (args.json) {
+        std::string out = "{\n";
+        out += fmt::format("  \"scene\": \"{}\",\n  \"pixel\": [{}, {}],\n  \"sample\": {},\n",
+                           json_escape(args.render.scene), args.x, args.y, args.sample);
+        out += fmt::format("  \"film_position\": [{}, {}],\n  \"sampling\": \"{}\",\n",
+                           jnum(film.x), jnum(film.y), json_escape(how));
+        out += fmt::format("  \"sample_color\": {},\n  \"pixel_color\": {},\n", jvec(sample),
+                           jvec(pixel));
+        out += "  \"tree\": " + ray_tree_json(*scene, tree.nodes()) + "\n}\n";
+        std::fputs(out.c_str(), stdout);
+    } else {
+        std::printf("pixel (%d, %d) of %s, %d x %d, %s\n", args.x, args.y,
+                    args.render.scene.c_str(), cam.width(), cam.height(), how.c_str());
+        std::printf("sample %d goes through image position (%s, %s)\n\n", args.sample,
+                    num(film.x).c_str(), num(film.y).c_str());
+        std::fputs(ray_tree_text(*scene, tree.nodes()).c_str(), stdout);
+        std::printf("\nsample colour %s\n", vec(sample).c_str());
+        std::printf("pixel colour  %s (the rendered pixel: every sample within the filter's "
+                    "reach)\n",
+                    vec(pixel).c_str());
+    }
+    if (!args.svg.empty()) {
+        try {
+            write_file_atomically(args.svg, ray_tree_svg(*scene, tree.nodes()));
+        } catch (const Error& e) {
+            std::fprintf(stderr, "lucent: error: %s\n", e.what());
+            return kExitUsage;
+        }
+    }
+    return 0;
+}
+
+}  // namespace lucent

@@ -1,0 +1,205 @@
+// SPDX-License-Identifier: MIT
+// EXR files: exact float round trips, layer channel names, the grey fallback, and errors that
+// name the file for missing, foreign and truncated files.
+#include "lucent/io/exr_io.h"
+
+#include <OpenEXR/ImfChannelList.h>
+#include <OpenEXR/ImfFrameBuffer.h>
+#include <OpenEXR/ImfHeader.h>
+#include <OpenEXR/ImfInputFile.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+#include <set>
+
+#include "lucent/core/error.h"
+#include "lucent/io/image_io.h"
+#include "test_helpers.h"
+
+namespace lucent {
+namespace {
+namespace fs = std::filesystem;
+using testing::contains;
+using testing::error_from;
+
+fs::path fresh_dir(const std::string& name) {
+    fs::path dir = fs::temp_directory_path() / ("lucent-exr-test-" + name);
+    fs::remove_all(dir);
+    fs::create_directories(dir);
+    return dir;
+}
+
+std::string file_bytes(const fs::path& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
+
+bool same_bits(float a, float b) { return std::memcmp(&a, &b, sizeof a) == 0; }
+
+// Values a half channel would round or lose: negatives, beyond 65504, tiny, irrational.
+const float kAwkward[] = {-3.25f,  1e20f,       -1e-30f,
+                          0.1f,    65505.0f,    123456.789f,
+                          0.0f,    -0.0f,       std::numeric_limits<float>::denorm_min(),
+                          3.4e38f, 1.0f / 3.0f, -7e5f};
+
+TEST(ExrIo, FloatChannelsRoundTripBitForBit) {
+    fs::path dir = fresh_dir("round-trip");
+    const int w = 5, h = 3;  // not square, so a transposed or flipped read shows
+    ExrLayer rgb{"", 3, {}};
+    for (int i = 0; i < w * h * 3; ++i)
+        rgb.pixels.push_back(kAwkward[i % std::size(kAwkward)] * (i % 2 ? 1 : -1) + i);
+    rgb.pixels[0] = -1e20f;
+    rgb.pixels[4] = 6e37f;
+    std::string path = (dir / "image.exr").string();
+    write_exr(path, w, h, {rgb});
+    Film film = read_exr(path);
+    ASSERT_EQ(film.width(), w);
+    ASSERT_EQ(film.height(), h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float* expected = rgb.pixels.data() + (size_t(y) * w + x) * 3;
+            const Color& c = film.at(x, y);
+            EXPECT_TRUE(same_bits(c.r, expected[0])) << x << "," << y << ": " << c.r;
+            EXPECT_TRUE(same_bits(c.g, expected[1])) << x << "," << y << ": " << c.g;
+            EXPECT_TRUE(same_bits(c.b, expected[2])) << x << "," << y << ": " << c.b;
+        }
+}
+
+TEST(ExrIo, ImageIoWritesAndReadsExrByExtension) {
+    fs::path dir = fresh_dir("image-io");
+    Film film(4, 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x)
+            film.at(x, y) = Color(kAwkward[x + 4 * y], -float(x), 1e6f * float(y + 1));
+    EXPECT_EQ(image_format_for("a/B.EXR"), ImageFormat::Exr);
+    EXPECT_NO_THROW(check_writable((dir / "out.exr").string()));
+    std::string path = (dir / "out.exr").string();
+    write_image(film, path, 1.0f);  // exposure 1 doubles every value, exactly
+    Film back = read_image(path);
+    ASSERT_EQ(back.width(), 4);
+    ASSERT_EQ(back.height(), 2);
+    for (int y = 0; y < 2; ++y)
+        for (int x = 0; x < 4; ++x) {
+            EXPECT_TRUE(same_bits(back.at(x, y).r, 2 * film.at(x, y).r)) << x << "," << y;
+            EXPECT_TRUE(same_bits(back.at(x, y).g, 2 * film.at(x, y).g)) << x << "," << y;
+            EXPECT_TRUE(same_bits(back.at(x, y).b, 2 * film.at(x, y).b)) << x << "," << y;
+        }
+    // Written by rename: only the image is left in the folder.
+    std::set<std::string> names;
+    for (const auto& entry : fs::directory_iterator(dir))
+        names.insert(entry.path().filename().string());
+    EXPECT_EQ(names, std::set<std::string>{"out.exr"});
+}
+
+TEST(ExrIo, LayersGetDottedChannelNamesAsFloatWithZip) {
+    fs::path dir = fresh_dir("layers");
+    const int w = 3, h = 2;
+    ExrLayer beauty{"", 3, std::vector<float>(w * h * 3, 0.5f)};
+    ExrLayer normal{"normal", 3, {}};
+    for (int i = 0; i < w * h; ++i)
+        normal.pixels.insert(normal.pixels.end(), {0.0f, -1.0f, float(i)});
+    ExrLayer depth{"depth", 1, {}};
+    for (int i = 0; i < w * h; ++i) depth.pixels.push_back(10.0f * i);  // row 0 holds 0, 10, 20
+    std::string path = (dir / "layers.exr").string();
+    write_exr(path, w, h, {beauty, normal, depth});
+
+    Imf::InputFile file(path.c_str());
+    EXPECT_EQ(file.header().compression(), Imf::ZIP_COMPRESSION);
+    std::set<std::string> names;
+    for (auto it = file.header().channels().begin(); it != file.header().channels().end(); ++it) {
+        names.insert(it.name());
+        EXPECT_EQ(it.channel().type, Imf::FLOAT) << it.name();
+    }
+    EXPECT_EQ(names, (std::set<std::string>{"R", "G", "B", "normal.R", "normal.G", "normal.B",
+                                            "depth.Y"}));
+    std::set<std::string> layers;
+    file.header().channels().layers(layers);
+    EXPECT_EQ(layers, (std::set<std::string>{"depth", "normal"}));
+
+    // The file's first scanline (y = data window's min) is row 0 of the layer.
+    std::vector<float> read_depth(w * h), read_normal_b(w * h);
+    Imf::FrameBuffer frame;
+    const Imath::Box2i window = file.header().dataWindow();
+    frame.insert("depth.Y", Imf::Slice::Make(Imf::FLOAT, read_depth.data(), window));
+    frame.insert("normal.B", Imf::Slice::Make(Imf::FLOAT, read_normal_b.data(), window));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    EXPECT_EQ(read_depth, depth.pixels);
+    for (int i = 0; i < w * h; ++i) EXPECT_EQ(read_normal_b[i], float(i));
+
+    // The default image is the unnamed layer, not the others.
+    Film film = read_exr(path);
+    for (const Color& c : film.pixels()) EXPECT_EQ(c, Color(0.5f));
+}
+
+TEST(ExrIo, GreyLayerIsReadAsEqualChannels) {
+    fs::path dir = fresh_dir("grey");
+    std::string path = (dir / "grey.exr").string();
+    write_exr(path, 2, 1, {ExrLayer{"", 1, {-2.5f, 1e9f}}});
+    Imf::InputFile file(path.c_str());
+    EXPECT_NE(file.header().channels().findChannel("Y"), nullptr);
+    Film film = read_exr(path);
+    EXPECT_EQ(film.at(0, 0), Color(-2.5f));
+    EXPECT_EQ(film.at(1, 0), Color(1e9f));
+}
+
+TEST(ExrIo, FileWithoutRgbOrYIsAnErrorNamingIt) {
+    fs::path dir = fresh_dir("no-rgb");
+    std::string path = (dir / "depth-only.exr").string();
+    write_exr(path, 2, 2, {ExrLayer{"depth", 1, {1, 2, 3, 4}}});
+    Error e = error_from([&] { read_exr(path); }, path);
+    EXPECT_EQ(e.loc().file, path);
+    EXPECT_TRUE(contains(e.message(), "neither R, G, B nor Y")) << e.what();
+    EXPECT_TRUE(contains(e.message(), "depth.Y")) << e.what();
+}
+
+TEST(ExrIo, MissingForeignAndTruncatedFilesAreErrorsNamingThem) {
+    fs::path dir = fresh_dir("corrupt");
+    std::string missing = (dir / "nowhere.exr").string();
+    EXPECT_EQ(error_from([&] { read_exr(missing); }, missing).loc().file, missing);
+    EXPECT_EQ(error_from([&] { read_image(missing); }, missing).loc().file, missing);
+
+    std::string foreign = (dir / "text.exr").string();
+    std::ofstream(foreign) << "this is not an OpenEXR file, only text that claims to be one\n";
+    Error e = error_from([&] { read_image(foreign); }, foreign);
+    EXPECT_EQ(e.loc().file, foreign);
+    EXPECT_TRUE(contains(e.what(), foreign)) << e.what();
+
+    // A larger image so the pixel data spans several ZIP blocks of 16 scanlines.
+    const int w = 40, h = 50;
+    ExrLayer rgb{"", 3, {}};
+    for (int i = 0; i < w * h * 3; ++i) rgb.pixels.push_back(std::sin(0.37f * i) * 100.0f);
+    std::string good = (dir / "good.exr").string();
+    write_exr(good, w, h, {rgb});
+    std::string bytes = file_bytes(good);
+    ASSERT_GT(bytes.size(), 400u);
+    for (size_t keep : {size_t(0), size_t(3), size_t(40), bytes.size() / 3, bytes.size() / 2,
+                        bytes.size() - 100, bytes.size() - 1}) {
+        std::string cut = (dir / "cut.exr").string();
+        std::ofstream(cut, std::ios::binary) << bytes.substr(0, keep);
+        Error cut_error =
+            error_from([&] { read_image(cut); }, "first " + std::to_string(keep) + " bytes");
+        EXPECT_EQ(cut_error.loc().file, cut) << keep;
+        EXPECT_TRUE(contains(cut_error.what(), "cut.exr")) << cut_error.what();
+    }
+}
+
+TEST(ExrIo, BadLayersAreRefusedAndNothingIsWritten) {
+    fs::path dir = fresh_dir("bad-layers");
+    std::string path = (dir / "bad.exr").string();
+    EXPECT_THROW(write_exr(path, 2, 2, {ExrLayer{"", 3, std::vector<float>(11)}}), Error);
+    EXPECT_THROW(write_exr(path, 2, 2, {ExrLayer{"", 2, std::vector<float>(8)}}), Error);
+    EXPECT_THROW(write_exr(path, 1, 1, {ExrLayer{"a", 1, {1}}, ExrLayer{"a", 1, {2}}}), Error);
+    EXPECT_THROW(write_exr(path, 0, 1, {ExrLayer{"", 1, {}}}), Error);
+    EXPECT_THROW(write_exr((dir / "no-folder" / "x.exr").string(), 1, 1, {ExrLayer{"", 1, {1}}}),
+                 Error);
+    EXPECT_TRUE(fs::is_empty(dir));
+}
+
+}  // namespace
+}  // namespace lucent
