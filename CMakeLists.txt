@@ -92,7 +92,7 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/explain.cpp src/lucent/app/compare.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 
 add_executable(lucent src/lucent/app/main.cpp)
@@ -126,6 +126,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/scene/light_test.cpp
         tests/distribution_images_test.cpp
         tests/explain_test.cpp
+        src/lucent/app/report_test.cpp
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp

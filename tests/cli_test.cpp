@@ -375,5 +375,43 @@ TEST_F(Cli, BadAreaLightAndSamplingKeysNameTheirLine) {
     }
 }
 
+TEST_F(Cli, ExplainPrintsTheTreeAndItsPixelAndDrawsIt) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    RunResult r = run("explain scene.nff --pixel 4 4 --svg tree.svg");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.out, "[1] camera ray")) << r.out;
+    EXPECT_TRUE(contains(r.out, "shadow ray to point light at scene.nff:9")) << r.out;
+    EXPECT_TRUE(contains(r.out, "pixel colour")) << r.out;
+    EXPECT_EQ(read_file(m_work / "tree.svg").rfind("<svg", 0), 0u);
+    RunResult json = run("explain scene.nff --pixel 4 4 --json");
+    ASSERT_EQ(json.exit_code, 0) << json.err;
+    EXPECT_TRUE(contains(json.out, "\"pixel_color\"")) << json.out;
+}
+
+TEST_F(Cli, ExplainRejectsPixelsOutsideTheImageAndBadScenes) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    RunResult outside = run("explain scene.nff --pixel 8 0");
+    EXPECT_EQ(outside.exit_code, 2);
+    EXPECT_TRUE(contains(outside.err, "outside")) << outside.err;
+    RunResult missing = run("explain scene.nff");
+    EXPECT_EQ(missing.exit_code, 2);
+    write_file(m_work / "bad.nff", "v from 0 0 5 at 0 0 0 up 0 1 0 angle 45 hither 0 "
+                                   "resolution 8 8\ns 0 0 abc 1\n");
+    RunResult bad = run("explain bad.nff --pixel 1 1 --svg t.svg");
+    EXPECT_EQ(bad.exit_code, 1);
+    EXPECT_TRUE(contains(bad.err, "bad.nff:2:")) << bad.err;
+    EXPECT_FALSE(fs::exists(m_work / "t.svg"));
+}
+
+TEST_F(Cli, RenderEndsWithItsReport) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    RunResult r = run("render scene.nff -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    for (const char* line : {"  time ", "  rays ", "  memory ", "  image    hash", "  samples "})
+        EXPECT_TRUE(contains(r.err, line)) << line << "\n" << r.err;
+    RunResult quiet = run("render scene.nff -o out.png -q");
+    EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+}
+
 }  // namespace
 }  // namespace lucent

@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 
+#include "lucent/app/report.h"
 #include "lucent/core/error.h"
 #include "lucent/core/parallel.h"
 #include "lucent/accel/bvh_accel.h"
@@ -69,6 +70,10 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "    \"refracted\": {},\n"
         "    \"total\": {}\n"
         "  }},\n"
+        "  \"nan_samples\": {},\n"
+        "  \"infinite_samples\": {},\n"
+        "  \"negative_samples\": {},\n"
+        "  \"peak_memory_bytes\": {},\n"
         "  \"mrays_per_s\": {:.4f}\n"
         "}}\n",
         json_escape(args.scene), json_escape(args.output), t.wall, t.load, t.render,
@@ -76,6 +81,7 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
         scene.settings.filter, scene.settings.seed, hash, rays.camera, rays.camera_hits, rays.shadow,
         rays.shadow_blocked, rays.reflected, rays.refracted, rays.total(),
+        rays.problems[0], rays.problems[1], rays.problems[2], peak_memory_bytes(),
         t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
 }
 
@@ -260,6 +266,7 @@ int run_render(const RenderArgs& args) {
     }
 
     std::unique_ptr<Scene> scene;
+    double build_seconds = 0;
     try {
         std::vector<std::string> warnings;
         SceneDesc desc = load_scene(args.scene, &warnings);
@@ -276,7 +283,9 @@ int run_render(const RenderArgs& args) {
         AccelKind accel = args.accel == "embree"   ? AccelKind::Embree
                           : args.accel == "linear" ? AccelKind::Linear
                                                    : AccelKind::Bvh;
+        auto t_build = std::chrono::steady_clock::now();
         scene = build_scene(desc, accel);
+        build_seconds = seconds_since(t_build);
         if (!args.quiet)
             for (const std::string& w : scene->warnings) std::fprintf(stderr, "%s\n", w.c_str());
     } catch (const Error& e) {
@@ -301,6 +310,7 @@ int run_render(const RenderArgs& args) {
                            std::count(aov_kinds.begin(), aov_kinds.end(), AovKind::BvhNodes) > 0,
                            options.threads);
 
+    auto t_write = std::chrono::steady_clock::now();
     try {
         if (aov_kinds.empty())
             write_image(film, args.output, args.exposure);
@@ -315,12 +325,14 @@ int run_render(const RenderArgs& args) {
         return kExitUsage;
     }
     if (!args.quiet) {
-        std::fprintf(stderr,
-                     "lucent: %s: %dx%d, %zu primitives, %d threads: load %.3f s, render %.3f s, "
-                     "%.2f Mrays (%.2f Mrays/s) -> %s\n",
-                     args.scene.c_str(), film.width(), film.height(), scene->shapes.size(),
-                     options.threads, t.load, t.render, rays.total() * 1e-6,
-                     t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0, args.output.c_str());
+        RenderTimes times;
+        times.build = build_seconds;
+        times.load = t.load - build_seconds;
+        times.render = t.render;
+        times.write = seconds_since(t_write);
+        times.wall = seconds_since(t_start);
+        std::fputs(render_report(args, *scene, times, rays, options.threads, film.hash()).c_str(),
+                   stderr);
     }
     return 0;
 }

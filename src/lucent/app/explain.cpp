@@ -187,11 +187,11 @@ std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) 
         lo_x = std::min(lo_x, q.x), hi_x = std::max(hi_x, q.x);
         lo_y = std::min(lo_y, q.y), hi_y = std::max(hi_y, q.y);
     };
+    // Shadow rays head for lights that may be far away: they run off the drawing's edge
+    // rather than shrink the rest.
     for (const RayNode& n : nodes) {
         extend(n.ray.o);
         if (n.has_hit) extend(n.hit.p);
-        for (const ShadowRecord& s : n.shadows)
-            if (!s.sample.infinite) extend(s.sample.target);
     }
     float size = std::max({hi_x - lo_x, hi_y - lo_y, 1e-3f});
     float miss_length = 0.35f * size;

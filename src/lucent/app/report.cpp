@@ -1,0 +1,96 @@
+// SPDX-License-Identifier: MIT
+// Formatting of the end-of-render summary.
+#include "lucent/app/report.h"
+
+#include <sys/resource.h>
+
+#include <fmt/format.h>
+
+#include "lucent/render/distribution.h"
+#include "lucent/scene/scene.h"
+
+namespace lucent {
+namespace {
+
+std::string quoted(const std::string& s) {
+    bool plain = !s.empty() && s.find_first_of(" \t'\"\\$`!*?&;|<>()") == std::string::npos;
+    if (plain) return s;
+    std::string out = "'";
+    for (char c : s) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+    return out + "'";
+}
+
+std::string count(uint64_t n) {
+    if (n >= 1'000'000) return fmt::format("{:.2f}M", n * 1e-6);
+    if (n >= 10'000) return fmt::format("{:.1f}k", n * 1e-3);
+    return std::to_string(n);
+}
+
+}  // namespace
+
+uint64_t peak_memory_bytes() {
+    struct rusage usage {};
+    if (getrusage(RUSAGE_SELF, &usage) != 0) return 0;
+    return uint64_t(usage.ru_maxrss) * 1024;  // Linux reports kilobytes
+}
+
+std::string explain_command(const RenderArgs& a, int x, int y) {
+    std::string cmd = fmt::format("lucent explain {} --pixel {} {}", quoted(a.scene), x, y);
+    if (a.width) cmd += fmt::format(" --width {}", *a.width);
+    if (a.height) cmd += fmt::format(" --height {}", *a.height);
+    if (a.max_depth) cmd += fmt::format(" --max-depth {}", *a.max_depth);
+    if (a.spp) cmd += fmt::format(" --spp {}", *a.spp);
+    if (a.sampler) cmd += " --sampler " + *a.sampler;
+    if (a.seed) cmd += fmt::format(" --seed {}", *a.seed);
+    if (a.filter) cmd += " --filter " + *a.filter;
+    if (a.filter_radius) cmd += fmt::format(" --filter-radius {}", *a.filter_radius);
+    if (a.adaptive) cmd += fmt::format(" --adaptive {}", *a.adaptive);
+    if (a.max_spp) cmd += fmt::format(" --max-spp {}", *a.max_spp);
+    if (a.light_radius) cmd += fmt::format(" --light-radius {}", *a.light_radius);
+    if (a.accel != "bvh") cmd += " --accel " + a.accel;
+    return cmd;
+}
+
+std::string render_report(const RenderArgs& args, const Scene& scene, const RenderTimes& t,
+                          const RayStats& rays, int threads, uint64_t image_hash) {
+    const RenderSettings& s = scene.settings;
+    std::string out = fmt::format(
+        "lucent: {} -> {} ({} x {}, {} spp, {} sampler, {} filter, {} threads)\n",
+        args.scene, args.output, scene.camera.width(), scene.camera.height(), s.spp, s.sampler,
+        s.filter, threads);
+    out += fmt::format("  time     load {:.3f} s, build {:.3f} s, render {:.3f} s, write {:.3f} s: "
+                       "{:.3f} s\n",
+                       t.load, t.build, t.render, t.write, t.wall);
+    out += fmt::format(
+        "  rays     {} at {:.2f} Mrays/s: camera {} (hits {}), shadow {} (blocked {}), reflected "
+        "{}, refracted {}\n",
+        count(rays.total()), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0,
+        count(rays.camera), count(rays.camera_hits), count(rays.shadow),
+        count(rays.shadow_blocked), count(rays.reflected), count(rays.refracted));
+    out += fmt::format("  memory   peak {:.1f} MiB\n", peak_memory_bytes() / (1024.0 * 1024.0));
+    out += fmt::format("  image    hash {:016x}\n", image_hash);
+    static const char* const kNames[] = {"NaN", "infinite", "negative"};
+    uint64_t problems = rays.problems[0] + rays.problems[1] + rays.problems[2];
+    if (problems == 0) {
+        out += "  samples  all finite and non-negative\n";
+        return out;
+    }
+    std::string line = "  samples ";
+    int first = -1;
+    for (int i = 0; i < 3; ++i) {
+        line += fmt::format(" {} {}", rays.problems[i], kNames[i]);
+        if (rays.problems[i] > 0) {
+            uint64_t key = rays.first_problem_pixel[i];
+            line += fmt::format(" (first at pixel ({}, {}))", uint32_t(key), uint32_t(key >> 32));
+            if (first < 0) first = i;
+        }
+        line += i < 2 ? "," : "";
+    }
+    out += line + "; NaN and infinite samples were dropped\n";
+    uint64_t key = rays.first_problem_pixel[first];
+    out += "  explain  " + explain_command(args, int(uint32_t(key)), int(uint32_t(key >> 32))) +
+           "\n";
+    return out;
+}
+
+}  // namespace lucent
