@@ -36,6 +36,8 @@ pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(assimp CONFIG REQUIRED)
+# Debian 12's Imath config lists a Python module (libPyImath) that the -dev package does not
+# ship; CMake prints a note about it, which is harmless: Lucent uses only the C++ libraries.
 find_package(OpenEXR CONFIG REQUIRED)
 option(LUCENT_WITH_EMBREE "Build the Embree 3 reference backend (--accel embree)" ON)
 if(LUCENT_WITH_EMBREE)
