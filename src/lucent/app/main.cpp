@@ -5,13 +5,58 @@
 #include <CLI/CLI.hpp>
 
 #include "lucent/app/commands.h"
-#include "lucent/app/explain.h"
 #include "lucent/app/compare.h"
+#include "lucent/app/explain.h"
 #include "lucent/render/aov.h"
+
+namespace {
+
+// The options that change the image, shared by `render` and `explain` (so that an explained
+// pixel can be the rendered one).
+void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
+    using namespace lucent;
+    cmd->add_option("--width", args.width, "Image width in pixels (keeps the field of view)")
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option("--height", args.height, "Image height in pixels (keeps the field of view)")
+        ->check(CLI::Range(1, 65536));
+    cmd->add_option("--max-depth", args.max_depth,
+                    "Longest ray path, counting the eye ray (default: 8; NFF: 5)")
+        ->check(CLI::Range(1, 1000));
+    cmd->add_option("--accel", args.accel,
+                    "Ray intersection: bvh (Lucent's, default), embree (Intel Embree 3, the "
+                    "reference) or linear (test every shape)")
+        ->check(CLI::IsMember({"bvh", "embree", "linear"}));
+    cmd->add_option("--spp", args.spp, "Samples per pixel (default: the scene's, else 1)")
+        ->check(CLI::Range(1, 1 << 20));
+    cmd->add_option("--sampler", args.sampler,
+                    "Sample pattern: sobol (Owen-scrambled, default), stratified or independent")
+        ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
+    cmd->add_option("--seed", args.seed, "Seed of every random number (default: 0)")
+        ->check(CLI::Range(0, 1 << 30));
+    cmd->add_option("--filter", args.filter,
+                    "Pixel filter: box (default), tent, gaussian or mitchell")
+        ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
+    cmd->add_option("--filter-radius", args.filter_radius,
+                    "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5, "
+                    "mitchell 2)")
+        ->check(CLI::Range(0.01f, 16.0f));
+    cmd->add_option("--adaptive", args.adaptive,
+                    "Refine pixels whose samples disagree: more batches of --spp samples "
+                    "while the relative standard error exceeds this")
+        ->check(CLI::Range(0.0f, 100.0f));
+    cmd->add_option("--max-spp", args.max_spp,
+                    "Most samples an adaptively refined pixel takes (default: 16 x spp)")
+        ->check(CLI::Range(1, 1 << 20));
+    cmd->add_option("--light-radius", args.light_radius,
+                    "Turn point lights into spheres of this radius, for soft shadows")
+        ->check(CLI::Range(0.0f, 1e30f));
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
     using namespace lucent;
-    CLI::App app{"Lucent: a recursive (Whitted) ray tracer for NFF and YAML scenes"};
+    CLI::App app{"Lucent: a recursive (Whitted) and distribution ray tracer for NFF and YAML scenes"};
     app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION);
     app.require_subcommand(1);
 
@@ -22,45 +67,11 @@ int main(int argc, char** argv) {
         ->required();
     render->add_option("-o,--output", args.output, "Output image (.png, .pfm, .ppm, .exr)")
         ->required();
-    render->add_option("--width", args.width, "Image width in pixels (keeps the field of view)")
-        ->check(CLI::Range(1, 65536));
-    render->add_option("--height", args.height, "Image height in pixels (keeps the field of view)")
-        ->check(CLI::Range(1, 65536));
+    add_image_options(render, args);
     render->add_option("--threads", args.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));
-    render->add_option("--max-depth", args.max_depth,
-                       "Longest ray path, counting the eye ray (default: 8; NFF: 5)")
-        ->check(CLI::Range(1, 1000));
     render->add_option("--exposure", args.exposure, "Scale the image by 2^EXPOSURE before writing");
     render->add_option("--stats", args.stats_path, "Write timings and ray counts as JSON");
-    render->add_option("--accel", args.accel,
-                       "Ray intersection: bvh (Lucent's, default), embree (Intel Embree 3, the "
-                       "reference) or linear (test every shape)")
-        ->check(CLI::IsMember({"bvh", "embree", "linear"}));
-    render->add_option("--spp", args.spp, "Samples per pixel (default: the scene's, else 1)")
-        ->check(CLI::Range(1, 1 << 20));
-    render->add_option("--sampler", args.sampler,
-                       "Sample pattern: sobol (Owen-scrambled, default), stratified or independent")
-        ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
-    render->add_option("--seed", args.seed, "Seed of every random number (default: 0)")
-        ->check(CLI::Range(0, 1 << 30));
-    render->add_option("--filter", args.filter,
-                       "Pixel filter: box (default), tent, gaussian or mitchell")
-        ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
-    render->add_option("--filter-radius", args.filter_radius,
-                       "Filter radius in pixels (default: box 0.5, tent 1, gaussian 1.5, "
-                       "mitchell 2)")
-        ->check(CLI::Range(0.01f, 16.0f));
-    render->add_option("--adaptive", args.adaptive,
-                       "Refine pixels whose samples disagree: more batches of --spp samples "
-                       "while the relative standard error exceeds this")
-        ->check(CLI::Range(0.0f, 100.0f));
-    render->add_option("--max-spp", args.max_spp,
-                       "Most samples an adaptively refined pixel takes (default: 16 x spp)")
-        ->check(CLI::Range(1, 1 << 20));
-    render->add_option("--light-radius", args.light_radius,
-                       "Turn point lights into spheres of this radius, for soft shadows")
-        ->check(CLI::Range(0.0f, 1e30f));
     std::vector<std::string> aov_names;
     for (AovKind kind : kAllAovKinds) aov_names.push_back(aov_name(kind));
     render->add_option("--aov", args.aov,
@@ -88,25 +99,7 @@ int main(int argc, char** argv) {
         ->check(CLI::NonNegativeNumber);
     explain->add_flag("--json", explain_args.json, "Print the tree as JSON");
     explain->add_option("--svg", explain_args.svg, "Draw the tree over a side view, to this file");
-    // The options that change the image, so that the explained pixel is the rendered one.
-    RenderArgs& ea = explain_args.render;
-    explain->add_option("--width", ea.width, "As for render")->check(CLI::Range(1, 65536));
-    explain->add_option("--height", ea.height, "As for render")->check(CLI::Range(1, 65536));
-    explain->add_option("--max-depth", ea.max_depth, "As for render")->check(CLI::Range(1, 1000));
-    explain->add_option("--spp", ea.spp, "As for render")->check(CLI::Range(1, 1 << 20));
-    explain->add_option("--sampler", ea.sampler, "As for render")
-        ->check(CLI::IsMember({"independent", "stratified", "sobol"}));
-    explain->add_option("--seed", ea.seed, "As for render")->check(CLI::Range(0, 1 << 30));
-    explain->add_option("--filter", ea.filter, "As for render")
-        ->check(CLI::IsMember({"box", "tent", "gaussian", "mitchell"}));
-    explain->add_option("--filter-radius", ea.filter_radius, "As for render")
-        ->check(CLI::Range(0.01f, 16.0f));
-    explain->add_option("--adaptive", ea.adaptive, "As for render")->check(CLI::Range(0.0f, 100.0f));
-    explain->add_option("--max-spp", ea.max_spp, "As for render")->check(CLI::Range(1, 1 << 20));
-    explain->add_option("--light-radius", ea.light_radius, "As for render")
-        ->check(CLI::Range(0.0f, 1e30f));
-    explain->add_option("--accel", ea.accel, "As for render")
-        ->check(CLI::IsMember({"bvh", "embree", "linear"}));
+    add_image_options(explain, explain_args.render);
 
     CompareArgs compare_args;
     CLI::App* compare =
