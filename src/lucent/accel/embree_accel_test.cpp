@@ -9,6 +9,7 @@
 #include <random>
 
 #include "lucent/accel/bvh_accel.h"
+#include "lucent/app/compare.h"
 #include "lucent/io/mesh_reader.h"
 #include "lucent/io/nff_reader.h"
 #include "lucent/io/yaml_reader.h"
@@ -65,15 +66,6 @@ TEST(EmbreeAccel, SameClosestHitsAsTheBvhOnAMesh) {
     EXPECT_GE(agree, n - n / 1000) << "rays on which the two disagree: " << n - agree;
 }
 
-double rmse(const Film& a, const Film& b) {
-    double sum = 0;
-    for (size_t i = 0; i < a.pixels().size(); ++i) {
-        const Color &p = a.pixels()[i], &q = b.pixels()[i];
-        sum += (p.r - q.r) * (p.r - q.r) + (p.g - q.g) * (p.g - q.g) + (p.b - q.b) * (p.b - q.b);
-    }
-    return std::sqrt(sum / (3.0 * a.pixels().size()));
-}
-
 TEST(EmbreeAccel, RendersTheSameImagesAsTheBvh) {
     std::vector<SceneDesc> scenes;
     scenes.push_back(read_yaml_scene(std::string(LUCENT_SOURCE_DIR) + "/scenes/whitted.yaml"));
@@ -88,7 +80,7 @@ TEST(EmbreeAccel, RendersTheSameImagesAsTheBvh) {
         int differ = 0;
         for (size_t i = 0; i < a.pixels().size(); ++i)
             differ += std::fabs(a.pixels()[i].r - e.pixels()[i].r) > 1e-3f;
-        EXPECT_LT(rmse(a, e), 0.01) << d.source;
+        EXPECT_LT(compare_images(a, e).rmse, 0.01) << d.source;  // what `lucent compare` says
         EXPECT_LE(differ, int(a.pixels().size() / 200)) << d.source;
     }
 }
