@@ -87,8 +87,11 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
     sampler.start_pixel_sample(x, y, index);
     // The pixel position is always drawn first so that the later dimensions (lens, time,
     // lights, lobes) are the same ones at any sample count; one sample goes through the centre.
-    Point2f jitter = sampler.get_pixel_2d();
-    if (plan.max_spp == 1) jitter = Point2f(0.5f, 0.5f);
+    Point2f jitter(0.5f, 0.5f);
+    if (plan.max_spp > 1)
+        jitter = sampler.get_pixel_2d();
+    else
+        sampler.skip(2);
     Point2f film(x + jitter.x, y + jitter.y);
     // Dimensions 2-4 are the lens and the shutter, drawn only when the camera has them.
     Point2f lens(0.5f, 0.5f);
@@ -193,6 +196,38 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
     const int tiles = tiles_x * tiles_y;
     const int threads = std::max(1, options.threads);
 
+    std::vector<RayStats> per_thread(threads);
+    ProgressBar progress(tiles, options.progress);
+    if (reach == 0) {
+        // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
+        // pixel is its own samples' mean, written directly. The sums are those of the general
+        // path below, in the same order, so the result is the same to the bit.
+        parallel_for(tiles, threads, [&](int tile, int thread) {
+            RayStats& local = per_thread[thread];
+            Sampler sampler(plan.sampler, plan.spp, plan.seed);
+            int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
+            int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
+            for (int y = ty0; y < ty1; ++y)
+                for (int x = tx0; x < tx1; ++x) {
+                    Accumulator a;
+                    sample_pixel(scene, plan, sampler, x, y, local, [&](Point2f p, const Color& L) {
+                        float wy = filter.evaluate_1d(y + 0.5f - p.y);
+                        if (wy == 0) return;
+                        float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
+                        if (w == 0) return;
+                        a.sum += L * w;
+                        a.weight += w;
+                    });
+                    film.at(x, y) = std::fabs(a.weight) > 1e-12f ? a.sum / a.weight : Color(0);
+                }
+            progress.tick();
+        });
+        progress.finish();
+        if (stats)
+            for (const RayStats& s : per_thread) stats->add(s);
+        return;
+    }
+
     // Sums for the whole image. Tiles are merged into it strictly in tile order, whichever
     // thread finishes first, so every pixel adds its overlapping contributions in one order.
     std::vector<Accumulator> image(size_t(width) * height);
@@ -214,8 +249,6 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
         }
     };
 
-    std::vector<RayStats> per_thread(threads);
-    ProgressBar progress(tiles, options.progress);
     parallel_for(tiles, threads, [&](int tile, int thread) {
         RayStats& local = per_thread[thread];
         Sampler sampler(plan.sampler, plan.spp, plan.seed);

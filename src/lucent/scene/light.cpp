@@ -106,15 +106,8 @@ bool finish_triangle_light(TriangleLight& light) {
     return true;
 }
 
-bool sample_light(const Light& light, const Point3f& ref, Point2f u, float u_pick,
-                  LightSample* s) {
-    if (const auto* point = std::get_if<PointLight>(&light)) {
-        Vector3f d = point->position - ref;
-        float dist = length(d);
-        if (!(dist > 0)) return false;
-        *s = LightSample{d / dist, point->position, false, point->intensity};
-        return true;
-    }
+bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float u_pick,
+                        LightSample* s) {
     if (const auto* dir = std::get_if<DirectionalLight>(&light)) {
         *s = LightSample{-dir->direction, Point3f(), true, dir->intensity};
         return true;

@@ -89,10 +89,24 @@ struct LightSample {
 /// True if the light has area (its shadows are soft and it needs random numbers).
 bool is_area_light(const Light& light);
 
+/// sample_light for every light but the point light.
+bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float u_pick,
+                        LightSample* sample);
+
 /// Samples the light as seen from `ref` with the random numbers u (2D) and u_pick (1D, used to
-/// choose a triangle); false if it sends no light towards ref.
-bool sample_light(const Light& light, const Point3f& ref, Point2f u, float u_pick,
-                  LightSample* sample);
+/// choose a triangle); false if it sends no light towards ref. Point lights, Whitted's and
+/// SPD's only kind, stay inline: the shading loop calls this once per light per hit.
+inline bool sample_light(const Light& light, const Point3f& ref, Point2f u, float u_pick,
+                         LightSample* sample) {
+    if (const auto* point = std::get_if<PointLight>(&light)) {
+        Vector3f d = point->position - ref;
+        float dist = length(d);
+        if (!(dist > 0)) return false;
+        *sample = LightSample{d / dist, point->position, false, point->intensity};
+        return true;
+    }
+    return sample_other_light(light, ref, u, u_pick, sample);
+}
 
 /// The rectangle light for a parallelogram; two_sided emits both ways.
 RectLight make_rect_light(const Point3f& corner, const Vector3f& edge_u, const Vector3f& edge_v,
