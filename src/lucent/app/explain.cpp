@@ -209,8 +209,8 @@ std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) 
         "viewBox=\"0 0 {:.0f} {:.0f}\" font-family=\"sans-serif\" font-size=\"12\">\n"
         "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n",
         width, height + 40, width, height + 40);
-    // The scene, seen from the side: spheres as circles, polygons as outlines (at most a few
-    // thousand, so that big scenes stay drawable).
+    // The scene, seen from the side: spheres as circles, polygons and disks as outlines, meshes
+    // as boxes (at most a few thousand, so that big scenes stay drawable).
     int drawn = 0;
     const int kMaxShapes = 3000;
     svg += "<g fill=\"#eeeeee\" stroke=\"#999999\" stroke-width=\"1\">\n";
@@ -228,6 +228,38 @@ std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) 
             svg += fmt::format("{:.2f},{:.2f} ", X(q), Y(q));
         }
         svg += "\"/>\n";
+    }
+    // Disks as the outline of their rim; meshes as their placed bounding boxes (edges only).
+    auto polyline = [&](const std::vector<Point3f>& points, bool closed) {
+        svg += closed ? "<polygon points=\"" : "<polyline fill=\"none\" points=\"";
+        for (const Point3f& p : points) {
+            Point2f q = project(p);
+            svg += fmt::format("{:.2f},{:.2f} ", X(q), Y(q));
+        }
+        svg += "\"/>\n";
+    };
+    for (const Disk& d : scene.shapes.disks) {
+        if (drawn++ >= kMaxShapes) break;
+        std::vector<Point3f> rim;
+        for (int i = 0; i < 48; ++i) {
+            float a = 2 * kPi * i / 48;
+            rim.push_back(d.center + (d.u * std::cos(a) + d.v * std::sin(a)) * d.radius);
+        }
+        polyline(rim, true);
+    }
+    svg += "</g>\n<g stroke=\"#bbbbbb\" stroke-width=\"1\">\n";
+    for (const MeshInstance& inst : scene.shapes.instances) {
+        if (drawn++ >= kMaxShapes) break;
+        Bounds3f b = scene.shapes.meshes[inst.mesh].bounds();
+        if (b.empty()) continue;
+        auto corner = [&](int i) {
+            return inst.world_from_object(Point3f(i & 1 ? b.max.x : b.min.x,
+                                                  i & 2 ? b.max.y : b.min.y,
+                                                  i & 4 ? b.max.z : b.min.z));
+        };
+        for (int i = 0; i < 8; ++i)
+            for (int bit : {1, 2, 4})
+                if (!(i & bit)) polyline({corner(i), corner(i | bit)}, false);
     }
     svg += "</g>\n";
     // The rays: eye black, reflected blue, transmitted green, shadow orange (red when blocked).
