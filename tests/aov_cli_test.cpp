@@ -2,17 +2,14 @@
 // Integration tests of `lucent render --aov`: the debug images' file names, raw values in PFM,
 // layers in EXR, the beauty image left as it was, and usage errors that write nothing.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
 #include "lucent/io/image_io.h"
+#include "cli_fixture.h"
 #include "test_helpers.h"
 
 namespace lucent {
@@ -20,74 +17,17 @@ namespace {
 namespace fs = std::filesystem;
 using testing::contains;
 
-// A unit sphere 5 in front of the camera, lit, of 8x8 pixels.
-const char* const kSphereScene =
-    "b 0.1 0.2 0.3\n"
-    "v\n"
-    "from 0 0 5\n"
-    "at 0 0 0\n"
-    "up 0 1 0\n"
-    "angle 45\n"
-    "hither 0.01\n"
-    "resolution 8 8\n"
-    "l 2 2 5\n"
-    "f 1 0.5 0.25 0.8 0.2 20 0 1\n"
-    "s 0 0 0 1\n";
+using testing::read_file;
+using testing::RunResult;
+using testing::write_file;
 
-struct RunResult {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-// As tests/cli_test.cpp: each test runs the binary in a fresh, empty working folder, with its
-// stdout and stderr captured beside it, so the folder holds only what the program wrote.
-class AovCli : public ::testing::Test {
+// Every test starts from a lit unit sphere 5 in front of the camera, of 8x8 pixels.
+class AovCli : public testing::CliTest {
 protected:
     void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_root = fs::temp_directory_path() /
-                 ("lucent-aov-cli-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(m_root);
-        m_work = m_root / "work";
-        fs::create_directories(m_work);
-        write_file(m_work / "scene.nff", kSphereScene);
+        CliTest::SetUp();
+        write_file(m_work / "scene.nff", testing::kOneSphereNff);
     }
-
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(m_root, ec);
-    }
-
-    RunResult run(const std::string& args) {
-        fs::path out = m_root / "stdout.txt", err = m_root / "stderr.txt";
-        std::string command = "cd '" + m_work.string() + "' && '" LUCENT_BINARY "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
-        int status = std::system(command.c_str());
-        RunResult r;
-        if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-        r.out = read_file(out);
-        r.err = read_file(err);
-        return r;
-    }
-
-    std::set<std::string> listing() const {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(m_work))
-            names.insert(entry.path().filename().string());
-        return names;
-    }
-
-    fs::path m_root, m_work;
 };
 
 TEST_F(AovCli, WritesEachDebugImageBesideTheOutput) {

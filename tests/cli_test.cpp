@@ -2,95 +2,28 @@
 // Integration tests of the `lucent` binary: exit statuses, file:line errors on bad scenes, no
 // output left behind on failure, and the image and statistics files of a good render.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <sstream>
 #include <string>
 
+#include "cli_fixture.h"
 #include "test_helpers.h"
 
 namespace lucent {
 namespace {
 namespace fs = std::filesystem;
 
-// A one-sphere scene, lit, of 8x8 pixels unless the command line says otherwise.
-const char* const kGoodScene =
-    "b 0.1 0.2 0.3\n"
-    "v\n"
-    "from 0 0 5\n"
-    "at 0 0 0\n"
-    "up 0 1 0\n"
-    "angle 45\n"
-    "hither 0.01\n"
-    "resolution 8 8\n"
-    "l 2 2 5\n"
-    "f 1 0.5 0.25 0.8 0.2 20 0 1\n"
-    "s 0 0 0 1\n";
-
-struct RunResult {
-    int exit_code = -1;
-    std::string out, err;
-};
+const char* const kGoodScene = testing::kOneSphereNff;
 
 using testing::contains;
+using testing::read_file;
+using testing::RunResult;
+using testing::write_file;
 
-std::string read_file(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
-
-void write_file(const fs::path& path, const std::string& text) {
-    std::ofstream out(path, std::ios::binary);
-    out << text;
-}
-
-// Each test runs the binary in a fresh, empty working folder; its stdout and stderr are captured
-// beside that folder, so the folder holds only what the program wrote.
-class Cli : public ::testing::Test {
-protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_root = fs::temp_directory_path() /
-                 ("lucent-cli-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(m_root);
-        m_work = m_root / "work";
-        fs::create_directories(m_work);
-    }
-
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(m_root, ec);
-    }
-
-    // Runs `lucent ARGS` inside the working folder.
-    RunResult run(const std::string& args) {
-        fs::path out = m_root / "stdout.txt", err = m_root / "stderr.txt";
-        std::string command = "cd '" + m_work.string() + "' && '" LUCENT_BINARY "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
-        int status = std::system(command.c_str());
-        RunResult r;
-        if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-        r.out = read_file(out);
-        r.err = read_file(err);
-        return r;
-    }
-
-    // Names of the entries in the working folder.
-    std::set<std::string> listing() const {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(m_work))
-            names.insert(entry.path().filename().string());
-        return names;
-    }
-
-    fs::path m_root, m_work;
-};
+class Cli : public testing::CliTest {};
 
 const std::string kPngSignature("\x89PNG\r\n\x1a\n", 8);
 

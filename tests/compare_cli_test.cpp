@@ -2,33 +2,22 @@
 // Integration tests of `lucent compare`: exit statuses, the threshold, bad input that writes
 // nothing, and error images and JSON that can be read back.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
-#include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <set>
 #include <string>
 
 #include "lucent/io/image_io.h"
+#include "cli_fixture.h"
 #include "test_helpers.h"
 
 namespace lucent {
 namespace {
 namespace fs = std::filesystem;
 using testing::contains;
-
-struct CompareRun {
-    int exit_code = -1;
-    std::string out, err;
-};
-
-std::string slurp(const fs::path& path) {
-    std::ifstream in(path, std::ios::binary);
-    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
-}
+using testing::read_file;
+using testing::RunResult;
 
 // Values exact in binary, so that PFM and EXR copies compare equal and offsets are exact.
 Film pattern(int w, int h, float offset = 0) {
@@ -39,54 +28,19 @@ Film pattern(int w, int h, float offset = 0) {
     return film;
 }
 
-// As the Cli fixture of cli_test.cpp: each test runs the binary in a fresh, empty folder, with
-// stdout and stderr captured beside it, so the folder holds only what the program wrote.
-class CompareCli : public ::testing::Test {
+// Tests write their input images into the working folder with write().
+class CompareCli : public testing::CliTest {
 protected:
-    void SetUp() override {
-        const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
-        m_root = fs::temp_directory_path() /
-                 ("lucent-compare-cli-" + std::to_string(::getpid()) + "-" + info->name());
-        fs::remove_all(m_root);
-        m_work = m_root / "work";
-        fs::create_directories(m_work);
-    }
-
-    void TearDown() override {
-        std::error_code ec;
-        fs::remove_all(m_root, ec);
-    }
-
-    CompareRun run(const std::string& args) {
-        fs::path out = m_root / "stdout.txt", err = m_root / "stderr.txt";
-        std::string command = "cd '" + m_work.string() + "' && '" LUCENT_BINARY "' " + args +
-                              " >'" + out.string() + "' 2>'" + err.string() + "'";
-        int status = std::system(command.c_str());
-        CompareRun r;
-        if (status != -1 && WIFEXITED(status)) r.exit_code = WEXITSTATUS(status);
-        r.out = slurp(out);
-        r.err = slurp(err);
-        return r;
-    }
-
-    std::set<std::string> listing() const {
-        std::set<std::string> names;
-        for (const auto& entry : fs::directory_iterator(m_work))
-            names.insert(entry.path().filename().string());
-        return names;
-    }
-
     void write(const Film& film, const std::string& name) {
         write_image(film, (m_work / name).string());
     }
 
-    fs::path m_root, m_work;
 };
 
 TEST_F(CompareCli, IdenticalImagesExitZeroWithInfinitePsnr) {
     write(pattern(4, 3), "a.pfm");
     write(pattern(4, 3), "b.exr");  // another format holding the same floats
-    CompareRun r = run("compare a.pfm b.exr");
+    RunResult r = run("compare a.pfm b.exr");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "size         4 x 3\n")) << r.out;
     EXPECT_TRUE(contains(r.out, "rmse         0\n")) << r.out;
@@ -99,17 +53,17 @@ TEST_F(CompareCli, IdenticalImagesExitZeroWithInfinitePsnr) {
 TEST_F(CompareCli, MaxRmseExceededExitsOneAndNamesTheThreshold) {
     write(pattern(4, 3, 0.125f), "a.pfm");
     write(pattern(4, 3), "b.pfm");
-    CompareRun over = run("compare a.pfm b.pfm --max-rmse 0.1");
+    RunResult over = run("compare a.pfm b.pfm --max-rmse 0.1");
     EXPECT_EQ(over.exit_code, 1) << over.err;
     EXPECT_TRUE(contains(over.out, "rmse         0.125\n")) << over.out;
     EXPECT_TRUE(contains(over.out, "max rmse     0.1 exceeded\n")) << over.out;
     EXPECT_TRUE(contains(over.err, "--max-rmse 0.1")) << over.err;
 
-    CompareRun under = run("compare a.pfm b.pfm --max-rmse 0.2");
+    RunResult under = run("compare a.pfm b.pfm --max-rmse 0.2");
     EXPECT_EQ(under.exit_code, 0) << under.err;
     EXPECT_TRUE(contains(under.out, "max rmse     0.2 passed\n")) << under.out;
 
-    CompareRun none = run("compare a.pfm b.pfm");  // no threshold: differing images still pass
+    RunResult none = run("compare a.pfm b.pfm");  // no threshold: differing images still pass
     EXPECT_EQ(none.exit_code, 0) << none.err;
     EXPECT_TRUE(contains(none.out, "differing    12 of 12 pixels\n")) << none.out;
 }
@@ -117,7 +71,7 @@ TEST_F(CompareCli, MaxRmseExceededExitsOneAndNamesTheThreshold) {
 TEST_F(CompareCli, SizeMismatchExitsOneNamingBothSizesAndWritesNothing) {
     write(pattern(4, 3), "a.pfm");
     write(pattern(3, 4), "b.png");
-    CompareRun r = run("compare a.pfm b.png -o diff.png --json d.json");
+    RunResult r = run("compare a.pfm b.png -o diff.png --json d.json");
     EXPECT_EQ(r.exit_code, 1);
     EXPECT_TRUE(contains(r.err, "a.pfm: error:")) << r.err;
     EXPECT_TRUE(contains(r.err, "4 x 3")) << r.err;
@@ -128,12 +82,12 @@ TEST_F(CompareCli, SizeMismatchExitsOneNamingBothSizesAndWritesNothing) {
 
 TEST_F(CompareCli, MissingOrCorruptImageExitsOneNamingItAndWritesNothing) {
     write(pattern(4, 3), "b.pfm");
-    CompareRun missing = run("compare nowhere.png b.pfm -o diff.png --json d.json");
+    RunResult missing = run("compare nowhere.png b.pfm -o diff.png --json d.json");
     EXPECT_EQ(missing.exit_code, 1);
     EXPECT_TRUE(contains(missing.err, "nowhere.png: error:")) << missing.err;
 
     std::ofstream(m_work / "bad.exr") << "not an exr";
-    CompareRun corrupt = run("compare b.pfm bad.exr -o diff.exr");
+    RunResult corrupt = run("compare b.pfm bad.exr -o diff.exr");
     EXPECT_EQ(corrupt.exit_code, 1);
     EXPECT_TRUE(contains(corrupt.err, "bad.exr: error:")) << corrupt.err;
     EXPECT_EQ(listing(), (std::set<std::string>{"b.pfm", "bad.exr"}));
@@ -145,7 +99,7 @@ TEST_F(CompareCli, UnwritableOrUnknownDiffIsAUsageError) {
     EXPECT_EQ(run("compare a.pfm a.pfm -o no-folder/diff.png").exit_code, 2);
     EXPECT_EQ(run("compare a.pfm a.pfm --json no-folder/d.json").exit_code, 2);
     EXPECT_EQ(run("compare a.pfm").exit_code, 2);
-    CompareRun overwrite = run("compare a.pfm ./a.pfm -o ./a.pfm");  // would destroy an input
+    RunResult overwrite = run("compare a.pfm ./a.pfm -o ./a.pfm");  // would destroy an input
     EXPECT_EQ(overwrite.exit_code, 2);
     EXPECT_TRUE(contains(overwrite.err, "overwrite")) << overwrite.err;
     EXPECT_EQ(listing(), (std::set<std::string>{"a.pfm"}));
@@ -156,13 +110,13 @@ TEST_F(CompareCli, DiffImagesAndJsonAreWrittenAndReadable) {
     a.at(2, 1) = b.at(2, 1) + Color(0, 0.5f, 0.25f);
     write(a, "a.pfm");
     write(b, "b.pfm");
-    CompareRun r = run("compare a.pfm b.pfm -o diff.png --json d.json");
+    RunResult r = run("compare a.pfm b.pfm -o diff.png --json d.json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "max error    0.5 at (2, 1)\n")) << r.out;
     Film diff = read_image((m_work / "diff.png").string());
     EXPECT_EQ(diff.width(), 4);
     EXPECT_GT(diff.height(), 3);  // false colour with the legend strip under it
-    std::string json = slurp(m_work / "d.json");
+    std::string json = read_file(m_work / "d.json");
     EXPECT_TRUE(contains(json, "\"max_error\": 0.5,")) << json;
     EXPECT_TRUE(contains(json, "\"max_error_x\": 2,")) << json;
     EXPECT_TRUE(contains(json, "\"differing_pixels\": 1,")) << json;
@@ -181,7 +135,7 @@ TEST_F(CompareCli, DiffImagesAndJsonAreWrittenAndReadable) {
 }
 
 TEST_F(CompareCli, HelpExplainsTheMetrics) {
-    CompareRun r = run("compare --help");
+    RunResult r = run("compare --help");
     EXPECT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(contains(r.out, "reference")) << r.out;
     EXPECT_TRUE(contains(r.out, "b^2 + 0.01")) << r.out;

@@ -348,27 +348,8 @@ inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nod
     return found;
 }
 
-// The renderer's path, written out rather than as intersect_with<false>: through the extra
-// template layer GCC stopped inlining the top level's ray setup (BoxRay), which cost 20% of a
-// Whitted render.
 bool BvhAccel::intersect(const Ray& ray, PrimHit* hit) const {
-    hit->t = ray.t_max;
-    bool found = false;
-    for (PrimRef ref : m_unbounded) found |= m_shapes.intersect(ref, ray, hit);
-    if (m_instances.empty()) return found;
-    ShearedRay sheared(ray);
-    if (m_instances.size() == 1) return intersect_instance(m_instances[0], ray, sheared, hit) || found;
-    traverse_closest(m_top, ray, hit->t, [&](uint32_t offset, uint32_t count, float& t_far) {
-        for (uint32_t i = 0; i < count; ++i) {
-            hit->t = t_far;
-            if (intersect_instance(m_instances[offset + i], ray, sheared, hit)) {
-                t_far = hit->t;
-                found = true;
-            }
-        }
-        hit->t = t_far;
-    });
-    return found;
+    return intersect_with<false>(ray, hit, nullptr);
 }
 
 bool BvhAccel::intersect_counting(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {

@@ -231,6 +231,25 @@ void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optiona
     }
 }
 
+AccelKind accel_kind(const std::string& name) {
+    if (name == "embree") return AccelKind::Embree;
+    if (name == "linear") return AccelKind::Linear;
+    return AccelKind::Bvh;
+}
+
+SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings) {
+    SceneDesc desc = load_scene(args.scene, warnings);
+    apply_resolution(desc.camera, args.width, args.height);
+    // 2^28 pixels (16384 x 16384) take 3 GiB of floats; beyond that, refuse rather than die.
+    if (int64_t(desc.camera.width) * desc.camera.height > (int64_t(1) << 28))
+        throw Error(desc.camera.loc, fmt::format("image of {} x {} pixels is too large "
+                                                 "(at most 2^28 pixels)",
+                                                 desc.camera.width, desc.camera.height));
+    if (args.max_depth) desc.settings.max_depth = *args.max_depth;
+    apply_sampling_args(args, desc.settings);
+    return desc;
+}
+
 void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.spp) settings.spp = *args.spp;
     if (args.sampler) settings.sampler = *args.sampler;
@@ -269,22 +288,11 @@ int run_render(const RenderArgs& args) {
     double build_seconds = 0;
     try {
         std::vector<std::string> warnings;
-        SceneDesc desc = load_scene(args.scene, &warnings);
+        SceneDesc desc = load_scene_as_rendered(args, &warnings);
         if (!args.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
-        apply_resolution(desc.camera, args.width, args.height);
-        // 2^28 pixels (16384 x 16384) take 3 GiB of floats; beyond that, refuse rather than die.
-        if (int64_t(desc.camera.width) * desc.camera.height > (int64_t(1) << 28))
-            throw Error(desc.camera.loc, fmt::format("image of {} x {} pixels is too large "
-                                                     "(at most 2^28 pixels)",
-                                                     desc.camera.width, desc.camera.height));
-        if (args.max_depth) desc.settings.max_depth = *args.max_depth;
-        apply_sampling_args(args, desc.settings);
-        AccelKind accel = args.accel == "embree"   ? AccelKind::Embree
-                          : args.accel == "linear" ? AccelKind::Linear
-                                                   : AccelKind::Bvh;
         auto t_build = std::chrono::steady_clock::now();
-        scene = build_scene(desc, accel);
+        scene = build_scene(desc, accel_kind(args.accel));
         build_seconds = seconds_since(t_build);
         if (!args.quiet)
             for (const std::string& w : scene->warnings) std::fprintf(stderr, "%s\n", w.c_str());

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "lucent/scene/build_scene.h"
 #include "lucent/scene/scene_desc.h"
 
 namespace lucent {
@@ -36,6 +37,13 @@ SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings
 
 /// Applies --width/--height: one alone keeps the aspect ratio; the field of view is kept.
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);
+
+/// The scene `render` would draw for these arguments: read (load_scene), with the command line's
+/// resolution, depth and sampling options applied; throws Error on bad input.
+SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings);
+
+/// The accelerator named on the command line (bvh, embree, linear).
+AccelKind accel_kind(const std::string& name);
 
 /// Applies the sampling options given on the command line over the scene's settings.
 void apply_sampling_args(const RenderArgs& args, RenderSettings& settings);

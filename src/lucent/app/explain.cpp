@@ -312,14 +312,8 @@ int run_explain(const ExplainArgs& args) {
     }
     try {
         std::vector<std::string> warnings;
-        SceneDesc desc = load_scene(args.render.scene, &warnings);
-        apply_resolution(desc.camera, args.render.width, args.render.height);
-        if (args.render.max_depth) desc.settings.max_depth = *args.render.max_depth;
-        apply_sampling_args(args.render, desc.settings);
-        AccelKind accel = args.render.accel == "embree"   ? AccelKind::Embree
-                          : args.render.accel == "linear" ? AccelKind::Linear
-                                                          : AccelKind::Bvh;
-        scene = build_scene(desc, accel);
+        SceneDesc desc = load_scene_as_rendered(args.render, &warnings);
+        scene = build_scene(desc, accel_kind(args.render.accel));
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return kExitBadInput;

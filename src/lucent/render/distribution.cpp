@@ -24,7 +24,34 @@ constexpr int kTileSize = 16;
 struct Accumulator {
     Color sum;
     float weight = 0;
+
+    void add(const Color& L, float w) {
+        sum += L * w;
+        weight += w;
+    }
+    void add(const Accumulator& o) {
+        sum += o.sum;
+        weight += o.weight;
+    }
+    // Adds the sample at image position p with the filter's weight for pixel (x, y).
+    void add_sample(const FilterTable& filter, int x, int y, Point2f p, const Color& L) {
+        float wy = filter.evaluate_1d(y + 0.5f - p.y);
+        if (wy == 0) return;
+        float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
+        if (w != 0) add(L, w);
+    }
+    // The pixel's value. Mitchell's negative lobes can cancel a weight: such a pixel stays black.
+    Color value() const { return std::fabs(weight) > 1e-12f ? sum / weight : Color(0); }
 };
+
+// The pixels [x0, x1) x [y0, y1) of tile number `tile`, tiles numbered row by row.
+struct TileRect {
+    int x0, y0, x1, y1;
+};
+TileRect tile_rect(int tile, int tiles_x, int width, int height) {
+    int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
+    return {x0, y0, std::min(x0 + kTileSize, width), std::min(y0 + kTileSize, height)};
+}
 
 // The samples of one tile, splatted into the tile grown by the filter's reach on each side.
 struct TileBuffer {
@@ -164,25 +191,18 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
     // The render's order exactly: tiles in order, each summed on its own, then added in.
     Accumulator total;
     for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
-        int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
-        int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
-        if (tx1 + reach <= px || tx0 - reach > px || ty1 + reach <= py || ty0 - reach > py)
+        TileRect t = tile_rect(tile, tiles_x, width, height);
+        if (t.x1 + reach <= px || t.x0 - reach > px || t.y1 + reach <= py || t.y0 - reach > py)
             continue;
         Accumulator in_tile;
-        for (int y = std::max(ty0, py - reach); y < std::min(ty1, py + reach + 1); ++y)
-            for (int x = std::max(tx0, px - reach); x < std::min(tx1, px + reach + 1); ++x)
+        for (int y = std::max(t.y0, py - reach); y < std::min(t.y1, py + reach + 1); ++y)
+            for (int x = std::max(t.x0, px - reach); x < std::min(t.x1, px + reach + 1); ++x)
                 sample_pixel(scene, plan, sampler, x, y, stats, [&](Point2f p, const Color& L) {
-                    float wy = filter.evaluate_1d(py + 0.5f - p.y);
-                    if (wy == 0) return;
-                    float w = wy * filter.evaluate_1d(px + 0.5f - p.x);
-                    if (w == 0) return;
-                    in_tile.sum += L * w;
-                    in_tile.weight += w;
+                    in_tile.add_sample(filter, px, py, p, L);
                 });
-        total.sum += in_tile.sum;
-        total.weight += in_tile.weight;
+        total.add(in_tile);
     }
-    return std::fabs(total.weight) > 1e-12f ? total.sum / total.weight : Color(0);
+    return total.value();
 }
 
 void DistributionIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,
@@ -205,20 +225,14 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
         parallel_for(tiles, threads, [&](int tile, int thread) {
             RayStats& local = per_thread[thread];
             Sampler sampler(plan.sampler, plan.spp, plan.seed);
-            int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
-            int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
-            for (int y = ty0; y < ty1; ++y)
-                for (int x = tx0; x < tx1; ++x) {
+            TileRect t = tile_rect(tile, tiles_x, width, height);
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x) {
                     Accumulator a;
                     sample_pixel(scene, plan, sampler, x, y, local, [&](Point2f p, const Color& L) {
-                        float wy = filter.evaluate_1d(y + 0.5f - p.y);
-                        if (wy == 0) return;
-                        float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
-                        if (w == 0) return;
-                        a.sum += L * w;
-                        a.weight += w;
+                        a.add_sample(filter, x, y, p, L);
                     });
-                    film.at(x, y) = std::fabs(a.weight) > 1e-12f ? a.sum / a.weight : Color(0);
+                    film.at(x, y) = a.value();
                 }
             progress.tick();
         });
@@ -241,10 +255,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
             for (int bx = 0; bx < b.size; ++bx) {
                 int x = b.x0 + bx;
                 if (x < 0 || x >= width) continue;
-                const Accumulator& a = b.pixels[size_t(by) * b.size + bx];
-                Accumulator& dst = image[size_t(y) * width + x];
-                dst.sum += a.sum;
-                dst.weight += a.weight;
+                image[size_t(y) * width + x].add(b.pixels[size_t(by) * b.size + bx]);
             }
         }
     };
@@ -252,11 +263,10 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
     parallel_for(tiles, threads, [&](int tile, int thread) {
         RayStats& local = per_thread[thread];
         Sampler sampler(plan.sampler, plan.spp, plan.seed);
-        int tx0 = (tile % tiles_x) * kTileSize, ty0 = (tile / tiles_x) * kTileSize;
-        int tx1 = std::min(tx0 + kTileSize, width), ty1 = std::min(ty0 + kTileSize, height);
+        TileRect t = tile_rect(tile, tiles_x, width, height);
         auto buffer = std::make_unique<TileBuffer>();
-        buffer->x0 = tx0 - reach;
-        buffer->y0 = ty0 - reach;
+        buffer->x0 = t.x0 - reach;
+        buffer->y0 = t.y0 - reach;
         buffer->size = kTileSize + 2 * reach;
         buffer->pixels.resize(size_t(buffer->size) * buffer->size);
 
@@ -276,16 +286,13 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
                 for (int x = px0; x <= px1; ++x) {
                     float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
                     if (w == 0) continue;
-                    Accumulator& a =
-                        buffer->pixels[size_t(y - buffer->y0) * buffer->size + (x - buffer->x0)];
-                    a.sum += L * w;
-                    a.weight += w;
+                    buffer->pixels[size_t(y - buffer->y0) * buffer->size + (x - buffer->x0)].add(L, w);
                 }
             }
         };
 
-        for (int y = ty0; y < ty1; ++y)
-            for (int x = tx0; x < tx1; ++x) sample_pixel(scene, plan, sampler, x, y, local, splat);
+        for (int y = t.y0; y < t.y1; ++y)
+            for (int x = t.x0; x < t.x1; ++x) sample_pixel(scene, plan, sampler, x, y, local, splat);
 
         std::lock_guard lock(merge_mutex);
         finished[tile] = std::move(buffer);
@@ -299,12 +306,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
     progress.finish();
 
     for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) {
-            const Accumulator& a = image[size_t(y) * width + x];
-            // Mitchell's negative lobes can cancel a pixel's weight; such a pixel stays black.
-            film.at(x, y) = std::fabs(a.weight) > 1e-12f ? a.sum / a.weight : Color(0);
-            // (render_one_pixel divides the same way.)
-        }
+        for (int x = 0; x < width; ++x) film.at(x, y) = image[size_t(y) * width + x].value();
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
 }

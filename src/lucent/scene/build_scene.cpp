@@ -67,16 +67,18 @@ Material emitter_material(const Color& radiance, bool two_sided) {
 }
 
 // Adds the light of a LightDesc. Visible area lights become emitting shapes instead (appended to
-// `shapes`, with their materials appended to `materials`): the lights of emitting shapes are made
-// once all shapes exist, by add_emitter_lights.
+// `shapes`, with their materials and the materials' names appended): the lights of emitting
+// shapes are made once all shapes exist, by add_emitter_lights.
 void build_light(const LightDesc& l, float light_radius, std::vector<Light>& lights,
-                 std::vector<Material>& materials, std::vector<std::pair<ShapeDesc, int>>& shapes) {
+                 std::vector<Material>& materials, std::vector<std::string>& material_names,
+                 std::vector<std::pair<ShapeDesc, int>>& shapes) {
     check(finite(l.color) && non_negative(l.color), l.loc,
           "light colour must be finite and non-negative");
     check(std::isfinite(l.radius) && l.radius >= 0, l.loc, "light radius must be a number >= 0");
     auto emitter = [&](ShapeDesc shape) {
         shape.loc = l.loc;
         materials.push_back(emitter_material(l.color, l.two_sided));
+        material_names.push_back("(light at " + l.loc.to_string() + ")");
         shapes.emplace_back(std::move(shape), static_cast<int>(materials.size() - 1));
     };
     switch (l.kind) {
@@ -333,9 +335,10 @@ Material build_material(const MaterialDesc& m,
 // material) pair is one mesh with its own BVH, shared by all its instances.
 class MeshCache {
 public:
-    MeshCache(std::vector<Material>& materials, std::vector<Texture>& textures, ImageCache& images,
+    MeshCache(std::vector<Material>& materials, std::vector<std::string>& material_names,
+              std::vector<Texture>& textures, ImageCache& images,
               std::vector<std::string>& warnings)
-        : scene_materials(materials), scene_textures(textures), m_images(images), m_warnings(warnings) {}
+        : scene_materials(materials), scene_material_names(material_names), scene_textures(textures), m_images(images), m_warnings(warnings) {}
 
     /// Whitted weights for an MTL material (see docs/scene-format.md for the mapping).
     static Material from_file(const FileMaterial& f) {
@@ -357,9 +360,6 @@ public:
         }
         return m;
     }
-
-    /// Names of the materials appended from files, "FILE:NAME", in the order appended.
-    std::vector<std::string> file_material_names;
 
     uint32_t get(const ShapeDesc& d, int material, ShapeSet& s) {
         auto key = std::make_pair(d.file, material);
@@ -390,10 +390,10 @@ public:
                     scene_textures.push_back(tex);
                 }
                 scene_materials.push_back(m);
-                file_material_names.push_back(d.file + ":" + f.name);
+                scene_material_names.push_back(d.file + ":" + f.name);
             }
             scene_materials.push_back(Material());  // for faces without a material
-            file_material_names.push_back(d.file + ":(none)");
+            scene_material_names.push_back(d.file + ":(none)");
             int fallback = static_cast<int>(scene_materials.size()) - 1;
             for (int& m : mesh.materials) m = m >= 0 ? base + m : fallback;
             mesh.material = fallback;
@@ -406,6 +406,7 @@ public:
 
 private:
     std::vector<Material>& scene_materials;
+    std::vector<std::string>& scene_material_names;  // "FILE:NAME" for a file's materials
     std::vector<Texture>& scene_textures;
     ImageCache& m_images;
     std::vector<std::string>& m_warnings;
@@ -415,6 +416,7 @@ private:
 // Loose triangles of the scene file go into two meshes: flat ones and smooth (patch) ones.
 struct LooseTriangles {
     TriangleMesh flat, smooth;
+    std::vector<int> flat_origins, smooth_origins;  // Scene::shape_info index per triangle
 
     void add(const Point3f& a, const Point3f& b, const Point3f& c, const Normal3f* normals,
              int material) {
@@ -694,6 +696,7 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         check(material_index.emplace(m.name, static_cast<int>(scene->materials.size())).second,
               m.loc, "material '" + m.name + "' is defined twice");
         scene->materials.push_back(build_material(m, texture_index));
+        scene->material_names.push_back(m.name);
     }
 
     check(std::isfinite(desc.settings.light_radius) && desc.settings.light_radius >= 0, file_loc,
@@ -702,20 +705,16 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     static const char* const kLightKinds[] = {"point", "directional", "rect", "disk", "sphere"};
     for (const LightDesc& l : desc.lights) {
         size_t before = scene->lights.size();
-        build_light(l, desc.settings.light_radius, scene->lights, scene->materials, light_shapes);
+        build_light(l, desc.settings.light_radius, scene->lights, scene->materials,
+                    scene->material_names, light_shapes);
         if (scene->lights.size() > before)
             scene->light_names.push_back(std::string(kLightKinds[int(l.kind)]) + " light at " +
                                          l.loc.to_string());
     }
 
-    for (const MaterialDesc& m : desc.materials) scene->material_names.push_back(m.name);
-    for (const LightDesc& l : desc.lights)
-        if (l.visible && l.kind != LightDesc::Kind::Point &&
-            l.kind != LightDesc::Kind::Directional)
-            scene->material_names.push_back("(light at " + l.loc.to_string() + ")");
-
     LooseTriangles loose;
-    MeshCache meshes(scene->materials, scene->textures, images, scene->warnings);
+    MeshCache meshes(scene->materials, scene->material_names, scene->textures, images,
+                     scene->warnings);
     ShapeOrigins& origins = scene->origins;
     const ShapeSet& set = scene->shapes;
     // Which described shape each new primitive came from: the arrays only grow, so what a
@@ -731,8 +730,8 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         origins.cones.resize(set.cones.size(), index);
         origins.disks.resize(set.disks.size(), index);
         origins.instances.resize(set.instances.size(), index);
-        origins.flat_triangles.resize(loose.flat.triangle_count(), index);
-        origins.smooth_triangles.resize(loose.smooth.triangle_count(), index);
+        loose.flat_origins.resize(loose.flat.triangle_count(), index);
+        loose.smooth_origins.resize(loose.smooth.triangle_count(), index);
     };
     for (const ShapeDesc& d : desc.shapes) {
         int material = -1;  // a mesh without one keeps its file's materials
@@ -745,8 +744,6 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     }
     for (const auto& [d, material] : light_shapes)
         build_and_record(d, material, shape_kind_name(d.kind) + std::string(" light"));
-    for (const std::string& name : meshes.file_material_names)
-        scene->material_names.push_back(name);
     // After the meshes: their MTL materials are appended to the scene's.
     for (const Material& m : scene->materials) scene->has_transmissive |= m.is_transmissive();
     for (TriangleMesh* m : {&loose.flat, &loose.smooth}) {
@@ -756,7 +753,7 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         origins.instances.push_back(-1);  // the triangles are told apart one by one
         origins.mesh_triangles.resize(scene->shapes.meshes.size());
         origins.mesh_triangles[mesh] =
-            std::move(m == &loose.flat ? origins.flat_triangles : origins.smooth_triangles);
+            std::move(m == &loose.flat ? loose.flat_origins : loose.smooth_origins);
     }
     add_emitter_lights(*scene);
     scene->accel = make_accel(scene->shapes, accel);

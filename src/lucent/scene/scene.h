@@ -28,7 +28,6 @@ struct ShapeOrigins {
     std::vector<int> spheres, moving_spheres, planes, polygons, cones, disks;
     std::vector<int> instances;  ///< -1 for meshes whose triangles came from different shapes
     std::vector<std::vector<int>> mesh_triangles;  ///< by mesh: one per triangle, or empty
-    std::vector<int> flat_triangles, smooth_triangles;  ///< while building
 };
 
 struct Scene {
