@@ -49,6 +49,8 @@ add_library(lucent_core STATIC
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
     src/lucent/core/sampling.cpp
+    src/lucent/bsdf/microfacet.cpp
+    src/lucent/bsdf/bsdf.cpp
     src/lucent/geometry/sphere.cpp
     src/lucent/geometry/plane.cpp
     src/lucent/geometry/polygon.cpp
@@ -74,6 +76,8 @@ add_library(lucent_core STATIC
     src/lucent/io/ply_reader.cpp
     src/lucent/render/film.cpp
     src/lucent/render/whitted.cpp
+    src/lucent/render/estimator.cpp
+    src/lucent/render/path.cpp
     src/lucent/render/progress.cpp
     src/lucent/render/sampler.cpp
     src/lucent/render/filter.cpp
@@ -113,6 +117,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/core/vector_test.cpp
         src/lucent/core/transform_test.cpp
         src/lucent/core/sampling_test.cpp
+        src/lucent/bsdf/bsdf_test.cpp
         src/lucent/geometry/sphere_test.cpp
         src/lucent/geometry/plane_test.cpp
         src/lucent/geometry/polygon_test.cpp
@@ -127,6 +132,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/aov_test.cpp
         src/lucent/scene/light_test.cpp
         tests/distribution_images_test.cpp
+        tests/path_images_test.cpp
         tests/explain_test.cpp
         src/lucent/app/report_test.cpp
         src/lucent/io/nff_reader_test.cpp
@@ -141,6 +147,7 @@ if(LUCENT_BUILD_TESTS)
         tests/gallery_test.cpp
         tests/cli_test.cpp
         tests/aov_cli_test.cpp
+        tests/path_cli_test.cpp
         src/lucent/app/compare_test.cpp
         tests/compare_cli_test.cpp
     )

@@ -16,55 +16,16 @@
 namespace lucent {
 namespace {
 
+using testing::camera_scene;
 using testing::flat_material;
+using testing::ground_plane;
+using testing::ground_point;
+using testing::pixel_mean;
 using testing::polygon_shape;
+using testing::rect_form_factor;
 using testing::render;
 using testing::sphere_shape;
-
-SceneDesc camera_scene(int width, int height, float fov, Point3f from, Point3f at, Vector3f up,
-                       int spp) {
-    SceneDesc d;
-    d.source = "test";
-    d.camera.from = from;
-    d.camera.at = at;
-    d.camera.up = up;
-    d.camera.fov = fov;
-    d.camera.width = width;
-    d.camera.height = height;
-    d.background = Color(0);
-    d.settings.spp = spp;
-    return d;
-}
-
-MaterialDesc white_diffuse() {
-    MaterialDesc m;
-    m.name = "white";
-    m.ambient = 0;
-    m.diffuse = 1;
-    return m;
-}
-
-ShapeDesc ground_plane(const std::string& material) {
-    ShapeDesc p;
-    p.kind = ShapeDesc::Kind::Plane;
-    p.normal = Normal3f(0, 0, 1);
-    p.offset = 0;
-    p.material = material;
-    return p;
-}
-
-// Where the pinhole ray through image position (fx, fy) meets the plane z = 0.
-Point3f ground_point(const Scene& scene, float fx, float fy) {
-    Ray r = scene.camera.generate_ray(fx, fy);
-    return r.at(-r.o.z / r.d.z);
-}
-
-// The mean of f over an 8 x 8 grid in pixel (x, y): what the box filter's pixel shows.
-double pixel_mean(int x, int y, const std::function<double(float, float)>& f) {
-    double sum = 0;
-    for (int k = 0; k < 64; ++k) sum += f(x + (k % 8 + 0.5f) / 8, y + (k / 8 + 0.5f) / 8);
-    return sum / 64;
-}
+using testing::white_diffuse;
 
 // The fraction of a disk of unit radius on the side x < s of the line x = s (s in [-1, 1]):
 // the profile of a penumbra and of a defocused edge.
@@ -72,19 +33,6 @@ double disk_fraction_below(double s) {
     if (s <= -1) return 0;
     if (s >= 1) return 1;
     return 1 - (std::acos(s) - s * std::sqrt(1 - s * s)) / M_PI;
-}
-
-// Form factor from a point to a rectangle parallel to its surface, at height h, with the
-// rectangle [x0, x1] x [y0, y1] relative to the point: sums of corner rectangles (Howell C-11).
-double rect_form_factor(double x0, double x1, double y0, double y1, double h) {
-    auto corner = [&](double x, double y) {
-        double a = std::fabs(x) / h, b = std::fabs(y) / h;
-        double f = (a / std::sqrt(1 + a * a) * std::atan(b / std::sqrt(1 + a * a)) +
-                    b / std::sqrt(1 + b * b) * std::atan(a / std::sqrt(1 + b * b))) /
-                   (2 * M_PI);
-        return (x < 0 ? -f : f) * (y < 0 ? -1 : 1);
-    };
-    return corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0);
 }
 
 TEST(DistributionImage, IrradianceUnderARectangleLightIsItsFormFactor) {

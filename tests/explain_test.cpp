@@ -27,7 +27,7 @@ void expect_pixels_reproduced(const SceneDesc& desc, int count) {
     Film film(scene->camera.width(), scene->camera.height());
     RenderOptions options;
     options.threads = 2;
-    DistributionIntegrator().render(*scene, film, options, nullptr);
+    film = DistributionIntegrator().render_image(*scene, options, nullptr);
     std::mt19937 rng(12111);
     for (int i = 0; i < count; ++i) {
         int x = int(rng() % film.width()), y = int(rng() % film.height());
@@ -63,6 +63,20 @@ TEST(Explain, PixelIsTheRenderedPixelWithSamplesFiltersAndAdaptiveBatches) {
     d.settings.filter = "gaussian";
     d.settings.sampler = "stratified";
     d.settings.adaptive_threshold = 0;
+    expect_pixels_reproduced(d, 30);
+}
+
+TEST(Explain, PixelIsTheRenderedPixelForThePathTracer) {
+    SceneDesc d = read_yaml_scene(scene_path("gallery/distribution.yaml"));
+    d.camera.width = 40;
+    d.camera.height = 24;
+    d.settings.integrator = "path";
+    d.settings.spp = 4;
+    d.settings.filter = "mitchell";
+    expect_pixels_reproduced(d, 40);
+    d.settings.adaptive_threshold = 0.1f;
+    d.settings.max_spp = 12;
+    d.settings.filter = "box";
     expect_pixels_reproduced(d, 30);
 }
 
@@ -205,13 +219,13 @@ TEST(Explain, BrokenSamplesAreCountedAndKeptOutOfTheImage) {
     RayStats stats;
     RenderOptions options;
     options.threads = 2;
-    DistributionIntegrator().render(*scene, film, options, &stats);
+    film = DistributionIntegrator().render_image(*scene, options, &stats);
     EXPECT_EQ(stats.problems[int(SampleProblem::NaN)], 64u);
     EXPECT_EQ(stats.first_problem_pixel[int(SampleProblem::NaN)], 0u);  // pixel (0, 0)
     for (const Color& c : film.pixels()) EXPECT_FALSE(std::isnan(c.r) || std::isnan(c.g));
     scene->materials[1].color = Color(-1, 0, 0);
     RayStats negative;
-    DistributionIntegrator().render(*scene, film, options, &negative);
+    film = DistributionIntegrator().render_image(*scene, options, &negative);
     EXPECT_EQ(negative.problems[int(SampleProblem::Negative)], 64u);
 }
 

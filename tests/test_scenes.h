@@ -2,11 +2,13 @@
 // Helpers for tests that build small scenes in code and render them.
 #pragma once
 
+#include <cmath>
+#include <functional>
 #include <memory>
 #include <string>
 
-#include "lucent/render/film.h"
 #include "lucent/render/distribution.h"
+#include "lucent/render/film.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent::testing {
@@ -38,13 +40,71 @@ inline ShapeDesc polygon_shape(std::vector<Point3f> points, const std::string& m
     return s;
 }
 
+inline SceneDesc camera_scene(int width, int height, float fov, Point3f from, Point3f at,
+                              Vector3f up, int spp) {
+    SceneDesc d;
+    d.source = "test";
+    d.camera.from = from;
+    d.camera.at = at;
+    d.camera.up = up;
+    d.camera.fov = fov;
+    d.camera.width = width;
+    d.camera.height = height;
+    d.background = Color(0);
+    d.settings.spp = spp;
+    return d;
+}
+
+inline MaterialDesc white_diffuse() {
+    MaterialDesc m;
+    m.name = "white";
+    m.ambient = 0;
+    m.diffuse = 1;
+    return m;
+}
+
+inline ShapeDesc ground_plane(const std::string& material) {
+    ShapeDesc p;
+    p.kind = ShapeDesc::Kind::Plane;
+    p.normal = Normal3f(0, 0, 1);
+    p.offset = 0;
+    p.material = material;
+    return p;
+}
+
+// Where the pinhole ray through image position (fx, fy) meets the plane z = 0.
+inline Point3f ground_point(const Scene& scene, float fx, float fy) {
+    Ray r = scene.camera.generate_ray(fx, fy);
+    return r.at(-r.o.z / r.d.z);
+}
+
+// The mean of f over an 8 x 8 grid in pixel (x, y): what the box filter's pixel shows.
+inline double pixel_mean(int x, int y, const std::function<double(float, float)>& f) {
+    double sum = 0;
+    for (int k = 0; k < 64; ++k) sum += f(x + (k % 8 + 0.5f) / 8, y + (k / 8 + 0.5f) / 8);
+    return sum / 64;
+}
+
+// Form factor from a point to a rectangle parallel to its surface, at height h, with the
+// rectangle [x0, x1] x [y0, y1] relative to the point: sums of corner rectangles (Howell C-11).
+inline double rect_form_factor(double x0, double x1, double y0, double y1, double h) {
+    auto corner = [&](double x, double y) {
+        double a = std::fabs(x) / h, b = std::fabs(y) / h;
+        double f = (a / std::sqrt(1 + a * a) * std::atan(b / std::sqrt(1 + a * a)) +
+                    b / std::sqrt(1 + b * b) * std::atan(a / std::sqrt(1 + b * b))) /
+                   (2 * M_PI);
+        return (x < 0 ? -f : f) * (y < 0 ? -1 : 1);
+    };
+    return corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0);
+}
+
 inline Film render(const SceneDesc& desc, int threads = 1, RayStats* stats = nullptr,
                    AccelKind accel = AccelKind::Bvh) {
     auto scene = build_scene(desc, accel);
     Film film(scene->camera.width(), scene->camera.height());
     RenderOptions options;
     options.threads = threads;
-    DistributionIntegrator().render(*scene, film, options, stats);
+    film = DistributionIntegrator().render_image(*scene, options, stats);
     return film;
 }
 

@@ -1,7 +1,8 @@
-# The Cornell box of Morgan McGuire's archive (public domain, ../shared/scenes/cornell) with its
-# own MTL materials: Kd colours, and Ke on the light quad, which makes the quad an area light
-# (its two triangles are sampled by area). The ambient term stands in for the light that would
-# bounce between the walls; path tracing would compute it.
+# The Cornell box of Morgan McGuire's archive (public domain, scenes/cornell) with its own MTL
+# materials: Kd colours, and Ke on the light quad, which makes the quad an area light (its two
+# triangles are sampled by area). For Whitted's recursion the ambient term stands in for the
+# light that bounces between the walls; the path tracer computes that light and ignores ambient:
+#   lucent render scenes/gallery/cornell.yaml -o cb.exr --integrator path --spp 256
 camera:
   from: [0, 1, 3.5]
   at: [0, 1, 0]
@@ -13,4 +14,4 @@ render:
   filter: mitchell
 shapes:
   - type: mesh
-    file: ../../../shared/scenes/cornell/CornellBox-Original.obj
+    file: ../cornell/CornellBox-Original.obj

@@ -43,6 +43,8 @@ struct Timings {
 
 std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings& t,
                        const RayStats& rays, int threads, uint64_t hash) {
+    uint64_t paths = 0;
+    for (uint64_t n : rays.path_length) paths += n;
     return fmt::format(
         "{{\n"
         "  \"scene\": \"{}\",\n"
@@ -60,6 +62,9 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "  \"sampler\": \"{}\",\n"
         "  \"filter\": \"{}\",\n"
         "  \"seed\": {},\n"
+        "  \"integrator\": \"{}\",\n"
+        "  \"paths\": {},\n"
+        "  \"roulette_ends\": {},\n"
         "  \"image_hash\": \"{:016x}\",\n"
         "  \"rays\": {{\n"
         "    \"camera\": {},\n"
@@ -79,10 +84,11 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         json_escape(args.scene), json_escape(args.output), t.wall, t.load, t.render,
         scene.camera.width(), scene.camera.height(), scene.shapes.size(), scene.lights.size(),
         threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
-        scene.settings.filter, scene.settings.seed, hash, rays.camera, rays.camera_hits, rays.shadow,
-        rays.shadow_blocked, rays.reflected, rays.refracted, rays.total(),
-        rays.problems[0], rays.problems[1], rays.problems[2], peak_memory_bytes(),
-        t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
+        scene.settings.filter, scene.settings.seed,
+        scene.settings.integrator.empty() ? "whitted" : scene.settings.integrator, paths,
+        rays.roulette_ends, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
+        rays.reflected, rays.refracted, rays.total(), rays.problems[0], rays.problems[1],
+        rays.problems[2], peak_memory_bytes(), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
 }
 
 }  // namespace
@@ -155,20 +161,9 @@ int run_info(const std::string& path) {
         return kExitBadInput;
     }
     const ShapeSet& s = scene->shapes;
-    Bounds3f bounds;
-    for (uint32_t i = 0; i < s.spheres.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Sphere, i)));
-    for (uint32_t i = 0; i < s.polygons.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Polygon, i)));
-    for (uint32_t i = 0; i < s.cones.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Cone, i)));
-    for (uint32_t i = 0; i < s.disks.size(); ++i) bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Disk, i)));
-    for (uint32_t i = 0; i < s.moving_spheres.size(); ++i)
-        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::MovingSphere, i)));
-    size_t moving_instances = 0;
-    for (const MeshInstance& inst : s.instances) {
-        for (const Point3f& p : s.meshes[inst.mesh].positions) bounds.extend(inst.world_from_object(p));
-        if (!inst.moving) continue;
-        ++moving_instances;  // the ends bound the whole motion: points move on straight lines
-        for (const Point3f& p : s.meshes[inst.mesh].positions) bounds.extend(inst.world_from_object_end(p));
-    }
+    Bounds3f bounds = shape_set_bounds(s);
+    size_t moving_instances = std::count_if(s.instances.begin(), s.instances.end(),
+                                            [](const MeshInstance& i) { return i.moving; });
     // Materials nothing refers to are worth a warning: usually a misspelt name.
     std::vector<int> uses(desc.materials.size(), 0);
     for (const ShapeDesc& d : desc.shapes)
@@ -247,6 +242,10 @@ SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string
                                                  desc.camera.width, desc.camera.height));
     if (args.max_depth) desc.settings.max_depth = *args.max_depth;
     apply_sampling_args(args, desc.settings);
+    if (desc.settings.integrator == "path" && desc.ambient_set && warnings)
+        warnings->push_back(desc.ambient_loc.to_string() +
+                            ": warning: 'ambient' is ignored by the path tracer, which computes "
+                            "the light that bounces between surfaces");
     return desc;
 }
 
@@ -259,6 +258,8 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.adaptive) settings.adaptive_threshold = *args.adaptive;
     if (args.max_spp) settings.max_spp = *args.max_spp;
     if (args.light_radius) settings.light_radius = *args.light_radius;
+    if (args.integrator) settings.integrator = *args.integrator;
+    if (args.clamp) settings.clamp = *args.clamp;
 }
 
 int run_render(const RenderArgs& args) {
@@ -309,7 +310,7 @@ int run_render(const RenderArgs& args) {
     Film film(scene->camera.width(), scene->camera.height());
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
-    DistributionIntegrator().render(*scene, film, options, &rays);
+    film = DistributionIntegrator().render_image(*scene, options, &rays);
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.
     AovBuffer aovs;

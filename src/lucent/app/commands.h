@@ -27,7 +27,8 @@ struct RenderArgs {
     // Sampling; unset options keep the scene's own `render:` settings.
     std::optional<int> spp, seed, max_spp;
     std::optional<std::string> sampler, filter;
-    std::optional<float> filter_radius, adaptive, light_radius;
+    std::optional<float> filter_radius, adaptive, light_radius, clamp;
+    std::optional<std::string> integrator;
     std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
 };
 

@@ -54,11 +54,57 @@ std::string material_name(const Scene& scene, int material) {
 
 std::string light_name(const Scene& scene, int light) {
     if (light >= 0 && light < int(scene.light_names.size())) return scene.light_names[light];
+    if (light >= 0 && light == scene.environment_choice()) return "the environment (background)";
+    if (light < 0) return "an emitter that is not a sampled light";
     return "light " + std::to_string(light);
 }
 
 // How far the next rays start from the hit point: p_error along the geometric normal.
 float spawn_offset(const SurfaceHit& hit) { return hit.p_error; }
+
+// The lobe of a BSDF sample in words: "reflection, diffuse".
+std::string lobe_name(uint32_t flags) {
+    std::string s = flags & kBsdfTransmission ? "transmission" : "reflection";
+    if (flags & kBsdfSpecular)
+        s += ", specular";
+    else if (flags & kBsdfGlossy)
+        s += ", glossy";
+    else if (flags & kBsdfDiffuse)
+        s += ", diffuse";
+    return s;
+}
+
+// What the path tracer did where this segment ended.
+void path_text(const Scene& scene, const RayNode& n, const std::string& pad, std::string& out) {
+    const PathRecord& p = n.path;
+    if (p.emission)
+        out += fmt::format("{}    emits {} from {}, MIS weight {}: adds {}\n", pad, vec(p.emitted),
+                           light_name(scene, p.emission_light), num(p.emission_weight),
+                           vec(p.emission_contribution));
+    if (p.vertex)
+        out += fmt::format("{}    BSDF {}, path throughput {}\n", pad, p.bsdf, vec(p.throughput));
+    if (p.light_sample) {
+        std::string target =
+            p.sample.infinite ? "direction " + vec(p.sample.wi) : "point " + vec(p.sample.target);
+        out += fmt::format(
+            "{}    light sample: {} (chosen with probability {}), {}, pdf {}{}: {}"
+            "\n",
+            pad, light_name(scene, p.light), num(p.light_pmf), target, num(p.sample.pdf),
+            p.sample.delta ? " (a delta light)" : "",
+            p.light_visible ? fmt::format("visible, MIS weight {}, adds {}", num(p.light_weight),
+                                          vec(p.light_contribution))
+                            : std::string("blocked"));
+    }
+    if (p.scattered)
+        out += fmt::format("{}    BSDF sample: direction {} ({}), f {}, pdf {}; throughput {}\n",
+                           pad, vec(p.direction), lobe_name(p.scatter.flags), vec(p.scatter.f),
+                           num(p.scatter.pdf), vec(p.throughput_after));
+    if (p.roulette)
+        out += fmt::format("{}    Russian roulette: ends the path with probability {}: {}\n", pad,
+                           num(p.roulette_q),
+                           p.survived ? "survives, throughput divided by " + num(1 - p.roulette_q)
+                                      : std::string("the path ends here"));
+}
 
 void text_node(const Scene& scene, const std::vector<RayNode>& nodes, int index, int indent,
                std::string& out) {
@@ -67,7 +113,12 @@ void text_node(const Scene& scene, const std::vector<RayNode>& nodes, int index,
     out += fmt::format("{}[{}] {} ray, depth {}, from {} along {}, weight {}\n", pad, index + 1,
                        ray_kind_name(n.kind), n.depth, vec(n.ray.o), vec(n.ray.d), vec(n.weight));
     if (!n.has_hit) {
-        out += fmt::format("{}    misses everything: background {}\n", pad, vec(n.radiance));
+        if (n.is_path) {
+            out += fmt::format("{}    misses everything\n", pad);
+            path_text(scene, n, pad, out);
+        } else {
+            out += fmt::format("{}    misses everything: background {}\n", pad, vec(n.radiance));
+        }
         return;
     }
     const SurfaceHit& h = n.hit;
@@ -78,6 +129,7 @@ void text_node(const Scene& scene, const std::vector<RayNode>& nodes, int index,
         side += n.entering ? ", entering" : ", leaving";
     out += fmt::format("{}    point {}, normal {} ({}), next rays start {} off the surface\n", pad,
                        vec(h.p), vec(n.normal), side, num(spawn_offset(h)));
+    if (n.is_path) path_text(scene, n, pad, out);
     for (const ShadowRecord& s : n.shadows) {
         std::string what;
         if (!s.traced)
@@ -145,6 +197,49 @@ void json_node(const Scene& scene, const std::vector<RayNode>& nodes, int index,
             "{}  \"transmitted\": {},\n",
             pad, jvec(n.local), pad, jvec(n.kr), pad, jvec(n.reflected), pad, jvec(n.kt), pad,
             jvec(n.transmitted));
+    if (n.is_path) {
+        const PathRecord& p = n.path;
+        out += fmt::format("{}  \"path\": {{", pad);
+        std::string sep;
+        if (p.emission) {
+            out += fmt::format(
+                "\"emission\": {{\"light\": \"{}\", \"light_index\": {}, "
+                "\"radiance\": {}, \"mis_weight\": {}, \"contribution\": {}}}",
+                json_escape(light_name(scene, p.emission_light)), p.emission_light, jvec(p.emitted),
+                jnum(p.emission_weight), jvec(p.emission_contribution));
+            sep = ", ";
+        }
+        if (p.vertex) {
+            out += sep +
+                   fmt::format("\"bsdf\": \"{}\", \"throughput\": {}", p.bsdf, jvec(p.throughput));
+            sep = ", ";
+        }
+        if (p.light_sample) {
+            out += sep + fmt::format(
+                             "\"light_sample\": {{\"light\": \"{}\", \"light_index\": {}, "
+                             "\"pmf\": {}, \"target\": {}, \"direction\": {}, \"pdf\": {}, "
+                             "\"delta\": {}, \"radiance\": {}, \"visible\": {}, "
+                             "\"mis_weight\": {}, \"contribution\": {}}}",
+                             json_escape(light_name(scene, p.light)), p.light, jnum(p.light_pmf),
+                             p.sample.infinite ? "null" : jvec(p.sample.target), jvec(p.sample.wi),
+                             jnum(p.sample.pdf), p.sample.delta ? "true" : "false",
+                             jvec(p.sample.L), p.light_visible ? "true" : "false",
+                             jnum(p.light_weight), jvec(p.light_contribution));
+            sep = ", ";
+        }
+        if (p.scattered) {
+            out += sep + fmt::format(
+                             "\"scatter\": {{\"direction\": {}, \"lobe\": \"{}\", "
+                             "\"f\": {}, \"pdf\": {}, \"throughput\": {}}}",
+                             jvec(p.direction), lobe_name(p.scatter.flags), jvec(p.scatter.f),
+                             jnum(p.scatter.pdf), jvec(p.throughput_after));
+            sep = ", ";
+        }
+        if (p.roulette)
+            out += sep + fmt::format("\"roulette\": {{\"q\": {}, \"survived\": {}}}",
+                                     jnum(p.roulette_q), p.survived ? "true" : "false");
+        out += "},\n";
+    }
     out += fmt::format("{}  \"radiance\": {},\n{}  \"children\": [", pad, jvec(n.radiance), pad);
     for (size_t i = 0; i < n.children.size(); ++i) {
         out += i ? ", " : "";
@@ -337,8 +432,12 @@ int run_explain(const ExplainArgs& args) {
     Color sample = trace_pixel_sample(*scene, plan, sampler, args.x, args.y, args.sample, &film,
                                       stats, &tree);
     Color pixel = render_one_pixel(*scene, args.x, args.y, stats);
-    std::string how = fmt::format("{} sample{} per pixel, {} filter", plan.spp,
-                                  plan.spp == 1 ? "" : "s", filter_name(plan.filter.kind));
+    std::string how =
+        fmt::format("{}, {} sample{} per pixel, {} filter", plan.estimator->name, plan.spp,
+                    plan.spp == 1 ? "" : "s", filter_name(plan.filter.kind));
+    if (scene->settings.integrator == "path")
+        how += fmt::format(", at most {} segments, roulette from segment {}",
+                           scene->settings.max_depth, scene->settings.rr_depth);
     if (plan.adaptive_threshold > 0) how += fmt::format(", adaptive up to {}", plan.max_spp);
     if (args.json) {
         std::string out = "{\n";

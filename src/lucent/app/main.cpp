@@ -47,6 +47,14 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
     cmd->add_option("--max-spp", args.max_spp,
                     "Most samples an adaptively refined pixel takes (default: 16 x spp)")
         ->check(CLI::Range(1, 1 << 20));
+    cmd->add_option("--integrator", args.integrator,
+                    "How each sample is estimated: whitted (Whitted's recursion, default) or "
+                    "path (path tracing: global illumination)")
+        ->check(CLI::IsMember({"whitted", "path"}));
+    cmd->add_option("--clamp", args.clamp,
+                    "Path tracing: clamp each sample's largest channel to this (default: none; "
+                    "biased, trades fireflies for energy)")
+        ->check(CLI::Range(0.0f, 1e30f));
     cmd->add_option("--light-radius", args.light_radius,
                     "Turn point lights into spheres of this radius, for soft shadows")
         ->check(CLI::Range(0.0f, 1e30f));

@@ -47,6 +47,8 @@ std::string explain_command(const RenderArgs& a, int x, int y) {
     if (a.adaptive) cmd += fmt::format(" --adaptive {}", *a.adaptive);
     if (a.max_spp) cmd += fmt::format(" --max-spp {}", *a.max_spp);
     if (a.light_radius) cmd += fmt::format(" --light-radius {}", *a.light_radius);
+    if (a.integrator) cmd += " --integrator " + *a.integrator;
+    if (a.clamp) cmd += fmt::format(" --clamp {}", *a.clamp);
     if (a.accel != "bvh") cmd += " --accel " + a.accel;
     return cmd;
 }
@@ -55,9 +57,9 @@ std::string render_report(const RenderArgs& args, const Scene& scene, const Rend
                           const RayStats& rays, int threads, uint64_t image_hash) {
     const RenderSettings& s = scene.settings;
     std::string out = fmt::format(
-        "lucent: {} -> {} ({} x {}, {} spp, {} sampler, {} filter, {} threads)\n",
-        args.scene, args.output, scene.camera.width(), scene.camera.height(), s.spp, s.sampler,
-        s.filter, threads);
+        "lucent: {} -> {} ({} x {}, {}, {} spp, {} sampler, {} filter, {} threads)\n", args.scene,
+        args.output, scene.camera.width(), scene.camera.height(),
+        s.integrator.empty() ? "whitted" : s.integrator, s.spp, s.sampler, s.filter, threads);
     out += fmt::format("  time     load {:.3f} s, build {:.3f} s, render {:.3f} s, write {:.3f} s: "
                        "{:.3f} s\n",
                        t.load, t.build, t.render, t.write, t.wall);
@@ -67,6 +69,19 @@ std::string render_report(const RenderArgs& args, const Scene& scene, const Rend
         count(rays.total()), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0,
         count(rays.camera), count(rays.camera_hits), count(rays.shadow),
         count(rays.shadow_blocked), count(rays.reflected), count(rays.refracted));
+    uint64_t paths = 0;
+    for (uint64_t n : rays.path_length) paths += n;
+    if (paths > 0) {
+        // Paths by their number of segments: how deep the light bounced, and what roulette cut.
+        std::string line =
+            fmt::format("  paths    {}, ended by roulette {:.1f}%; by segments:", count(paths),
+                        100.0 * rays.roulette_ends / paths);
+        for (int i = 1; i < kPathLengthBins; ++i)
+            if (rays.path_length[i] > 0)
+                line += fmt::format(" {}{} {:.1f}%", i, i == kPathLengthBins - 1 ? "+" : "",
+                                    100.0 * rays.path_length[i] / paths);
+        out += line + "\n";
+    }
     out += fmt::format("  memory   peak {:.1f} MiB\n", peak_memory_bytes() / (1024.0 * 1024.0));
     out += fmt::format("  image    hash {:016x}\n", image_hash);
     static const char* const kNames[] = {"NaN", "infinite", "negative"};

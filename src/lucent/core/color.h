@@ -24,6 +24,9 @@ constexpr Color operator*(float s, const Color& a) { return a * s; }
 constexpr Color operator/(const Color& a, float s) { return {a.r / s, a.g / s, a.b / s}; }
 inline Color& operator+=(Color& a, const Color& b) { return a = a + b; }
 inline Color& operator*=(Color& a, const Color& b) { return a = a * b; }
+/// Rec. 709 luminance of linear RGB.
+constexpr float luminance(const Color& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
+
 constexpr bool operator==(const Color& a, const Color& b) {
     return a.r == b.r && a.g == b.g && a.b == b.b;
 }

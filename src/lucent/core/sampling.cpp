@@ -226,4 +226,44 @@ Point3f sample_spherical_rectangle(const SphericalRectangle& rect, Point2f u) {
             float(rect.ref[2] + xu * ax[2] + yv * ay[2] + z0 * az[2])};
 }
 
+AliasTable::AliasTable(const std::vector<float>& weights) {
+    double total = 0;
+    for (float w : weights) total += std::max(0.0f, w);
+    if (!(total > 0)) return;
+    size_t n = weights.size();
+    m_pmf.resize(n);
+    m_threshold.assign(n, 1.0f);
+    m_alias.resize(n);
+    std::vector<double> scaled(n);
+    std::vector<uint32_t> small, large;
+    for (size_t i = 0; i < n; ++i) {
+        m_pmf[i] = float(std::max(0.0f, weights[i]) / total);
+        scaled[i] = std::max(0.0f, weights[i]) / total * n;
+        m_alias[i] = uint32_t(i);
+        (scaled[i] < 1 ? small : large).push_back(uint32_t(i));
+    }
+    // Each small bin is topped up from a large one, which may then become small.
+    while (!small.empty() && !large.empty()) {
+        uint32_t s = small.back(), l = large.back();
+        small.pop_back();
+        m_threshold[s] = float(scaled[s]);
+        m_alias[s] = l;
+        scaled[l] -= 1 - scaled[s];
+        if (scaled[l] < 1) {
+            large.pop_back();
+            small.push_back(l);
+        }
+    }
+    // What is left is full up to rounding.
+    for (uint32_t i : small) m_threshold[i] = 1;
+    for (uint32_t i : large) m_threshold[i] = 1;
+}
+
+uint32_t AliasTable::sample(float u) const {
+    float scaled = u * float(m_pmf.size());
+    uint32_t bin = std::min(uint32_t(scaled), uint32_t(m_pmf.size() - 1));
+    float rest = scaled - float(bin);
+    return rest < m_threshold[bin] ? bin : m_alias[bin];
+}
+
 }  // namespace lucent

@@ -2,6 +2,9 @@
 // Warping functions: uniform samples in [0,1)^2 to points and directions of known density.
 #pragma once
 
+#include <cstdint>
+#include <vector>
+
 #include "lucent/core/math.h"
 #include "lucent/core/vector.h"
 
@@ -81,5 +84,26 @@ float solid_angle(const SphericalRectangle& rect);
 /// A point on the rectangle whose direction from ref is uniform in solid angle (pdf 1/solid_angle);
 /// for a degenerate rectangle, a point uniform in area (pdf 1/area).
 Point3f sample_spherical_rectangle(const SphericalRectangle& rect, Point2f u);
+
+/// Walker's alias method (Vose's construction): picks index i with probability w_i / sum w in
+/// constant time, whatever the number of entries.
+class AliasTable {
+public:
+    AliasTable() = default;
+    /// From non-negative weights; all zero (or none) leaves the table empty.
+    explicit AliasTable(const std::vector<float>& weights);
+
+    bool empty() const { return m_pmf.empty(); }
+    size_t size() const { return m_pmf.size(); }
+    /// The probability of index i.
+    float pmf(size_t i) const { return m_pmf[i]; }
+    /// The index for u in [0, 1); the table must not be empty.
+    uint32_t sample(float u) const;
+
+private:
+    std::vector<float> m_pmf;
+    std::vector<float> m_threshold;  // below it the bin's own index, else its alias
+    std::vector<uint32_t> m_alias;
+};
 
 }  // namespace lucent

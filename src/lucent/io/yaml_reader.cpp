@@ -3,6 +3,7 @@
 // nothing read (a misspelt key should never be silently ignored).
 #include "lucent/io/yaml_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -11,7 +12,9 @@
 #include <fmt/format.h>
 #include <yaml-cpp/yaml.h>
 
+#include "lucent/bsdf/bsdf.h"
 #include "lucent/io/file_io.h"
+#include "lucent/render/estimator.h"
 
 namespace lucent {
 namespace {
@@ -44,7 +47,11 @@ public:
             fail(root, "the scene has no 'camera'");
         }
         if (auto n = keys.get("background")) desc.background = color(n);
-        if (auto n = keys.get("ambient")) desc.ambient = color(n);
+        if (auto n = keys.get("ambient")) {
+            desc.ambient = color(n);
+            desc.ambient_set = true;
+            desc.ambient_loc = loc(n);
+        }
         if (auto n = keys.get("render")) {
             Keys r(*this, n, "render");
             if (auto v = r.get("max_depth")) desc.settings.max_depth = integer(v, 1, 1000);
@@ -71,6 +78,14 @@ public:
             if (auto v = r.get("adaptive")) st.adaptive_threshold = number(v, 0, 100);
             if (auto v = r.get("max_spp")) st.max_spp = integer(v, 1, 1 << 20);
             if (auto v = r.get("light_radius")) st.light_radius = number(v, 0);
+            if (auto v = r.get("integrator")) {
+                st.integrator = string(v);
+                if (!find_estimator(st.integrator))
+                    fail(v, "unknown integrator '" + st.integrator +
+                                "' (known: " + estimator_names() + ")");
+            }
+            if (auto v = r.get("clamp")) st.clamp = number(v, 0);
+            if (auto v = r.get("rr_depth")) st.rr_depth = integer(v, 1, 1000);
         }
         parse_entities(keys, desc);
         return desc;
@@ -363,11 +378,118 @@ private:
         desc.textures.push_back(t);
     }
 
+    // A physically based material: the keys of its type; keys of other types are warned about.
+    void parse_typed_material(Keys& k, MaterialDesc& m) {
+        struct TypeKeys {
+            const char* type;
+            std::vector<std::string> keys;
+        };
+        static const std::vector<TypeKeys> kTypes = {
+            {"diffuse", {"color", "texture"}},
+            {"conductor",
+             {"color", "texture", "roughness", "roughness_texture", "metal", "eta", "k"}},
+            {"dielectric", {"color", "texture", "roughness", "roughness_texture", "ior"}},
+            {"thin_dielectric", {"ior"}},
+            {"plastic", {"color", "texture", "roughness", "roughness_texture", "ior"}},
+            {"principled",
+             {"color", "texture", "roughness", "roughness_texture", "ior", "metallic",
+              "metallic_texture", "transmission"}},
+        };
+        // Every type also emits and may be two-sided.
+        static const std::vector<std::string> kCommon = {"name", "type", "emission",
+                                                         "emission_texture", "two_sided"};
+        static const std::vector<std::string> kWhitted = {
+            "ambient",
+            "diffuse",
+            "specular",
+            "shininess",
+            "reflection",
+            "fresnel",
+            "transmission_roughness",
+            "specular_texture",
+            "diffuse_texture",
+            "reflection_texture",
+            "transmission_texture",
+            "shininess_texture",
+        };
+        const TypeKeys* t = nullptr;
+        std::string known;
+        for (const TypeKeys& tk : kTypes) {
+            if (m.type == tk.type) t = &tk;
+            known += std::string(known.empty() ? "" : ", ") + tk.type;
+        }
+        if (!t)
+            fail(k.get("type"), "unknown material type '" + m.type + "' (known: " + known + ")");
+        auto allowed = [&](const std::string& key) {
+            return std::find(t->keys.begin(), t->keys.end(), key) != t->keys.end() ||
+                   std::find(kCommon.begin(), kCommon.end(), key) != kCommon.end();
+        };
+        for (const auto& kv : k.node()) {
+            if (!kv.first.IsScalar()) continue;
+            const std::string& key = kv.first.Scalar();
+            if (allowed(key)) continue;
+            bool other_type = std::find(kWhitted.begin(), kWhitted.end(), key) != kWhitted.end();
+            std::string owner = other_type ? "Whitted's materials (no type)" : "";
+            for (const TypeKeys& tk : kTypes)
+                if (std::find(tk.keys.begin(), tk.keys.end(), key) != tk.keys.end()) {
+                    owner += std::string(owner.empty() ? "type " : ", ") + tk.type;
+                    other_type = true;
+                }
+            if (!other_type) continue;  // left to the unknown-key warning
+            k.get(key);
+            warn(kv.first, fmt::format("key '{}' does not apply to a material of type '{}' (it "
+                                       "belongs to {}; ignored)",
+                                       key, m.type, owner));
+        }
+        if (auto v = k.get("color")) m.color = color(v);
+        if (auto v = k.get("texture")) m.texture = string(v);
+        if (auto v = k.get("roughness")) m.roughness = number(v, 0, 1);
+        if (auto v = k.get("roughness_texture")) m.roughness_texture = string(v);
+        if (auto v = k.get("ior")) {
+            m.ior = number(v);
+            if (!(m.ior > 0))
+                fail(v, fmt::format("index of refraction must be > 0, got {}", m.ior));
+        } else if (m.type != "conductor" && m.type != "diffuse") {
+            m.ior = 1.5f;
+        }
+        if (auto v = k.get("metal")) {
+            m.metal = string(v);
+            Color eta, kk;
+            if (!conductor_preset(m.metal.c_str(), &eta, &kk))
+                fail(v,
+                     "unknown metal '" + m.metal + "' (known: " + conductor_preset_names() + ")");
+        }
+        auto eta = k.get("eta"), kk = k.get("k");
+        if (eta || kk) {
+            if (!eta || !kk) fail(eta ? eta : kk, "a conductor needs both 'eta' and 'k'");
+            m.eta = color(eta);
+            m.k = color(kk);
+            if (!(m.eta.r > 0 && m.eta.g > 0 && m.eta.b > 0))
+                fail(eta, "a conductor's eta must be > 0");
+            m.has_eta_k = true;
+        }
+        if (auto v = k.get("metallic")) m.metallic = number(v, 0, 1);
+        if (auto v = k.get("metallic_texture")) m.metallic_texture = string(v);
+        if (auto v = k.get("transmission")) m.transmission_weight = number(v, 0, 1);
+        if (auto v = k.get("emission")) m.emission = color(v);
+        if (auto v = k.get("emission_texture")) m.emission_texture = string(v);
+        if (auto v = k.get("two_sided")) {
+            m.two_sided = boolean(v);
+            m.two_sided_set = true;
+        }
+    }
+
     void parse_material(const YAML::Node& n, SceneDesc& desc) {
         Keys k(*this, n, "material");
         MaterialDesc m;
         m.loc = loc(n);
         m.name = string(k.require("name"));
+        if (auto v = k.get("type")) {
+            m.type = string(v);
+            parse_typed_material(k, m);
+            desc.materials.push_back(m);
+            return;
+        }
         if (auto v = k.get("color")) m.color = color(v);
         if (auto v = k.get("texture")) m.texture = string(v);
         if (auto v = k.get("specular_texture")) m.specular_texture = string(v);
@@ -385,7 +507,10 @@ private:
             m.ior = number(v);
             if (m.ior <= 0) fail(v, fmt::format("index of refraction must be > 0, got {}", m.ior));
         }
-        if (auto v = k.get("two_sided")) m.two_sided = boolean(v);
+        if (auto v = k.get("two_sided")) {
+            m.two_sided = boolean(v);
+            m.two_sided_set = true;
+        }
         if (auto v = k.get("fresnel")) m.fresnel = boolean(v);
         if (auto v = k.get("emission")) m.emission = color(v);
         if (auto v = k.get("roughness")) m.roughness = number(v, 0, 1);

@@ -156,8 +156,6 @@ Color id_color(int id) {
     return Color(channel(0), channel(8), channel(16));
 }
 
-float luminance(const Color& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
-
 Film heat_map(const AovBuffer& aovs, AovKind kind) {
     // Depth ranges over the hits (the background stays black); counts start at 0.
     bool depth = kind == AovKind::Depth;

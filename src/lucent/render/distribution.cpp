@@ -12,7 +12,6 @@
 
 #include "lucent/core/parallel.h"
 #include "lucent/render/progress.h"
-#include "lucent/render/whitted.h"
 #include "lucent/scene/scene.h"
 
 namespace lucent {
@@ -20,29 +19,14 @@ namespace {
 
 constexpr int kTileSize = 16;
 
-// A filter-weighted sum of samples for one pixel.
-struct Accumulator {
-    Color sum;
-    float weight = 0;
-
-    void add(const Color& L, float w) {
-        sum += L * w;
-        weight += w;
-    }
-    void add(const Accumulator& o) {
-        sum += o.sum;
-        weight += o.weight;
-    }
-    // Adds the sample at image position p with the filter's weight for pixel (x, y).
-    void add_sample(const FilterTable& filter, int x, int y, Point2f p, const Color& L) {
-        float wy = filter.evaluate_1d(y + 0.5f - p.y);
-        if (wy == 0) return;
-        float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
-        if (w != 0) add(L, w);
-    }
-    // The pixel's value. Mitchell's negative lobes can cancel a weight: such a pixel stays black.
-    Color value() const { return std::fabs(weight) > 1e-12f ? sum / weight : Color(0); }
-};
+// Adds the sample at image position p with the filter's weight for pixel (x, y).
+inline void add_sample(PixelSum& pixel, const FilterTable& filter, int x, int y, Point2f p,
+                       const Color& L) {
+    float wy = filter.evaluate_1d(y + 0.5f - p.y);
+    if (wy == 0) return;
+    float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
+    if (w != 0) pixel.add(L, w);
+}
 
 // The pixels [x0, x1) x [y0, y1) of tile number `tile`, tiles numbered row by row.
 struct TileRect {
@@ -57,7 +41,7 @@ TileRect tile_rect(int tile, int tiles_x, int width, int height) {
 struct TileBuffer {
     int x0 = 0, y0 = 0;  // image position of the buffer's first pixel (may be negative)
     int size = 0;        // buffer edge in pixels
-    std::vector<Accumulator> pixels;
+    std::vector<PixelSum> pixels;
 };
 
 // Running mean and variance of a pixel's sample luminance (Welford), for adaptive refinement.
@@ -78,8 +62,6 @@ struct Spread {
         return std::sqrt(variance / n) / std::max(mean, 0.05);
     }
 };
-
-float luminance(const Color& c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; }
 
 bool is_finite(const Color& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
@@ -105,6 +87,10 @@ SamplingPlan make_sampling_plan(const RenderSettings& s) {
     plan.adaptive_threshold = s.adaptive_threshold;
     plan.max_spp = s.adaptive_threshold > 0 ? (s.max_spp > 0 ? s.max_spp : 16 * s.spp) : s.spp;
     plan.max_spp = std::max(plan.max_spp, plan.spp);
+    plan.estimator = s.integrator.empty() ? &default_estimator() : find_estimator(s.integrator);
+    if (!plan.estimator)
+        throw std::invalid_argument("unknown integrator '" + s.integrator +
+                                    "' (known: " + estimator_names() + ")");
     return plan;
 }
 
@@ -135,7 +121,7 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
     Ray ray = scene.camera.generate_ray(film, lens, u_time);
     ++stats.camera;
     if (observer) observer->begin_ray(RayKind::Camera, ray, 1, Color(1));
-    Color L = trace_whitted(scene, ray, 1, Color(1), sampler, stats, observer);
+    Color L = plan.estimator->li(scene, ray, sampler, stats, observer);
     if (observer) observer->end_ray(L);
     stats.sample_dimensions += sampler.dimension() - (scene.camera.has_lens() ? 0 : 2) -
                                (scene.camera.has_shutter() ? 0 : 1);
@@ -189,24 +175,31 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
     const int tiles_y = (height + kTileSize - 1) / kTileSize;
     Sampler sampler(plan.sampler, plan.spp, plan.seed);
     // The render's order exactly: tiles in order, each summed on its own, then added in.
-    Accumulator total;
+    PixelSum total;
     for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
         TileRect t = tile_rect(tile, tiles_x, width, height);
         if (t.x1 + reach <= px || t.x0 - reach > px || t.y1 + reach <= py || t.y0 - reach > py)
             continue;
-        Accumulator in_tile;
+        PixelSum in_tile;
         for (int y = std::max(t.y0, py - reach); y < std::min(t.y1, py + reach + 1); ++y)
             for (int x = std::max(t.x0, px - reach); x < std::min(t.x1, px + reach + 1); ++x)
                 sample_pixel(scene, plan, sampler, x, y, stats, [&](Point2f p, const Color& L) {
-                    in_tile.add_sample(filter, px, py, p, L);
+                    add_sample(in_tile, filter, px, py, p, L);
                 });
         total.add(in_tile);
     }
     return total.value();
 }
 
-void DistributionIntegrator::render(const Scene& scene, Film& film, const RenderOptions& options,
-                                    RayStats* stats) const {
+Film Integrator::render_image(const Scene& scene, const RenderOptions& options,
+                              RayStats* stats) const {
+    SampleFilm sums(scene.camera.width(), scene.camera.height());
+    render(scene, sums, options, stats);
+    return sums.develop();
+}
+
+void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,
+                                    const RenderOptions& options, RayStats* stats) const {
     const SamplingPlan plan = make_sampling_plan(scene.settings);
     const FilterTable filter(plan.filter);
     const int reach = filter_reach(filter);
@@ -228,11 +221,11 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
             TileRect t = tile_rect(tile, tiles_x, width, height);
             for (int y = t.y0; y < t.y1; ++y)
                 for (int x = t.x0; x < t.x1; ++x) {
-                    Accumulator a;
+                    PixelSum& a = film.at(x, y);
+                    a = PixelSum();
                     sample_pixel(scene, plan, sampler, x, y, local, [&](Point2f p, const Color& L) {
-                        a.add_sample(filter, x, y, p, L);
+                        add_sample(a, filter, x, y, p, L);
                     });
-                    film.at(x, y) = a.value();
                 }
             progress.tick();
         });
@@ -244,7 +237,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
 
     // Sums for the whole image. Tiles are merged into it strictly in tile order, whichever
     // thread finishes first, so every pixel adds its overlapping contributions in one order.
-    std::vector<Accumulator> image(size_t(width) * height);
+    film = SampleFilm(width, height);
     std::vector<std::unique_ptr<TileBuffer>> finished(tiles);
     int next_to_merge = 0;
     std::mutex merge_mutex;
@@ -255,7 +248,7 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
             for (int bx = 0; bx < b.size; ++bx) {
                 int x = b.x0 + bx;
                 if (x < 0 || x >= width) continue;
-                image[size_t(y) * width + x].add(b.pixels[size_t(by) * b.size + bx]);
+                film.at(x, y).add(b.pixels[size_t(by) * b.size + bx]);
             }
         }
     };
@@ -305,8 +298,6 @@ void DistributionIntegrator::render(const Scene& scene, Film& film, const Render
     });
     progress.finish();
 
-    for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width; ++x) film.at(x, y) = image[size_t(y) * width + x].value();
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
 }

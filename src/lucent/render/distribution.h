@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "lucent/render/estimator.h"
 #include "lucent/render/filter.h"
 #include "lucent/render/integrator.h"
 #include "lucent/render/ray_observer.h"
@@ -23,17 +24,20 @@ struct SamplingPlan {
     Filter filter;
     float adaptive_threshold = 0;  ///< 0: every pixel takes spp samples.
     int max_spp = 1;
+    const Estimator* estimator = nullptr;  ///< Never null once made.
 };
 
-/// The plan for the settings; throws std::invalid_argument naming a bad sampler or filter.
+/// The plan for the settings; throws std::invalid_argument naming a bad sampler, filter or
+/// integrator.
 SamplingPlan make_sampling_plan(const RenderSettings& settings);
 
-/// The pixel loop of Lucent: every pixel sample is traced by Whitted's recursion and splatted
-/// through the filter into the pixels around it. With one sample per pixel and the box filter
-/// this is Whitted's tracer through the pixel centres, exactly.
+/// The pixel loop of Lucent: every pixel sample is traced by the scene's estimator (Whitted's
+/// recursion, or the path tracer) and splatted through the filter into the pixels around it.
+/// With one sample per pixel, the box filter and Whitted's estimator this is Whitted's tracer
+/// through the pixel centres, exactly.
 class DistributionIntegrator final : public Integrator {
 public:
-    void render(const Scene& scene, Film& film, const RenderOptions& options,
+    void render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                 RayStats* stats) const override;
 };
 

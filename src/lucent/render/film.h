@@ -1,13 +1,59 @@
 // SPDX-License-Identifier: MIT
-// The image being rendered: linear RGB floats, one per pixel, row 0 at the top.
+// The image being rendered: linear RGB floats, one per pixel, row 0 at the top; and the sums it
+// is developed from, which merge in a fixed order.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 #include <vector>
 
 #include "lucent/core/color.h"
 
 namespace lucent {
+
+/// A filter-weighted sum of radiance samples for one pixel, and the sum of their weights.
+struct PixelSum {
+    Color sum;
+    float weight = 0;
+
+    void add(const Color& L, float w) {
+        sum += L * w;
+        weight += w;
+    }
+    void add(const PixelSum& o) {
+        sum += o.sum;
+        weight += o.weight;
+    }
+    /// The pixel's value. Mitchell's negative lobes can cancel a weight: such a pixel stays black.
+    Color value() const { return std::fabs(weight) > 1e-12f ? sum / weight : Color(0); }
+};
+
+class Film;
+
+/// Per-pixel sums of weighted radiance and weights (pbrt-v4's RGBFilm, Nori's ImageBlock): what
+/// renders of parts of an image (tiles, sample batches, threads, processes) produce and merge.
+/// Sums added in the same order give the same bits, so merging in a fixed order makes the image
+/// independent of who computed which part.
+class SampleFilm {
+public:
+    SampleFilm(int width, int height)
+        : m_width(width), m_height(height), m_pixels(size_t(width) * height) {}
+
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+    PixelSum& at(int x, int y) { return m_pixels[size_t(y) * m_width + x]; }
+    const PixelSum& at(int x, int y) const { return m_pixels[size_t(y) * m_width + x]; }
+    const std::vector<PixelSum>& pixels() const { return m_pixels; }
+
+    /// Adds another film's sums pixel by pixel (the films must have the same size).
+    void merge(const SampleFilm& other);
+    /// The image: each pixel's weighted mean.
+    Film develop() const;
+
+private:
+    int m_width, m_height;
+    std::vector<PixelSum> m_pixels;
+};
 
 class Film {
 public:

@@ -14,6 +14,9 @@ struct Scene;
 /// Samples that cannot be right: NaN and infinite ones are dropped, negative ones kept.
 enum class SampleProblem { NaN = 0, Infinite, Negative };
 
+/// Path lengths the report tells apart; longer paths share the last bin.
+inline constexpr int kPathLengthBins = 17;
+
 /// Rays traced, by kind (the quantities SPD's statistics table reports), and broken samples.
 struct RayStats {
     uint64_t camera = 0;
@@ -23,6 +26,10 @@ struct RayStats {
     uint64_t reflected = 0;
     uint64_t refracted = 0;
     uint64_t sample_dimensions = 0;  ///< Random numbers drawn from the sampler, all samples.
+    /// Path tracing: paths by their number of segments (bin 0 unused), and those that Russian
+    /// roulette ended.
+    uint64_t path_length[kPathLengthBins] = {};
+    uint64_t roulette_ends = 0;
     uint64_t problems[3] = {0, 0, 0};  ///< Samples by SampleProblem.
     /// The first pixel (in scan order) with each problem, as y * 2^32 + x; ~0 for none.
     uint64_t first_problem_pixel[3] = {~uint64_t(0), ~uint64_t(0), ~uint64_t(0)};
@@ -42,6 +49,8 @@ struct RayStats {
         reflected += o.reflected;
         refracted += o.refracted;
         sample_dimensions += o.sample_dimensions;
+        for (int i = 0; i < kPathLengthBins; ++i) path_length[i] += o.path_length[i];
+        roulette_ends += o.roulette_ends;
         for (int i = 0; i < 3; ++i) {
             problems[i] += o.problems[i];
             first_problem_pixel[i] = std::min(first_problem_pixel[i], o.first_problem_pixel[i]);
@@ -55,12 +64,14 @@ struct RenderOptions {
     bool progress = false;  ///< Draw a progress bar with ETA on stderr.
 };
 
-/// A rendering algorithm: fills every pixel of the film from the scene.
+/// A rendering algorithm: fills the sums of every pixel of the film from the scene.
 class Integrator {
 public:
     virtual ~Integrator() = default;
-    virtual void render(const Scene& scene, Film& film, const RenderOptions& options,
+    virtual void render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                         RayStats* stats) const = 0;
+    /// Renders and develops the image.
+    Film render_image(const Scene& scene, const RenderOptions& options, RayStats* stats) const;
 };
 
 }  // namespace lucent

@@ -3,6 +3,7 @@
 // passes none, and pays one null test per event.
 #pragma once
 
+#include "lucent/bsdf/bsdf.h"
 #include "lucent/core/color.h"
 #include "lucent/core/ray.h"
 #include "lucent/geometry/primitive.h"
@@ -36,6 +37,29 @@ public:
                        const Color& kt, const Color& transmitted) = 0;
     /// The ray begun last returns this radiance.
     virtual void end_ray(const Color& radiance) = 0;
+
+    // The path tracer's events, one path per sample: for each vertex, path_vertex, then its
+    // light sample, then the BSDF sample and roulette; emission where a segment ends on an
+    // emitter (or the environment); path_end with the sample's radiance. No-ops by default.
+    /// Segment `segment` (the eye ray is 1) hit; throughput is the path's weight so far.
+    virtual void path_vertex(int /*segment*/, const SurfaceHit& /*hit*/, const Bsdf& /*bsdf*/,
+                             const Color& /*throughput*/) {}
+    /// The segment ended on an emitter (light -1: not a sampled light) or, without a hit, on the
+    /// environment: the radiance, its MIS weight and what it added.
+    virtual void path_emission(int /*light*/, const Color& /*Le*/, float /*mis_weight*/,
+                               const Color& /*contribution*/) {}
+    /// Next-event estimation: light chosen with probability pmf, its sample, whether the shadow
+    /// ray got through, the MIS weight and what it added.
+    virtual void path_light(int /*light*/, float /*pmf*/, const LightLiSample& /*sample*/,
+                            bool /*visible*/, float /*mis_weight*/, const Color& /*contribution*/) {
+    }
+    /// The BSDF sampled the next direction (world space); throughput after it.
+    virtual void path_scatter(const BsdfSample& /*sample*/, const Vector3f& /*wi*/,
+                              const Color& /*throughput*/) {}
+    /// Russian roulette with probability q of ending the path.
+    virtual void path_roulette(float /*q*/, bool /*survived*/) {}
+    /// The sample's radiance.
+    virtual void path_end(const Color& /*L*/) {}
 };
 
 }  // namespace lucent

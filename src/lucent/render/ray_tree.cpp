@@ -53,4 +53,62 @@ void RayTreeRecorder::end_ray(const Color& radiance) {
     m_open.pop_back();
 }
 
+PathRecord* RayTreeRecorder::open_path() {
+    if (m_open.empty()) return nullptr;
+    RayNode& node = m_nodes[m_open.back()];
+    node.is_path = true;
+    return &node.path;
+}
+
+void RayTreeRecorder::path_vertex(int, const SurfaceHit&, const Bsdf& bsdf,
+                                  const Color& throughput) {
+    if (PathRecord* p = open_path()) {
+        p->vertex = true;
+        p->bsdf = bsdf_name(bsdf);
+        p->throughput = throughput;
+    }
+}
+
+void RayTreeRecorder::path_emission(int light, const Color& Le, float mis_weight,
+                                    const Color& contribution) {
+    if (PathRecord* p = open_path()) {
+        p->emission = true;
+        p->emission_light = light;
+        p->emitted = Le;
+        p->emission_weight = mis_weight;
+        p->emission_contribution = contribution;
+    }
+}
+
+void RayTreeRecorder::path_light(int light, float pmf, const LightLiSample& sample, bool visible,
+                                 float mis_weight, const Color& contribution) {
+    if (PathRecord* p = open_path()) {
+        p->light_sample = true;
+        p->light = light;
+        p->light_pmf = pmf;
+        p->sample = sample;
+        p->light_visible = visible;
+        p->light_weight = mis_weight;
+        p->light_contribution = contribution;
+    }
+}
+
+void RayTreeRecorder::path_scatter(const BsdfSample& sample, const Vector3f& wi,
+                                   const Color& throughput) {
+    if (PathRecord* p = open_path()) {
+        p->scattered = true;
+        p->scatter = sample;
+        p->direction = wi;
+        p->throughput_after = throughput;
+    }
+}
+
+void RayTreeRecorder::path_roulette(float q, bool survived) {
+    if (PathRecord* p = open_path()) {
+        p->roulette = true;
+        p->roulette_q = q;
+        p->survived = survived;
+    }
+}
+
 }  // namespace lucent

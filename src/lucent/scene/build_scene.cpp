@@ -63,6 +63,8 @@ Material emitter_material(const Color& radiance, bool two_sided) {
     m.diffuse = 0;
     m.emission = radiance;
     m.two_sided = two_sided;
+    m.emits_both_faces = two_sided;
+    m.bsdf = DiffuseBsdf{Color(0)};
     return m;
 }
 
@@ -164,6 +166,12 @@ void add_emitter_lights(Scene& scene) {
     auto emits = [&](int material) {
         return material >= 0 && !materials[material].emission.is_black();
     };
+    scene.first_emitter_light = lights.size();
+    EmitterLights& of = scene.emitter_lights;
+    of.spheres.assign(s.spheres.size(), -1);
+    of.disks.assign(s.disks.size(), -1);
+    of.polygons.assign(s.polygons.size(), -1);
+    of.instances.assign(s.instances.size(), {});
     // Each light is named after the shape it came from, for `lucent explain`.
     auto name = [&](const std::vector<int>& origins, size_t i) {
         int shape = i < origins.size() ? origins[i] : -1;
@@ -174,8 +182,10 @@ void add_emitter_lights(Scene& scene) {
     for (size_t i = 0; i < s.spheres.size(); ++i) {
         const Sphere& sphere = s.spheres[i];
         if (!emits(sphere.material) || sphere.inward) continue;
+        scene.emitter_lights.spheres[i] = int(lights.size());
         lights.emplace_back(SphereLight{sphere.center, std::fabs(sphere.radius),
-                                        materials[sphere.material].emission});
+                                        materials[sphere.material].emission,
+                                        materials[sphere.material].emits_both_faces});
         scene.light_names.push_back(name(scene.origins.spheres, i));
     }
     for (size_t i = 0; i < s.disks.size(); ++i) {
@@ -186,6 +196,8 @@ void add_emitter_lights(Scene& scene) {
         DiskLight light = make_disk_light(disk.center, to_vector(disk.normal), disk.radius,
                                           m.emission, m.two_sided);
         light.inner_radius = disk.inner_radius;
+        light.emits_both_faces = m.emits_both_faces;
+        of.disks[i] = int(lights.size());
         lights.emplace_back(light);
     }
     for (size_t i = 0; i < s.polygons.size(); ++i) {
@@ -194,18 +206,23 @@ void add_emitter_lights(Scene& scene) {
         const Material& m = materials[poly.material];
         const Point3f* p = &s.polygon_vertices[poly.first];
         if (poly.count == 4 && is_parallelogram(p)) {
-            lights.emplace_back(make_rect_light(p[0], p[1] - p[0], p[3] - p[0], m.emission,
-                                                m.two_sided));
+            RectLight rect =
+                make_rect_light(p[0], p[1] - p[0], p[3] - p[0], m.emission, m.two_sided);
+            rect.emits_both_faces = m.emits_both_faces;
+            of.polygons[i] = int(lights.size());
+            lights.emplace_back(rect);
             scene.light_names.push_back(name(scene.origins.polygons, i));
             continue;
         }
         TriangleLight light;
         light.radiance = m.emission;
         light.two_sided = m.two_sided;
+        light.emits_both_faces = m.emits_both_faces;
         std::vector<Point3f> points(p, p + poly.count);
         for (const auto& t : triangulate(points, poly.normal))
             add_light_triangle(light, points[t[0]], points[t[1]], points[t[2]]);
         if (finish_triangle_light(light)) {
+            of.polygons[i] = int(lights.size());
             lights.emplace_back(std::move(light));
             scene.light_names.push_back(name(scene.origins.polygons, i));
         }
@@ -220,12 +237,14 @@ void add_emitter_lights(Scene& scene) {
             TriangleLight& light = by_material[mat];
             light.radiance = materials[mat].emission;
             light.two_sided = materials[mat].two_sided;
+            light.emits_both_faces = materials[mat].emits_both_faces;
             add_light_triangle(light, inst.world_from_object(mesh.vertex(t, 0)),
                                inst.world_from_object(mesh.vertex(t, 1)),
                                inst.world_from_object(mesh.vertex(t, 2)));
         }
         for (auto& [mat, light] : by_material)
             if (finish_triangle_light(light)) {
+                of.instances[i].emplace_back(mat, int(lights.size()));
                 lights.emplace_back(std::move(light));
                 scene.light_names.push_back(name(scene.origins.instances, i) + ", material " +
                                             scene.material_names[mat]);
@@ -282,6 +301,57 @@ Texture build_texture(const TextureDesc& t, ImageCache& images) {
     }
 }
 
+// The BSDF of a typed material (m.type not empty).
+Bsdf typed_bsdf(const MaterialDesc& m) {
+    float alpha = roughness_to_alpha(m.roughness);
+    if (m.type == "diffuse") return DiffuseBsdf{m.color};
+    if (m.type == "conductor") {
+        ConductorBsdf c;
+        if (!m.metal.empty()) {
+            conductor_preset(m.metal.c_str(), &c.eta, &c.k);
+        } else if (m.has_eta_k) {
+            c.eta = m.eta;
+            c.k = m.k;
+        } else {
+            c.use_f0 = true;
+            c.f0 = m.color;
+        }
+        c.alpha_x = c.alpha_y = alpha;
+        return c;
+    }
+    if (m.type == "dielectric") return DielectricBsdf{m.ior, alpha, alpha, m.color};
+    if (m.type == "thin_dielectric") return ThinDielectricBsdf{m.ior};
+    if (m.type == "plastic") return PlasticBsdf{m.color, m.ior, alpha};
+    if (m.type == "principled")
+        return PrincipledBsdf{m.color, m.metallic, m.roughness, m.ior, m.transmission_weight};
+    return DiffuseBsdf{m.color};
+}
+
+// The BSDF Whitted's weights map to (docs/path-tracing.md): transmitting materials are glass,
+// mirrors without diffuse are metals of reflectance kr, highlights or mirrors over a diffuse
+// colour are plastic, the rest Lambert. The Phong exponent n of a lobe or highlight becomes the
+// GGX width sqrt(2 / (n + 2)) (Walter et al. 2007).
+Bsdf whitted_bsdf(const Material& m) {
+    auto alpha_of = [](float exponent) {
+        return exponent > 0 ? std::sqrt(2 / (exponent + 2)) : 0.0f;
+    };
+    Color kd = m.color * m.diffuse;
+    if (m.is_transmissive()) {
+        float a = alpha_of(m.transmission_exponent);
+        return DielectricBsdf{m.ior > 0 ? m.ior : 1.5f, a, a, m.transmission};
+    }
+    if (!m.reflection.is_black() && kd.is_black()) {
+        ConductorBsdf c;
+        c.use_f0 = true;
+        c.f0 = m.reflection;
+        c.alpha_x = c.alpha_y = alpha_of(m.reflection_exponent);
+        return c;
+    }
+    if (!m.reflection.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.reflection_exponent)};
+    if (!m.specular.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.shininess)};
+    return DiffuseBsdf{kd};
+}
+
 Material build_material(const MaterialDesc& m,
                         const std::unordered_map<std::string, int>& texture_index) {
     check(finite(m.color) && finite(m.specular) && finite(m.reflection) &&
@@ -322,7 +392,32 @@ Material build_material(const MaterialDesc& m,
         check(it != texture_index.end(), m.loc, "unknown texture '" + name + "'");
         return it->second;
     };
+    out.typed = !m.type.empty();
+    out.bsdf = out.typed ? typed_bsdf(m) : Bsdf{};
+    out.emits_both_faces = m.two_sided_set && m.two_sided;
+    out.roughness = m.type.empty() ? 0 : m.roughness;
+    if (out.typed) {
+        // Whitted's shading of a typed material: its colour as diffuse, metals and glass as
+        // mirrors and clear glass, so that both integrators draw something sensible.
+        out.diffuse =
+            (m.type == "diffuse" || m.type == "plastic" || m.type == "principled") ? 1 : 0;
+        if (m.type == "conductor") out.reflection = m.color;
+        if (m.type == "dielectric" || m.type == "thin_dielectric") {
+            out.transmission = Color(1);
+            out.fresnel = true;
+            out.ior = m.type == "dielectric" ? m.ior : 1.0f;
+        }
+        if (m.type == "principled" && m.metallic > 0.5f) {
+            out.diffuse = 0;
+            out.reflection = m.color;
+        }
+        out.ambient = 0;
+    }
+    out.roughness_texture = find_texture(m.roughness_texture);
+    out.metallic_texture = find_texture(m.metallic_texture);
+    out.emission_texture = find_texture(m.emission_texture);
     out.texture = find_texture(m.texture);
+    if (!out.typed) out.bsdf = whitted_bsdf(out);
     out.specular_texture = find_texture(m.specular_texture);
     out.diffuse_texture = find_texture(m.diffuse_texture);
     out.reflection_texture = find_texture(m.reflection_texture);
@@ -358,6 +453,7 @@ public:
             m.fresnel = true;
             m.diffuse = f.dissolve < 1 ? f.dissolve : 0;
         }
+        m.bsdf = whitted_bsdf(m);
         return m;
     }
 
@@ -673,6 +769,29 @@ std::unique_ptr<Accel> make_accel(const ShapeSet& shapes, AccelKind kind, int th
     }
 }
 
+Bounds3f shape_set_bounds(const ShapeSet& s) {
+    Bounds3f bounds;
+    for (uint32_t i = 0; i < s.spheres.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Sphere, i)));
+    for (uint32_t i = 0; i < s.polygons.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Polygon, i)));
+    for (uint32_t i = 0; i < s.cones.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Cone, i)));
+    for (uint32_t i = 0; i < s.disks.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::Disk, i)));
+    for (uint32_t i = 0; i < s.moving_spheres.size(); ++i)
+        bounds.extend(shape_bounds(s, make_prim_ref(PrimKind::MovingSphere, i)));
+    for (const MeshInstance& inst : s.instances) {
+        for (const Point3f& p : s.meshes[inst.mesh].positions)
+            bounds.extend(inst.world_from_object(p));
+        if (!inst.moving) continue;
+        // The ends bound the whole motion: points move on straight lines.
+        for (const Point3f& p : s.meshes[inst.mesh].positions)
+            bounds.extend(inst.world_from_object_end(p));
+    }
+    return bounds;
+}
+
 std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     auto scene = std::make_unique<Scene>();
     scene->camera = build_camera(desc.camera);
@@ -756,6 +875,16 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
             std::move(m == &loose.flat ? loose.flat_origins : loose.smooth_origins);
     }
     add_emitter_lights(*scene);
+    Bounds3f bounds = shape_set_bounds(scene->shapes);
+    scene->scene_radius = bounds.empty() ? 1 : std::max(1e-6f, 0.5f * length(bounds.diagonal()));
+    // Path tracing picks lights by power; the environment of radiance L around a scene of
+    // radius R sends 4 pi^2 R^2 L (pbrt-v4's UniformInfiniteLight::Phi).
+    std::vector<float> power;
+    for (const Light& l : scene->lights) power.push_back(light_power(l, scene->scene_radius));
+    if (!scene->background.is_black())
+        power.push_back(4 * kPi * kPi * scene->scene_radius * scene->scene_radius *
+                        luminance(scene->background));
+    scene->light_choice = AliasTable(power);
     scene->accel = make_accel(scene->shapes, accel);
     return scene;
 }

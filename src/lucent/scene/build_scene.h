@@ -15,6 +15,9 @@ enum class AccelKind { Bvh, Linear, Embree };
 /// The accelerator of the given kind over shapes (threads = 0: all cores, for the build).
 std::unique_ptr<Accel> make_accel(const ShapeSet& shapes, AccelKind kind, int threads = 0);
 
+/// The bounds of every bounded shape (planes are not), moving ones over their whole motion.
+Bounds3f shape_set_bounds(const ShapeSet& shapes);
+
 /// Checks every entity (throwing Error at its SourceLoc) and builds the runtime scene.
 std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel = AccelKind::Bvh);
 

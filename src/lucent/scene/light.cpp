@@ -188,3 +188,202 @@ bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float
 }
 
 }  // namespace lucent
+
+namespace lucent {
+namespace {
+
+// The density per solid angle of area sampling: dist^2 / (cos_light area); 0 for the back of a
+// one-sided emitter.
+float area_pdf(const Point3f& ref, const Point3f& p, const Normal3f& n, float area,
+               bool both_faces) {
+    Vector3f d = p - ref;
+    float dist2 = dot(d, d);
+    if (!(dist2 > 0) || !(area > 0)) return 0;
+    float cos_light = -dot(n, d) / std::sqrt(dist2);
+    if (both_faces) cos_light = std::fabs(cos_light);
+    if (cos_light <= 0) return 0;
+    return dist2 / (cos_light * area);
+}
+
+// Completes an area-sampled light sample at p.
+bool area_li(const Point3f& ref, const Point3f& p, const Normal3f& n, float area,
+             const Color& radiance, bool both_faces, LightLiSample* s) {
+    float pdf = area_pdf(ref, p, n, area, both_faces);
+    if (!(pdf > 0) || !std::isfinite(pdf)) return false;
+    Vector3f d = p - ref;
+    *s = LightLiSample{radiance, d / length(d), p, pdf, false, false};
+    return true;
+}
+
+// Whether sample_li takes the rectangle by solid angle from ref (else by area), and the
+// spherical rectangle when it does.
+bool rect_by_solid_angle(const RectLight& rect, const Point3f& ref, SphericalRectangle* sr) {
+    bool rectangular = std::fabs(dot(rect.edge_u, rect.edge_v)) <=
+                       1e-4f * length(rect.edge_u) * length(rect.edge_v);
+    if (!rectangular || dot(rect.normal, ref - rect.corner) == 0) return false;
+    *sr = make_spherical_rectangle(ref, rect.corner, rect.edge_u, rect.edge_v);
+    return solid_angle(*sr) > kMinSolidAngle;
+}
+
+// Points this close to a sphere (relative to r^2) or inside it take the sphere by area: the cone
+// it subtends degenerates there, and a point on an emitting sphere is often the reference.
+constexpr float kSphereAreaMargin = 1e-3f;
+
+bool sphere_by_area(const SphereLight& sphere, const Point3f& ref) {
+    Vector3f d = ref - sphere.center;
+    return dot(d, d) <= sphere.radius * sphere.radius * (1 + kSphereAreaMargin);
+}
+
+// The radiance of a point light blurred into a sphere: intensity I = pi r^2 L.
+Color blurred_radiance(const SphericalPointLight& l) {
+    return l.intensity * (1.0f / (kPi * l.radius * l.radius));
+}
+
+}  // namespace
+
+bool is_delta_light(const Light& light) {
+    return std::holds_alternative<PointLight>(light) ||
+           std::holds_alternative<DirectionalLight>(light);
+}
+
+bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick, LightLiSample* s) {
+    if (const auto* point = std::get_if<PointLight>(&light)) {
+        Vector3f d = point->position - ref;
+        float dist2 = dot(d, d);
+        if (!(dist2 > 0)) return false;
+        *s = LightLiSample{
+            point->intensity * (1 / dist2), d / std::sqrt(dist2), point->position, 1, true, false};
+        return true;
+    }
+    if (const auto* dir = std::get_if<DirectionalLight>(&light)) {
+        *s = LightLiSample{dir->intensity, -dir->direction, Point3f(), 1, true, true};
+        return true;
+    }
+    if (const auto* blurred = std::get_if<SphericalPointLight>(&light)) {
+        Vector3f wi;
+        Point3f target;
+        float one_minus_cos =
+            sample_sphere_cone(ref, blurred->center, blurred->radius, u, &wi, &target);
+        if (one_minus_cos < 0) {  // inside: the point light it stands for
+            Vector3f d = blurred->center - ref;
+            float dist2 = dot(d, d);
+            if (!(dist2 > 0)) return false;
+            *s = LightLiSample{blurred->intensity * (1 / dist2),
+                               d / std::sqrt(dist2),
+                               blurred->center,
+                               1,
+                               true,
+                               false};
+            return true;
+        }
+        if (!(one_minus_cos > 0)) return false;
+        *s = LightLiSample{blurred_radiance(*blurred),    wi,    target,
+                           1 / (2 * kPi * one_minus_cos), false, false};
+        return true;
+    }
+    if (const auto* sphere = std::get_if<SphereLight>(&light)) {
+        if (sphere_by_area(*sphere, ref)) {
+            Vector3f n = sample_uniform_sphere(u);
+            return area_li(ref, sphere->center + n * sphere->radius, Normal3f(n),
+                           4 * kPi * sphere->radius * sphere->radius, sphere->radiance,
+                           sphere->emits_both_faces, s);
+        }
+        Vector3f wi;
+        Point3f target;
+        float one_minus_cos =
+            sample_sphere_cone(ref, sphere->center, sphere->radius, u, &wi, &target);
+        if (!(one_minus_cos > 0)) return false;
+        *s = LightLiSample{
+            sphere->radiance, wi, target, 1 / (2 * kPi * one_minus_cos), false, false};
+        return true;
+    }
+    if (const auto* rect = std::get_if<RectLight>(&light)) {
+        if (!rect->emits_both_faces && dot(rect->normal, ref - rect->corner) <= 0) return false;
+        SphericalRectangle sr;
+        if (rect_by_solid_angle(*rect, ref, &sr)) {
+            Point3f p = sample_spherical_rectangle(sr, u);
+            Vector3f d = p - ref;
+            float dist = length(d);
+            if (!(dist > 0)) return false;
+            *s = LightLiSample{rect->radiance, d / dist, p, 1 / solid_angle(sr), false, false};
+            return true;
+        }
+        Point3f p = rect->corner + rect->edge_u * u.x + rect->edge_v * u.y;
+        return area_li(ref, p, rect->normal, rect->area, rect->radiance, rect->emits_both_faces, s);
+    }
+    if (const auto* disk = std::get_if<DiskLight>(&light)) {
+        // The same point as Whitted's sampling; only the weights differ.
+        LightSample whitted;
+        DiskLight any_side = *disk;
+        any_side.two_sided = true;
+        if (!sample_other_light(any_side, ref, u, u_pick, &whitted)) return false;
+        float r2_in = disk->inner_radius * disk->inner_radius, r2 = disk->radius * disk->radius;
+        return area_li(ref, whitted.target, disk->normal, kPi * (r2 - r2_in), disk->radiance,
+                       disk->emits_both_faces, s);
+    }
+    const auto& tris = std::get<TriangleLight>(light);
+    size_t i = std::upper_bound(tris.cdf.begin(), tris.cdf.end(), u_pick) - tris.cdf.begin();
+    i = std::min(i, tris.cdf.size() - 1);
+    const Point3f& a = tris.vertices[3 * i];
+    const Point3f& b = tris.vertices[3 * i + 1];
+    const Point3f& c = tris.vertices[3 * i + 2];
+    Point2f bary = sample_uniform_triangle(u);
+    Point3f p = a + (b - a) * bary.x + (c - a) * bary.y;
+    Normal3f n(normalize(cross(b - a, c - a)));
+    return area_li(ref, p, n, tris.area, tris.radiance, tris.emits_both_faces, s);
+}
+
+float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Normal3f& n) {
+    if (const auto* blurred = std::get_if<SphericalPointLight>(&light)) {
+        Vector3f wi;
+        Point3f target;
+        float omc =
+            sample_sphere_cone(ref, blurred->center, blurred->radius, Point2f(0, 0), &wi, &target);
+        return omc > 0 ? 1 / (2 * kPi * omc) : 0;
+    }
+    if (const auto* sphere = std::get_if<SphereLight>(&light)) {
+        if (sphere_by_area(*sphere, ref))
+            return area_pdf(ref, p, n, 4 * kPi * sphere->radius * sphere->radius,
+                            sphere->emits_both_faces);
+        Vector3f wi;
+        Point3f target;
+        float omc =
+            sample_sphere_cone(ref, sphere->center, sphere->radius, Point2f(0, 0), &wi, &target);
+        return omc > 0 ? 1 / (2 * kPi * omc) : 0;
+    }
+    if (const auto* rect = std::get_if<RectLight>(&light)) {
+        if (!rect->emits_both_faces && dot(rect->normal, ref - rect->corner) <= 0) return 0;
+        SphericalRectangle sr;
+        if (rect_by_solid_angle(*rect, ref, &sr)) return 1 / solid_angle(sr);
+        return area_pdf(ref, p, rect->normal, rect->area, rect->emits_both_faces);
+    }
+    if (const auto* disk = std::get_if<DiskLight>(&light)) {
+        float r2_in = disk->inner_radius * disk->inner_radius, r2 = disk->radius * disk->radius;
+        return area_pdf(ref, p, disk->normal, kPi * (r2 - r2_in), disk->emits_both_faces);
+    }
+    if (const auto* tris = std::get_if<TriangleLight>(&light))
+        return area_pdf(ref, p, n, tris->area, tris->emits_both_faces);
+    return 0;  // point and directional lights: deltas
+}
+
+float light_power(const Light& light, float scene_radius) {
+    if (const auto* point = std::get_if<PointLight>(&light))
+        return 4 * kPi * luminance(point->intensity);
+    if (const auto* dir = std::get_if<DirectionalLight>(&light))
+        return kPi * scene_radius * scene_radius * luminance(dir->intensity);
+    if (const auto* blurred = std::get_if<SphericalPointLight>(&light))
+        return 4 * kPi * luminance(blurred->intensity);
+    if (const auto* sphere = std::get_if<SphereLight>(&light))
+        return (sphere->emits_both_faces ? 2 : 1) * 4 * kPi * kPi * sphere->radius *
+               sphere->radius * luminance(sphere->radiance);
+    if (const auto* rect = std::get_if<RectLight>(&light))
+        return (rect->emits_both_faces ? 2 : 1) * kPi * rect->area * luminance(rect->radiance);
+    if (const auto* disk = std::get_if<DiskLight>(&light)) {
+        float area = kPi * (disk->radius * disk->radius - disk->inner_radius * disk->inner_radius);
+        return (disk->emits_both_faces ? 2 : 1) * kPi * area * luminance(disk->radiance);
+    }
+    const auto& tris = std::get<TriangleLight>(light);
+    return (tris.emits_both_faces ? 2 : 1) * kPi * tris.area * luminance(tris.radiance);
+}
+
+}  // namespace lucent

@@ -41,6 +41,9 @@ struct RectLight {
     float area = 0;
     Color radiance{1, 1, 1};
     bool two_sided = false;
+    /// Path tracing: also emits from the back face (a material's explicit two_sided; Whitted's
+    /// shading, which lights both faces of two-sided materials, uses two_sided).
+    bool emits_both_faces = false;
 };
 
 /// A disk emitter of uniform radiance, emitting on the side of its normal unless two-sided.
@@ -52,13 +55,15 @@ struct DiskLight {
     float inner_radius = 0;  ///< > 0: an annulus.
     Color radiance{1, 1, 1};
     bool two_sided = false;
+    bool emits_both_faces = false;  ///< As RectLight's.
 };
 
-/// A sphere emitting uniform radiance outwards.
+/// A sphere emitting uniform radiance outwards (and inwards too when emits_both_faces).
 struct SphereLight {
     Point3f center;
     float radius = 1;
     Color radiance{1, 1, 1};
+    bool emits_both_faces = false;  ///< Path tracing: the inside emits too.
 };
 
 /// Emissive triangles in world space (an emissive mesh, or a polygon cut into triangles), one
@@ -69,6 +74,7 @@ struct TriangleLight {
     float area = 0;
     Color radiance{1, 1, 1};
     bool two_sided = true;
+    bool emits_both_faces = false;  ///< As RectLight's.
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SphericalPointLight, RectLight, DiskLight,
@@ -107,6 +113,35 @@ inline bool sample_light(const Light& light, const Point3f& ref, Point2f u, floa
     }
     return sample_other_light(light, ref, u, u_pick, sample);
 }
+
+/// A light sample for physically based rendering: the radiance arriving from a point of the
+/// light and the density (per unit solid angle at ref) of having chosen it.
+struct LightLiSample {
+    Color L;                ///< Radiance arriving along -wi (delta lights: irradiance scale).
+    Vector3f wi;            ///< Unit direction from ref towards the light.
+    Point3f target;         ///< The point on the light (unused when infinite).
+    float pdf = 0;          ///< Solid angle density; 1 for delta lights.
+    bool delta = false;     ///< A point or a direction: no ray can hit it by chance.
+    bool infinite = false;  ///< The shadow ray has no end (directional, environment).
+};
+
+/// Samples a point of the light as seen from ref, for the path tracer. Point lights are
+/// physical here: intensity I gives L = I / r^2 (Whitted's model has no falloff); a point light
+/// with a radius is a sphere of radiance I / (pi r^2), whose intensity is I. False if no light
+/// reaches ref.
+bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick,
+               LightLiSample* sample);
+
+/// The density (solid angle at ref) with which sample_li picks the point p, of unit normal n,
+/// on the light; 0 for delta lights and points it cannot pick.
+float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Normal3f& n);
+
+/// True for point and directional lights: found by light sampling only.
+bool is_delta_light(const Light& light);
+
+/// The light's power (luminance, watts up to a constant) for choosing lights in proportion;
+/// scene_radius bounds the scene, for directional light.
+float light_power(const Light& light, float scene_radius);
 
 /// The rectangle light for a parallelogram; two_sided emits both ways.
 RectLight make_rect_light(const Point3f& corner, const Vector3f& edge_u, const Vector3f& edge_v,

@@ -4,6 +4,7 @@
 
 #include <vector>
 
+#include "lucent/bsdf/bsdf.h"
 #include "lucent/core/color.h"
 #include "lucent/core/vector.h"
 
@@ -39,6 +40,17 @@ struct Material {
     float transmission_exponent = 0;
 
     bool is_transmissive() const { return !transmission.is_black(); }
+
+    // Path tracing.
+    /// The scattering function before textures: the material's own type, or Whitted's weights
+    /// mapped onto one (docs/path-tracing.md).
+    Bsdf bsdf;
+    bool typed = false;             ///< Declared with a type: (a physically based material).
+    bool emits_both_faces = false;  ///< Emission from the back face too (explicit two_sided).
+    float roughness = 0;            ///< Perceptual roughness of the BSDF, for roughness_texture.
+    int roughness_texture = -1;     ///< Scales roughness by the texture's grey.
+    int metallic_texture = -1;      ///< Scales a principled material's metallic.
+    int emission_texture = -1;      ///< Scales emission by the texture's colour.
 };
 
 /// The Phong exponent of a lobe of the given roughness in [0, 1]: 2 / r^2 - 2, the exponent

@@ -76,4 +76,25 @@ int Scene::shape_of(const SurfaceHit& hit) const {
     }
 }
 
+int Scene::light_of(const SurfaceHit& hit) const {
+    auto lookup = [](const std::vector<int>& table, uint32_t i) {
+        return i < table.size() ? table[i] : -1;
+    };
+    switch (kind_of(hit.prim)) {
+        case PrimKind::Sphere:
+            return lookup(emitter_lights.spheres, hit.prim.index);
+        case PrimKind::Disk:
+            return lookup(emitter_lights.disks, hit.prim.index);
+        case PrimKind::Polygon:
+            return lookup(emitter_lights.polygons, hit.prim.index);
+        case PrimKind::Triangle:
+            if (hit.instance < emitter_lights.instances.size())
+                for (const auto& [material, light] : emitter_lights.instances[hit.instance])
+                    if (material == hit.material) return light;
+            return -1;
+        default:
+            return -1;
+    }
+}
+
 }  // namespace lucent

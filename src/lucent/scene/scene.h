@@ -7,12 +7,13 @@
 #include <vector>
 
 #include "lucent/accel/accel.h"
+#include "lucent/core/sampling.h"
 #include "lucent/geometry/shape_set.h"
 #include "lucent/scene/camera.h"
 #include "lucent/scene/light.h"
 #include "lucent/scene/material.h"
-#include "lucent/scene/texture.h"
 #include "lucent/scene/scene_desc.h"
+#include "lucent/scene/texture.h"
 
 namespace lucent {
 
@@ -28,6 +29,14 @@ struct ShapeOrigins {
     std::vector<int> spheres, moving_spheres, planes, polygons, cones, disks;
     std::vector<int> instances;  ///< -1 for meshes whose triangles came from different shapes
     std::vector<std::vector<int>> mesh_triangles;  ///< by mesh: one per triangle, or empty
+};
+
+/// The light each emitting primitive is (-1: none), so that a path that hits an emitter can weigh
+/// it against light sampling (pbrt-v4's GeometricPrimitive::areaLight).
+struct EmitterLights {
+    std::vector<int> spheres, disks, polygons;
+    /// By mesh instance: (material, light) pairs, one per emitting material of the mesh.
+    std::vector<std::vector<std::pair<int, int>>> instances;
 };
 
 struct Scene {
@@ -46,6 +55,22 @@ struct Scene {
     ShapeOrigins origins;
     std::vector<std::string> material_names;  ///< One per material (files' as FILE:NAME).
     std::vector<std::string> light_names;     ///< One per light: its kind and file:line.
+    EmitterLights emitter_lights;
+    /// Lights from here on are emitting shapes, which rays can hit; those before (points,
+    /// directions, invisible area lights) only light sampling finds.
+    size_t first_emitter_light = 0;
+    /// Path tracing: lights chosen in proportion to their power; the entry after the last light
+    /// is the environment (the background's radiance) when it is not black.
+    AliasTable light_choice;
+    float scene_radius = 1;  ///< Of the bounding sphere of the bounded shapes.
+
+    /// The light of the emitter the hit is on; -1 if it is on none.
+    int light_of(const SurfaceHit& hit) const;
+    /// The index of the environment in light_choice; -1 when the background is black.
+    int environment_choice() const {
+        return !background.is_black() && light_choice.size() > lights.size() ? int(lights.size())
+                                                                             : -1;
+    }
 
     /// The index into shape_info of the shape the hit is on; -1 if unknown.
     int shape_of(const SurfaceHit& hit) const;

@@ -63,6 +63,20 @@ struct MaterialDesc {
     Color emission{0, 0, 0};   ///< Radiance the surface gives off; emitting shapes are lights.
     float roughness = 0;       ///< Blur of the reflected ray: 0 a mirror, 1 very rough.
     float transmission_roughness = 0;  ///< Blur of the refracted ray (translucency).
+    bool two_sided_set = false;  ///< two_sided was written: emitters then emit from both faces.
+    /// A physically based material (path tracing): diffuse, conductor, dielectric,
+    /// thin_dielectric, plastic or principled; empty for Whitted's model (mapped, in path mode,
+    /// as docs/path-tracing.md says). Typed materials use color, roughness (GGX, perceptual),
+    /// ior, emission and the fields below.
+    std::string type;
+    std::string metal;       ///< Conductor: a named metal (gold, silver, copper, aluminium).
+    bool has_eta_k = false;  ///< Conductor: eta and k were given.
+    Color eta{1, 1, 1}, k{0, 0, 0};  ///< Conductor: complex index of refraction per channel.
+    float metallic = 0;              ///< Principled: 0 dielectric, 1 metal.
+    float transmission_weight = 0;   ///< Principled: share of the dielectric part refracted.
+    std::string roughness_texture;   ///< Scales roughness by the texture's grey.
+    std::string metallic_texture;    ///< Scales metallic by the texture's grey.
+    std::string emission_texture;    ///< Scales emission by the texture's colour.
     SourceLoc loc;
 };
 
@@ -104,6 +118,11 @@ struct ShapeDesc {
     SourceLoc loc;
 };
 
+/// How the path tracer finds light: both strategies weighed by MIS (the default), or one alone
+/// (for teaching and for tests that both converge to the same image). BSDF sampling alone
+/// cannot find point and directional lights, so those are always sampled.
+enum class PathSampling { Mis, Light, Bsdf };
+
 /// How the recursion is run; NFF scenes default to SPD's rules, others to Lucent's.
 struct RenderSettings {
     int max_depth = 8;               ///< Longest ray path, counting the eye ray as depth 1.
@@ -117,6 +136,10 @@ struct RenderSettings {
     float adaptive_threshold = 0;    ///< > 0: refine pixels whose samples disagree by more.
     int max_spp = 0;                 ///< Most samples a refined pixel takes (0: 16 x spp).
     float light_radius = 0;          ///< > 0: point lights become spheres of this radius.
+    std::string integrator;          ///< whitted or path; empty: whitted.
+    float clamp = 0;                 ///< > 0: path samples' radiance is clamped to this.
+    int rr_depth = 3;                ///< Path segments before Russian roulette may end a path.
+    PathSampling path_sampling = PathSampling::Mis;
 };
 
 struct SceneDesc {
@@ -124,6 +147,8 @@ struct SceneDesc {
     CameraDesc camera;
     Color background{0, 0, 0};
     Color ambient{1, 1, 1};  ///< Ambient light intensity Ia.
+    bool ambient_set = false;  ///< The scene gave `ambient` (which path tracing ignores).
+    SourceLoc ambient_loc;
     std::vector<LightDesc> lights;
     std::vector<TextureDesc> textures;
     std::vector<MaterialDesc> materials;
