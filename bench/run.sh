@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # `make bench`: Lucent's BVH against Embree on the Stanford bunny and on about a million
 # triangles (15 copies of the bunny), then whole renders against POV-Ray 3.7 when it is installed,
-# then the cost per sample of distribution ray tracing.
+# then the cost per sample of distribution ray tracing, and last path tracing against Blender
+# Cycles and Embree's path tracer when either is installed (bench/pathtracer.sh).
 set -euo pipefail
 build=${1:-build}
 shared=$(cd "$(dirname "$0")/../.." && pwd)/shared
@@ -25,3 +26,9 @@ echo
 echo
 "$build/lucent-sampling-bench" "$shared/scenes/spd/balls-s2.nff" --spp 16 --light-radius 0.15 \
     --runs 3 --json "$out/sampling-balls.json"
+# Path tracing on the Cornell box against Blender Cycles and Embree's tutorial path tracer, only
+# when one of them is installed (bench/pathtracer.sh --install installs both).
+if command -v blender >/dev/null || command -v "${EMBREE_PATHTRACER:-pathtracer}" >/dev/null; then
+    echo
+    BENCH_OUT=$out "$(dirname "$0")/pathtracer.sh" "$build"
+fi

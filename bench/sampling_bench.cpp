@@ -110,7 +110,7 @@ int main(int argc, char** argv) {
             options.threads = 1;
             rays = RayStats();
             auto t0 = Clock::now();
-            DistributionIntegrator().render(*scene, film, options, &rays);
+            film = DistributionIntegrator().render_image(*scene, options, &rays);
             render_t.push_back(seconds(t0));
             t0 = Clock::now();
             checksum += replay(plan, w, h, rays.camera, rays.sample_dimensions);
