@@ -18,7 +18,7 @@ enum class SampleProblem { NaN = 0, Infinite, Negative };
 inline constexpr int kPathLengthBins = 17;
 
 /// Rays traced, by kind (the quantities SPD's statistics table reports), and broken samples.
-struct RayStats {
+struct alignas(64) RayStats {  // a cache line of its own: one per thread, counted per ray
     uint64_t camera = 0;
     uint64_t camera_hits = 0;
     uint64_t shadow = 0;

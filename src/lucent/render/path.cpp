@@ -63,6 +63,17 @@ void set_roughness(Bsdf& bsdf, float roughness) {
         q->roughness = roughness;
 }
 
+// Sampler dimensions of a path vertex: light choice, light point (2), triangle choice, lobe
+// choice, BSDF direction (2), roulette.
+constexpr int kDimensionsPerVertex = 8;
+
+// True if sampling the light needs a number to choose one of its triangles.
+bool needs_pick(const Scene& scene, int light) {
+    if (size_t(light) >= scene.lights.size()) return false;
+    const auto* tris = std::get_if<TriangleLight>(&scene.lights[light]);
+    return tris && tris->cdf.size() > 1;
+}
+
 }  // namespace
 
 Bsdf bsdf_at(const Scene& scene, const Material& m, const SurfaceHit& hit) {
@@ -91,6 +102,7 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
     const RenderSettings& settings = scene.settings;
     const int environment = scene.environment_choice();
     const bool has_lights = !scene.light_choice.empty();
+    const bool single_light = scene.light_choice.size() == 1;
     Color L(0), beta(1);
     Ray ray = eye_ray;
     // What MIS needs of the vertex the current segment left: its point, the BSDF's density of
@@ -170,18 +182,19 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         Vector3f wo_local = frame.to_local(wo);
         const uint32_t flags = bsdf_flags(bsdf);
 
-        // Every vertex draws the same dimensions, used or not, so that the sampler's
-        // dimensions mean the same thing on every path.
-        float u_light = sampler.get_1d();
-        Point2f u_light_point = sampler.get_2d();
-        float u_light_pick = sampler.get_1d();
-        float u_lobe = sampler.get_1d();
-        Point2f u_bsdf = sampler.get_2d();
-        float u_roulette = sampler.get_1d();
+        // Every vertex takes the same eight dimensions, so that each dimension means the same
+        // thing on every path; those a vertex does not need are skipped, which costs nothing.
+        const uint32_t vertex_dimension = uint32_t(sampler.dimension());
+        auto dimension = [&](uint32_t offset) {
+            sampler.skip(int(vertex_dimension + offset) - sampler.dimension());
+        };
 
         // Next-event estimation: one light, chosen by power.
         if (has_lights && (flags & (kBsdfDiffuse | kBsdfGlossy))) {
-            int light = int(scene.light_choice.sample(u_light));
+            int light = single_light ? 0 : int(scene.light_choice.sample(sampler.get_1d()));
+            dimension(1);
+            Point2f u_light_point = sampler.get_2d();
+            float u_light_pick = needs_pick(scene, light) ? sampler.get_1d() : 0.0f;
             float pmf = scene.light_choice.pmf(light);
             LightLiSample ls;
             bool sampled = false;
@@ -221,6 +234,9 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         }
 
         // The next direction, from the BSDF.
+        dimension(4);
+        float u_lobe = sampler.get_1d();
+        Point2f u_bsdf = sampler.get_2d();
         BsdfSample bs;
         if (!sample_bsdf(bsdf, wo_local, u_lobe, u_bsdf, &bs) || !(bs.pdf > 0) || bs.f.is_black())
             return finish(false);
@@ -243,8 +259,9 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         if (segment >= settings.rr_depth) {
             float weight = (beta * eta_scale).max_component();
             if (weight < 1) {
+                dimension(7);
                 float q = std::max(0.0f, 1 - weight);
-                bool survived = u_roulette >= q;
+                bool survived = sampler.get_1d() >= q;
                 if (observer) observer->path_roulette(q, survived);
                 if (!survived) return finish(true);
                 beta = beta * (1 / (1 - q));
@@ -253,6 +270,7 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         if (observer)
             observer->begin_ray(bs.is_transmission() ? RayKind::Transmitted : RayKind::Reflected,
                                 ray, segment + 1, beta);
+        dimension(kDimensionsPerVertex);
     }
 }
 

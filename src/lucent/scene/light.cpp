@@ -95,6 +95,7 @@ void add_light_triangle(TriangleLight& light, const Point3f& a, const Point3f& b
     float area = 0.5f * length(cross(b - a, c - a));
     if (!(area > 0)) return;  // degenerate triangles emit nothing
     light.vertices.insert(light.vertices.end(), {a, b, c});
+    light.normals.push_back(Normal3f(normalize(cross(b - a, c - a))));
     light.area += area;
     light.cdf.push_back(light.area);
 }
@@ -181,7 +182,7 @@ bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float
     const Point3f& c = tris.vertices[3 * i + 2];
     Point2f bary = sample_uniform_triangle(u);
     Point3f p = a + (b - a) * bary.x + (c - a) * bary.y;
-    Normal3f n(normalize(cross(b - a, c - a)));
+    const Normal3f& n = tris.normals[i];
     // Choosing triangle i with probability area_i / A and a point uniformly on it is uniform
     // sampling of the whole area A.
     return area_sample(ref, p, n, tris.area, tris.radiance, tris.two_sided, s);
@@ -208,10 +209,17 @@ float area_pdf(const Point3f& ref, const Point3f& p, const Normal3f& n, float ar
 // Completes an area-sampled light sample at p.
 bool area_li(const Point3f& ref, const Point3f& p, const Normal3f& n, float area,
              const Color& radiance, bool both_faces, LightLiSample* s) {
-    float pdf = area_pdf(ref, p, n, area, both_faces);
-    if (!(pdf > 0) || !std::isfinite(pdf)) return false;
     Vector3f d = p - ref;
-    *s = LightLiSample{radiance, d / length(d), p, pdf, false, false};
+    float dist2 = dot(d, d);
+    if (!(dist2 > 0) || !(area > 0)) return false;
+    float dist = std::sqrt(dist2);
+    Vector3f wi = d / dist;
+    float cos_light = -dot(n, wi);
+    if (both_faces) cos_light = std::fabs(cos_light);
+    if (cos_light <= 0) return false;
+    float pdf = dist2 / (cos_light * area);
+    if (!std::isfinite(pdf)) return false;
+    *s = LightLiSample{radiance, wi, p, pdf, false, false};
     return true;
 }
 
@@ -329,7 +337,7 @@ bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick, 
     const Point3f& c = tris.vertices[3 * i + 2];
     Point2f bary = sample_uniform_triangle(u);
     Point3f p = a + (b - a) * bary.x + (c - a) * bary.y;
-    Normal3f n(normalize(cross(b - a, c - a)));
+    const Normal3f& n = tris.normals[i];
     return area_li(ref, p, n, tris.area, tris.radiance, tris.emits_both_faces, s);
 }
 

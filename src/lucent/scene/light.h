@@ -71,6 +71,7 @@ struct SphereLight {
 struct TriangleLight {
     std::vector<Point3f> vertices;  ///< Three per triangle.
     std::vector<float> cdf;         ///< Cumulative area fraction, one per triangle, ending at 1.
+    std::vector<Normal3f> normals;  ///< Unit normal of each triangle, (b - a) x (c - a).
     float area = 0;
     Color radiance{1, 1, 1};
     bool two_sided = true;
