@@ -64,6 +64,7 @@ add_library(lucent_core STATIC
     src/lucent/scene/light.cpp
     src/lucent/scene/material.cpp
     src/lucent/scene/texture.cpp
+    src/lucent/scene/surface_maps.cpp
     src/lucent/scene/build_scene.cpp
     src/lucent/scene/scene.cpp
     src/lucent/io/file_io.cpp
@@ -142,6 +143,8 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp
         src/lucent/scene/texture_test.cpp
+        src/lucent/scene/surface_maps_test.cpp
+        src/lucent/scene/file_material_test.cpp
         tests/analytic_images_test.cpp
         tests/spd_statistics_test.cpp
         tests/gallery_test.cpp

@@ -26,6 +26,10 @@ echo
 echo
 "$build/lucent-sampling-bench" "$shared/scenes/spd/balls-s2.nff" --spp 16 --light-radius 0.15 \
     --runs 3 --json "$out/sampling-balls.json"
+# The path tracer's cost per sample and its sampler's share, on the Cornell box.
+echo
+"$build/lucent-sampling-bench" "$(dirname "$0")/../scenes/cornell/cornell-path.yaml" --width 256 \
+    --spp 16 --runs 3 --json "$out/sampling-cornell-path.json"
 # Path tracing on the Cornell box against Blender Cycles and Embree's tutorial path tracer, only
 # when one of them is installed (bench/pathtracer.sh --install installs both).
 if command -v blender >/dev/null || command -v "${EMBREE_PATHTRACER:-pathtracer}" >/dev/null; then

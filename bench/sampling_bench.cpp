@@ -58,7 +58,7 @@ float replay(const SamplingPlan& plan, int width, int height, uint64_t samples,
 
 int main(int argc, char** argv) {
     CLI::App app{"lucent-sampling-bench: time per sample and the sampler's share of it"};
-    std::string scene_path, json_path;
+    std::string scene_path, json_path, integrator;
     int spp = 16, runs = 5, width = 0;
     float light_radius = 0;
     app.add_option("scene", scene_path, "Scene (.nff, .yaml)")->required();
@@ -67,6 +67,10 @@ int main(int argc, char** argv) {
     app.add_option("--width", width, "Image width (keeps the aspect ratio)")->check(CLI::Range(8, 8192));
     app.add_option("--runs", runs, "Runs per figure; the median is reported")->check(CLI::Range(1, 100));
     app.add_option("--json", json_path, "Write the figures as JSON");
+    app.add_option("--integrator", integrator,
+                   "Estimator (whitted, path; default: the scene's). The path tracer skips the "
+                   "dimensions a vertex does not use, which the replay counts as drawn: its "
+                   "sampler share is an upper bound");
     CLI11_PARSE(app, argc, argv);
 
     SceneDesc desc;
@@ -80,10 +84,13 @@ int main(int argc, char** argv) {
     if (width > 0) apply_resolution(desc.camera, width, std::nullopt);
     desc.settings.spp = spp;
     if (light_radius > 0) desc.settings.light_radius = light_radius;
+    if (!integrator.empty()) desc.settings.integrator = integrator;
     int w = desc.camera.width, h = desc.camera.height;
-    std::printf("lucent-sampling-bench %s: %dx%d, %d spp, light radius %g, 1 thread, median of "
-                "%d runs\n",
-                scene_path.c_str(), w, h, spp, light_radius, runs);
+    std::printf("lucent-sampling-bench %s: %dx%d, %d spp, light radius %g, %s, 1 thread, median "
+                "of %d runs\n",
+                scene_path.c_str(), w, h, spp, light_radius,
+                desc.settings.integrator.empty() ? "whitted" : desc.settings.integrator.c_str(),
+                runs);
     std::printf("%-12s %10s %12s %12s %10s %8s %12s %9s\n", "sampler", "render_s", "ns/sample",
                 "s/spp", "Mrays/s", "dims", "sampler_s", "sampler%");
     std::string json = "{\n  \"scene\": \"" + json_escape(scene_path) + "\",\n";
@@ -99,7 +106,13 @@ int main(int argc, char** argv) {
             std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
             return 1;
         }
-        SamplingPlan plan = make_sampling_plan(scene->settings);
+        SamplingPlan plan;
+        try {
+            plan = make_sampling_plan(scene->settings);
+        } catch (const std::invalid_argument& e) {
+            std::fprintf(stderr, "lucent-sampling-bench: error: %s\n", e.what());
+            return 2;
+        }
         std::vector<double> render_t, replay_t;
         RayStats rays;
         float checksum = 0;

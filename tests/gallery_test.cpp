@@ -37,7 +37,8 @@ TEST_P(Gallery, SceneRendersAnImageWithSomethingInIt) {
 INSTANTIATE_TEST_SUITE_P(Scenes, Gallery,
                          ::testing::Values("whitted.yaml", "gallery/bunnies.yaml",
                                            "gallery/spot.yaml", "gallery/textures.yaml",
-                                           "gallery/cornell.yaml", "gallery/distribution.yaml"),
+                                           "gallery/cornell.yaml", "gallery/distribution.yaml",
+                                           "gallery/materials.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              for (char& c : name)

@@ -77,7 +77,9 @@ std::string lobe_name(uint32_t flags) {
 // What the path tracer did where this segment ended.
 void path_text(const Scene& scene, const RayNode& n, const std::string& pad, std::string& out) {
     const PathRecord& p = n.path;
-    if (p.emission)
+    if (p.emission && !n.has_hit && p.emitted.is_black())
+        out += fmt::format("{}    the background is black: adds nothing\n", pad);
+    else if (p.emission)
         out += fmt::format("{}    emits {} from {}, MIS weight {}: adds {}\n", pad, vec(p.emitted),
                            light_name(scene, p.emission_light), num(p.emission_weight),
                            vec(p.emission_contribution));
@@ -91,9 +93,11 @@ void path_text(const Scene& scene, const RayNode& n, const std::string& pad, std
             "\n",
             pad, light_name(scene, p.light), num(p.light_pmf), target, num(p.sample.pdf),
             p.sample.delta ? " (a delta light)" : "",
-            p.light_visible ? fmt::format("visible, MIS weight {}, adds {}", num(p.light_weight),
-                                          vec(p.light_contribution))
-                            : std::string("blocked"));
+            !p.light_traced   ? std::string("no shadow ray (the light is behind the surface, or "
+                                            "the BSDF sends nothing its way)")
+            : p.light_visible ? fmt::format("visible, MIS weight {}, adds {}", num(p.light_weight),
+                                            vec(p.light_contribution))
+                              : std::string("blocked"));
     }
     if (p.scattered)
         out += fmt::format("{}    BSDF sample: direction {} ({}), f {}, pdf {}; throughput {}\n",
@@ -218,12 +222,13 @@ void json_node(const Scene& scene, const std::vector<RayNode>& nodes, int index,
             out += sep + fmt::format(
                              "\"light_sample\": {{\"light\": \"{}\", \"light_index\": {}, "
                              "\"pmf\": {}, \"target\": {}, \"direction\": {}, \"pdf\": {}, "
-                             "\"delta\": {}, \"radiance\": {}, \"visible\": {}, "
+                             "\"delta\": {}, \"radiance\": {}, \"traced\": {}, \"visible\": {}, "
                              "\"mis_weight\": {}, \"contribution\": {}}}",
                              json_escape(light_name(scene, p.light)), p.light, jnum(p.light_pmf),
                              p.sample.infinite ? "null" : jvec(p.sample.target), jvec(p.sample.wi),
                              jnum(p.sample.pdf), p.sample.delta ? "true" : "false",
-                             jvec(p.sample.L), p.light_visible ? "true" : "false",
+                             jvec(p.sample.L), p.light_traced ? "true" : "false",
+                             p.light_visible ? "true" : "false",
                              jnum(p.light_weight), jvec(p.light_contribution));
             sep = ", ";
         }

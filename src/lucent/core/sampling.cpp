@@ -60,8 +60,34 @@ Point2f sample_uniform_disk_concentric(Point2f u) {
     return {r * std::cos(theta), r * std::sin(theta)};
 }
 
+// sin and cos of a in [-pi/4, pi/4] by their Taylor polynomials (errors below 2e-9, under float's
+// rounding): several times cheaper than libm's sincosf, on the path tracer's every bounce.
+inline void sin_cos_quarter(float a, float* sin_a, float* cos_a) {
+    float a2 = a * a;
+    *sin_a = a * (1 - a2 * (1.0f / 6) * (1 - a2 * (1.0f / 20) * (1 - a2 * (1.0f / 42) *
+                                                                      (1 - a2 * (1.0f / 72)))));
+    *cos_a = 1 - a2 * 0.5f * (1 - a2 * (1.0f / 12) * (1 - a2 * (1.0f / 30) *
+                                                           (1 - a2 * (1.0f / 56) *
+                                                                    (1 - a2 * (1.0f / 90)))));
+}
+
 Vector3f sample_cosine_hemisphere(Point2f u) {
-    Point2f d = sample_uniform_disk_concentric(u);
+    // Malley's method on Shirley and Chiu's concentric disk, with the angle's sine and cosine
+    // from polynomials: the angle never leaves [-pi/4, pi/4] of its octant's axis.
+    float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
+    if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f, 1.0f};
+    float r, s, c;
+    Point2f d;
+    if (std::fabs(ox) > std::fabs(oy)) {
+        r = ox;
+        sin_cos_quarter((kPi / 4.0f) * (oy / ox), &s, &c);
+        d = {r * c, r * s};
+    } else {
+        // theta = pi/2 - b: cos(theta) = sin(b), sin(theta) = cos(b).
+        r = oy;
+        sin_cos_quarter((kPi / 4.0f) * (ox / oy), &s, &c);
+        d = {r * s, r * c};
+    }
     return {d.x, d.y, safe_sqrt(1.0f - d.x * d.x - d.y * d.y)};
 }
 

@@ -13,10 +13,14 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <map>
+#include <memory>
 #include <set>
 #include <string_view>
 
+#include <assimp/GltfMaterial.h>
 #include <assimp/Importer.hpp>
+#include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -364,6 +368,145 @@ void check_glb_structure(const std::string& path, const SourceLoc& loc) {
     }
 }
 
+
+// The image a glTF material slot names: a file beside the model (its URI percent-decoded if
+// need be) or an image embedded in it ("*N"), whose encoded bytes are shared between slots.
+class GltfTextures {
+public:
+    GltfTextures(const aiScene* scene, const std::string& path,
+                 std::vector<std::string>* warnings)
+        : m_scene(scene), m_path(path), m_warnings(warnings) {}
+
+    FileTexture get(const aiMaterial* mat, aiTextureType type) {
+        FileTexture t;
+        aiString file;
+        aiTextureMapMode modes[2] = {aiTextureMapMode_Wrap, aiTextureMapMode_Wrap};
+        if (mat->GetTexture(type, 0, &file, nullptr, nullptr, nullptr, nullptr, modes) !=
+                AI_SUCCESS ||
+            file.length == 0)
+            return t;
+        // Lucent has one wrap mode for both axes; u's is taken.
+        t.wrap = modes[0] == aiTextureMapMode_Clamp    ? "clamp"
+                 : modes[0] == aiTextureMapMode_Mirror ? "mirror"
+                                                       : "repeat";
+        std::string name = file.C_Str();
+        if (const aiTexture* embedded = m_scene->GetEmbeddedTexture(name.c_str())) {
+            if (embedded->mHeight != 0 || !embedded->pcData) {
+                warn("an embedded image that is not PNG or JPEG data is not supported (ignored)");
+                return t;
+            }
+            auto& bytes = m_embedded[name];
+            if (!bytes) {
+                const auto* data = reinterpret_cast<const unsigned char*>(embedded->pcData);
+                bytes = std::make_shared<const std::vector<unsigned char>>(
+                    data, data + embedded->mWidth);
+            }
+            t.file = m_path + "#" + name;
+            t.embedded = bytes;
+            return t;
+        }
+        fs::path folder = fs::path(m_path).parent_path();
+        fs::path file_path = (folder / name).lexically_normal();
+        std::error_code ec;
+        if (!fs::exists(file_path, ec) && name.find('%') != std::string::npos)
+            file_path = (folder / percent_decoded(name)).lexically_normal();
+        t.file = file_path.string();
+        return t;
+    }
+
+private:
+    static std::string percent_decoded(const std::string& s) {
+        std::string out;
+        for (size_t i = 0; i < s.size(); ++i) {
+            int value = 0;
+            if (s[i] == '%' && i + 2 < s.size() &&
+                std::from_chars(s.data() + i + 1, s.data() + i + 3, value, 16).ptr ==
+                    s.data() + i + 3) {
+                out += char(value);
+                i += 2;
+            } else {
+                out += s[i];
+            }
+        }
+        return out;
+    }
+    void warn(const std::string& message) {
+        if (m_warnings) m_warnings->push_back(m_path + ": warning: " + message);
+    }
+
+    const aiScene* m_scene;
+    std::string m_path;
+    std::vector<std::string>* m_warnings;
+    std::map<std::string, std::shared_ptr<const std::vector<unsigned char>>> m_embedded;
+};
+
+// glTF's metallic-roughness material as assimp 5.2 hands it over: factors under AI_MATKEY_*,
+// the packed metallic-roughness image in aiTextureType_UNKNOWN (also METALNESS and
+// DIFFUSE_ROUGHNESS), base colour alpha as the opacity.
+FileMaterial gltf_material(const aiMaterial* mat, GltfTextures& textures,
+                           const std::string& path, std::vector<std::string>* warnings) {
+    FileMaterial f;
+    f.principled = true;
+    aiString name;
+    if (mat->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) f.name = name.C_Str();
+    aiColor4D base(1, 1, 1, 1);
+    if (mat->Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS)
+        mat->Get(AI_MATKEY_COLOR_DIFFUSE, base);
+    f.kd[0] = base.r;
+    f.kd[1] = base.g;
+    f.kd[2] = base.b;
+    f.dissolve = base.a;
+    // glTF's defaults when pbrMetallicRoughness leaves them out: a rough metal.
+    f.metallic = 1;
+    f.roughness = 1;
+    mat->Get(AI_MATKEY_METALLIC_FACTOR, f.metallic);
+    mat->Get(AI_MATKEY_ROUGHNESS_FACTOR, f.roughness);
+    float ior = 1.5f;
+    if (mat->Get(AI_MATKEY_REFRACTI, ior) == AI_SUCCESS && ior > 0) f.ni = ior;
+    else f.ni = 1.5f;
+    mat->Get(AI_MATKEY_TRANSMISSION_FACTOR, f.transmission);
+    aiColor3D emissive(0, 0, 0);
+    mat->Get(AI_MATKEY_COLOR_EMISSIVE, emissive);
+    float strength = 1;  // KHR_materials_emissive_strength
+    mat->Get(AI_MATKEY_EMISSIVE_INTENSITY, strength);
+    f.ke[0] = emissive.r * strength;
+    f.ke[1] = emissive.g * strength;
+    f.ke[2] = emissive.b * strength;
+
+    f.kd_scales_map = true;
+    f.map_kd = textures.get(mat, aiTextureType_BASE_COLOR);
+    if (f.map_kd.empty()) f.map_kd = textures.get(mat, aiTextureType_DIFFUSE);
+    FileTexture packed = textures.get(mat, aiTextureType_UNKNOWN);
+    if (packed.empty()) packed = textures.get(mat, aiTextureType_METALNESS);
+    if (packed.empty()) packed = textures.get(mat, aiTextureType_DIFFUSE_ROUGHNESS);
+    if (!packed.empty()) {
+        f.map_roughness = f.map_metallic = packed;
+        f.packed_metallic_roughness = true;
+    }
+    f.map_normal = textures.get(mat, aiTextureType_NORMALS);
+    mat->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f.normal_scale);
+    f.map_ke = textures.get(mat, aiTextureType_EMISSIVE);
+
+    aiString mode;
+    if (mat->Get(AI_MATKEY_GLTF_ALPHAMODE, mode) == AI_SUCCESS) {
+        std::string m = mode.C_Str();
+        if (m == "BLEND" && warnings)
+            warnings->push_back(fmt::format(
+                "{}: warning: material '{}': alphaMode BLEND is rendered as MASK with cutoff "
+                "0.5",
+                path, f.name));
+        if (m == "MASK" || m == "BLEND") {
+            f.alpha_mask = true;
+            f.alpha_from_color = true;
+            f.alpha_cutoff = 0.5f;
+            if (m == "MASK") mat->Get(AI_MATKEY_GLTF_ALPHACUTOFF, f.alpha_cutoff);
+        }
+    }
+    // OPAQUE ignores alpha: the colour alone is kept.
+    if (!f.alpha_mask) f.dissolve = 1;
+    return f;
+}
+
 }  // namespace
 
 bool is_assimp_mesh_file(const std::string& path) {
@@ -441,9 +584,22 @@ TriangleMesh read_assimp_mesh(const std::string& path, std::vector<std::string>*
             fmt::format("{}: warning: skipped {} point and line primitives", path, n_skipped));
     if (!all_normals && any_normals && warnings)
         warnings->push_back(path + ": warning: normals dropped: some parts of the mesh have none");
-    const bool per_triangle_materials = distinct_materials.size() > 1;
+    bool per_triangle_materials = distinct_materials.size() > 1;
 
     TriangleMesh mesh;
+    // glTF's materials become the mesh's own; assimp appends a default material after them,
+    // which primitives without one use (-1 here: the scene's default).
+    const bool gltf = ext == ".gltf" || ext == ".glb";
+    const unsigned gltf_materials = gltf && scene->mNumMaterials > 0 ? scene->mNumMaterials - 1 : 0;
+    bool uses_file_material = false;
+    for (unsigned m : distinct_materials) uses_file_material |= m < gltf_materials;
+    if (uses_file_material) {
+        GltfTextures textures(scene, path, warnings);
+        for (unsigned m = 0; m < gltf_materials; ++m)
+            mesh.file_materials.push_back(
+                gltf_material(scene->mMaterials[m], textures, path, warnings));
+        per_triangle_materials = true;
+    }
     mesh.name = fs::path(path).filename().string();
     mesh.positions.reserve(n_vertices);
     if (all_normals) mesh.normals.reserve(n_vertices);
@@ -486,7 +642,10 @@ TriangleMesh read_assimp_mesh(const std::string& path, std::vector<std::string>*
                                                  face.mIndices[k] + 1, am->mNumVertices));
                 mesh.indices.push_back(base + face.mIndices[k]);
             }
-            if (per_triangle_materials) mesh.materials.push_back(int(am->mMaterialIndex));
+            if (!per_triangle_materials) continue;
+            int material = int(am->mMaterialIndex);
+            if (uses_file_material && am->mMaterialIndex >= gltf_materials) material = -1;
+            mesh.materials.push_back(material);
         }
     }
     return mesh;

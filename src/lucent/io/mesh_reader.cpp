@@ -89,18 +89,51 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
         f.ni = m.ior;
         f.dissolve = m.dissolve;
         f.illum = m.illum;
+        const fs::path folder = fs::path(path).parent_path();
+        auto texture = [&](const std::string& name, const tinyobj::texture_option_t& option) {
+            FileTexture t;
+            if (name.empty()) return t;
+            t.file = (folder / name).lexically_normal().string();
+            t.wrap = option.clamp ? "clamp" : "repeat";
+            t.scale_u = option.scale[0];
+            t.scale_v = option.scale[1];
+            return t;
+        };
+        f.map_kd = texture(m.diffuse_texname, m.diffuse_texopt);
+        f.map_ks = texture(m.specular_texname, m.specular_texopt);
+        f.map_ns = texture(m.specular_highlight_texname, m.specular_highlight_texopt);
+        f.map_ke = texture(m.emissive_texname, m.emissive_texopt);
+        f.map_alpha = texture(m.alpha_texname, m.alpha_texopt);
+        f.alpha_mask = !f.map_alpha.empty();
+        // `norm` is a tangent-space normal map; map_Bump and bump hold heights, or a normal map
+        // (as Blender writes them), which build_scene tells apart by the image.
+        f.map_normal = texture(m.normal_texname, m.normal_texopt);
+        if (f.map_normal.empty()) {
+            f.map_bump = texture(m.bump_texname, m.bump_texopt);
+            f.normal_scale = m.bump_texopt.bump_multiplier;
+        }
+        // The PBR extension (exocortex.com/blog/extending_wavefront_mtl_to_support_pbr):
+        // tinyobjloader reads absent Pr and Pm as 0, so any of these non-zero or mapped counts.
+        f.map_roughness = texture(m.roughness_texname, m.roughness_texopt);
+        f.map_metallic = texture(m.metallic_texname, m.metallic_texopt);
+        f.principled = m.roughness > 0 || m.metallic > 0 || !f.map_roughness.empty() ||
+                       !f.map_metallic.empty() || !f.map_ke.empty();
+        // A map alone stands for the whole range: it scales a factor of 1.
+        f.roughness = m.roughness > 0 || f.map_roughness.empty() ? m.roughness : 1.0f;
+        f.metallic = m.metallic > 0 || f.map_metallic.empty() ? m.metallic : 1.0f;
+        if (!f.map_ke.empty() && f.ke[0] == 0 && f.ke[1] == 0 && f.ke[2] == 0)
+            f.ke[0] = f.ke[1] = f.ke[2] = 1;
         // Fields Lucent does not use yet are named, so that a user knows why a look differs.
         const std::pair<const char*, const std::string*> unsupported[] = {
-            {"map_Ka", &m.ambient_texname},   {"map_Ks", &m.specular_texname},
-            {"map_Ns", &m.specular_highlight_texname}, {"map_Bump", &m.bump_texname},
-            {"disp", &m.displacement_texname}, {"map_d", &m.alpha_texname},
-            {"refl", &m.reflection_texname}};
+            {"map_Ka", &m.ambient_texname},   {"disp", &m.displacement_texname},
+            {"refl", &m.reflection_texname},  {"map_Ps", &m.sheen_texname}};
         for (const auto& [field, value] : unsupported)
             if (warnings && !value->empty())
                 warnings->push_back(path + ": warning: material '" + m.name + "': " + field +
                                     " is not supported (ignored)");
-        if (!m.diffuse_texname.empty())
-            f.map_kd = (fs::path(path).parent_path() / m.diffuse_texname).lexically_normal().string();
+        if (warnings && !m.normal_texname.empty() && !m.bump_texname.empty())
+            warnings->push_back(path + ": warning: material '" + m.name +
+                                "': both norm and map_Bump given; map_Bump is ignored");
         mesh.file_materials.push_back(f);
     }
     std::unordered_map<std::array<int, 3>, uint32_t, KeyHash> unique;

@@ -395,9 +395,10 @@ private:
              {"color", "texture", "roughness", "roughness_texture", "ior", "metallic",
               "metallic_texture", "transmission"}},
         };
-        // Every type also emits and may be two-sided.
-        static const std::vector<std::string> kCommon = {"name", "type", "emission",
-                                                         "emission_texture", "two_sided"};
+        // Every type also emits, may be two-sided and takes normal, bump and alpha maps.
+        static const std::vector<std::string> kCommon = {
+            "name",         "type",         "emission",   "emission_texture", "two_sided",
+            "normal_texture", "bump_texture", "bump_scale", "alpha_texture",  "alpha_cutoff"};
         static const std::vector<std::string> kWhitted = {
             "ambient",
             "diffuse",
@@ -477,6 +478,19 @@ private:
             m.two_sided = boolean(v);
             m.two_sided_set = true;
         }
+        parse_surface_maps(k, m);
+    }
+
+    // Normal, bump and alpha maps, which every material may have.
+    void parse_surface_maps(Keys& k, MaterialDesc& m) {
+        if (auto v = k.get("normal_texture")) m.normal_texture = string(v);
+        if (auto v = k.get("bump_texture")) m.bump_texture = string(v);
+        if (auto v = k.get("bump_scale")) m.bump_scale = number(v);
+        if (auto v = k.get("alpha_texture")) m.alpha_texture = string(v);
+        if (auto v = k.get("alpha_cutoff")) m.alpha_cutoff = number(v, 0, 1);
+        if (!m.normal_texture.empty() && !m.bump_texture.empty())
+            fail(k.get("bump_texture"), "a material takes a normal_texture or a bump_texture, "
+                                        "not both");
     }
 
     void parse_material(const YAML::Node& n, SceneDesc& desc) {
@@ -515,6 +529,7 @@ private:
         if (auto v = k.get("emission")) m.emission = color(v);
         if (auto v = k.get("roughness")) m.roughness = number(v, 0, 1);
         if (auto v = k.get("transmission_roughness")) m.transmission_roughness = number(v, 0, 1);
+        parse_surface_maps(k, m);
         desc.materials.push_back(m);
     }
 

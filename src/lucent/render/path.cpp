@@ -11,6 +11,7 @@
 #include "lucent/geometry/offset.h"
 #include "lucent/render/sampler.h"
 #include "lucent/scene/scene.h"
+#include "lucent/scene/surface_maps.h"
 
 namespace lucent {
 namespace {
@@ -114,6 +115,7 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
     // scaling of a path inside glass as a loss.
     float eta_scale = 1;
     int segment = 1;
+    int cutouts_crossed = 0;
     auto finish = [&](bool by_roulette) {
         int bin = std::min(segment, kPathLengthBins - 1);
         ++stats.path_length[bin];
@@ -133,7 +135,11 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
     for (;; ++segment) {
         SurfaceHit hit;
         if (!scene.intersect(ray, &hit)) {
-            if (observer) observer->miss(scene.background);
+            if (observer) {
+                observer->miss(scene.background);
+                // A black environment adds nothing; said so that explain shows the path's end.
+                if (environment < 0) observer->path_emission(-1, Color(0), 1, Color(0));
+            }
             if (environment >= 0) {
                 float w = 1;
                 if (!previous_specular)
@@ -147,8 +153,15 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
             }
             return finish(false);
         }
-        if (segment == 1) ++stats.camera_hits;
         const Material& m = scene.materials[hit.material];
+        if (cutouts_crossed < kMaxCutoutCrossings && is_cut_out(scene, m, hit)) {
+            // Not there: on through it, in the same segment (the loop's ++segment is undone).
+            ++cutouts_crossed;
+            ray = spawn_ray(hit, ray.d, ray.t_max - hit.t);
+            --segment;
+            continue;
+        }
+        if (segment == 1) ++stats.camera_hits;
         if (observer) {
             bool through = transmits(m.bsdf);
             Normal3f facing = through ? hit.ns : face_forward(hit.ns, -ray.d);
@@ -172,7 +185,7 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         Vector3f wo = -ray.d;
         // Opaque surfaces scatter on the side the ray came from, whichever way they face;
         // transmitting ones keep their outward normal so the BSDF knows inside from outside.
-        Vector3f ns = to_vector(hit.ns), ng = to_vector(hit.ng);
+        Vector3f ns = to_vector(mapped_shading_normal(scene, m, hit)), ng = to_vector(hit.ng);
         if (!transmits(bsdf) && dot(ng, wo) < 0) {
             ns = -ns;
             ng = -ng;
@@ -217,10 +230,12 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
                 if (!ls.delta && hittable)
                     w = mis_weight(settings.path_sampling, pmf * ls.pdf,
                                    bsdf_pdf(bsdf, wo_local, wi_local), true);
+                if (observer && !(!f.is_black() && geometric_side && w > 0))
+                    observer->path_light(light, pmf, ls, false, false, w, Color(0));
                 if (!f.is_black() && geometric_side && w > 0) {
                     Ray shadow = ls.infinite ? spawn_ray(hit, ls.wi) : spawn_ray_to(hit, ls.target);
                     ++stats.shadow;
-                    bool visible = !scene.accel->occluded(shadow);
+                    bool visible = !occluded_with_cutouts(scene, shadow);
                     Color contribution(0);
                     if (visible) {
                         contribution = beta * f * ls.L * (w / (pmf * ls.pdf));
@@ -228,7 +243,8 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
                     } else {
                         ++stats.shadow_blocked;
                     }
-                    if (observer) observer->path_light(light, pmf, ls, visible, w, contribution);
+                    if (observer)
+                        observer->path_light(light, pmf, ls, true, visible, w, contribution);
                 }
             }
         }

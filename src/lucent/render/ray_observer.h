@@ -48,11 +48,12 @@ public:
     /// environment: the radiance, its MIS weight and what it added.
     virtual void path_emission(int /*light*/, const Color& /*Le*/, float /*mis_weight*/,
                                const Color& /*contribution*/) {}
-    /// Next-event estimation: light chosen with probability pmf, its sample, whether the shadow
-    /// ray got through, the MIS weight and what it added.
+    /// Next-event estimation: light chosen with probability pmf, its sample, whether a shadow
+    /// ray was traced (not when the light is behind the surface, the BSDF sends nothing its way
+    /// or its MIS weight is 0) and got through, the MIS weight and what it added.
     virtual void path_light(int /*light*/, float /*pmf*/, const LightLiSample& /*sample*/,
-                            bool /*visible*/, float /*mis_weight*/, const Color& /*contribution*/) {
-    }
+                            bool /*traced*/, bool /*visible*/, float /*mis_weight*/,
+                            const Color& /*contribution*/) {}
     /// The BSDF sampled the next direction (world space); throughput after it.
     virtual void path_scatter(const BsdfSample& /*sample*/, const Vector3f& /*wi*/,
                               const Color& /*throughput*/) {}

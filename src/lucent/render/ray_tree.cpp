@@ -80,10 +80,11 @@ void RayTreeRecorder::path_emission(int light, const Color& Le, float mis_weight
     }
 }
 
-void RayTreeRecorder::path_light(int light, float pmf, const LightLiSample& sample, bool visible,
-                                 float mis_weight, const Color& contribution) {
+void RayTreeRecorder::path_light(int light, float pmf, const LightLiSample& sample, bool traced,
+                                 bool visible, float mis_weight, const Color& contribution) {
     if (PathRecord* p = open_path()) {
         p->light_sample = true;
+        p->light_traced = traced;
         p->light = light;
         p->light_pmf = pmf;
         p->sample = sample;

@@ -29,7 +29,8 @@ struct PathRecord {
     bool vertex = false;        ///< The path scattered here (not past the depth limit).
     const char* bsdf = "";
     Color throughput;           ///< The path's weight arriving here.
-    bool light_sample = false;  ///< Next-event estimation traced a shadow ray.
+    bool light_sample = false;  ///< Next-event estimation sampled a light.
+    bool light_traced = false;  ///< ... and traced a shadow ray to it.
     int light = -1;
     float light_pmf = 0, light_weight = 1;
     LightLiSample sample;
@@ -85,7 +86,7 @@ public:
                      const Color& throughput) override;
     void path_emission(int light, const Color& Le, float mis_weight,
                        const Color& contribution) override;
-    void path_light(int light, float pmf, const LightLiSample& sample, bool visible,
+    void path_light(int light, float pmf, const LightLiSample& sample, bool traced, bool visible,
                     float mis_weight, const Color& contribution) override;
     void path_scatter(const BsdfSample& sample, const Vector3f& wi,
                       const Color& throughput) override;

@@ -4,6 +4,7 @@
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <unordered_map>
 
 #include <fmt/format.h>
@@ -14,6 +15,7 @@
 #endif
 #include "lucent/geometry/polygon.h"
 #include "lucent/io/mesh_reader.h"
+#include "lucent/scene/surface_maps.h"
 
 namespace lucent {
 namespace {
@@ -163,8 +165,11 @@ void add_emitter_lights(Scene& scene) {
     const ShapeSet& s = scene.shapes;
     const std::vector<Material>& materials = scene.materials;
     std::vector<Light>& lights = scene.lights;
+    // A textured emitter is no light: light sampling would see its untextured emission. Paths
+    // that hit it still find its light, unweighted (it has no light to compete with).
     auto emits = [&](int material) {
-        return material >= 0 && !materials[material].emission.is_black();
+        return material >= 0 && !materials[material].emission.is_black() &&
+               materials[material].emission_texture < 0;
     };
     scene.first_emitter_light = lights.size();
     EmitterLights& of = scene.emitter_lights;
@@ -252,32 +257,41 @@ void add_emitter_lights(Scene& scene) {
     }
 }
 
-// Image files are decoded once, however many textures use them.
+// Image files are decoded once, however many textures use them: once as colour (from sRGB) and
+// once as data (linear: normal maps, masks) when both are asked for.
 class ImageCache {
 public:
-    std::shared_ptr<const Image> get(const std::string& path, const SourceLoc& loc) {
-        auto it = m_images.find(path);
+    /// The image in `path`, or for an image inside a mesh file its encoded bytes `embedded`
+    /// (path then only names it); errors name loc, then the image's problem.
+    std::shared_ptr<const Image> get(const std::string& path, const SourceLoc& loc,
+                                     bool linear = false,
+                                     const std::vector<unsigned char>* embedded = nullptr) {
+        auto key = std::make_pair(path, linear);
+        auto it = m_images.find(key);
         if (it != m_images.end()) return it->second;
         std::shared_ptr<const Image> image;
         try {
-            image = std::make_shared<const Image>(load_image(path));
+            image = std::make_shared<const Image>(
+                embedded ? decode_image(embedded->data(), embedded->size(), path, linear)
+                         : load_image(path, linear));
         } catch (const Error& e) {
             throw Error(loc, e.what());  // the scene's line, then the image's own problem
         }
-        m_images.emplace(path, image);
+        m_images.emplace(key, image);
         return image;
     }
 
 private:
-    std::map<std::string, std::shared_ptr<const Image>> m_images;
+    std::map<std::pair<std::string, bool>, std::shared_ptr<const Image>> m_images;
 };
 
-Texture build_texture(const TextureDesc& t, ImageCache& images) {
+// `linear`: the texture's image holds data (a normal map, a mask), not sRGB colours.
+Texture build_texture(const TextureDesc& t, ImageCache& images, bool linear) {
     check(finite(t.even) && finite(t.odd), t.loc, "texture colours must be finite");
     switch (t.kind) {
         case TextureDesc::Kind::Image: {
             ImageTexture tex;
-            tex.image = images.get(t.file, t.loc);
+            tex.image = images.get(t.file, t.loc, linear);
             check(t.wrap == "repeat" || t.wrap == "clamp" || t.wrap == "mirror", t.loc,
                   "unknown wrap mode '" + t.wrap + "' (known: repeat, clamp, mirror)");
             tex.wrap = t.wrap == "clamp"    ? WrapMode::Clamp
@@ -423,6 +437,17 @@ Material build_material(const MaterialDesc& m,
     out.reflection_texture = find_texture(m.reflection_texture);
     out.transmission_texture = find_texture(m.transmission_texture);
     out.shininess_texture = find_texture(m.shininess_texture);
+    check(m.normal_texture.empty() || m.bump_texture.empty(), m.loc,
+          "material '" + m.name + "' has both a normal_texture and a bump_texture");
+    out.normal_texture = find_texture(m.normal_texture.empty() ? m.bump_texture : m.normal_texture);
+    out.normal_is_bump = !m.bump_texture.empty();
+    check(std::isfinite(m.bump_scale), m.loc,
+          "material '" + m.name + "' has a bump_scale that is not a finite number");
+    out.normal_scale = out.normal_is_bump ? m.bump_scale : 1.0f;
+    out.alpha_texture = find_texture(m.alpha_texture);
+    check(std::isfinite(m.alpha_cutoff) && m.alpha_cutoff >= 0 && m.alpha_cutoff <= 1, m.loc,
+          "material '" + m.name + "' has an alpha_cutoff outside [0, 1]");
+    out.alpha_cutoff = m.alpha_cutoff;
     return out;
 }
 
@@ -435,26 +460,97 @@ public:
               std::vector<std::string>& warnings)
         : scene_materials(materials), scene_material_names(material_names), scene_textures(textures), m_images(images), m_warnings(warnings) {}
 
-    /// Whitted weights for an MTL material (see docs/scene-format.md for the mapping).
+    /// Whitted weights for an MTL material, or a principled BSDF for glTF's and MTL's PBR
+    /// materials (see docs/scene-format.md for the mapping); textures come later (add_maps).
     static Material from_file(const FileMaterial& f) {
         Material m;
         m.color = Color(f.kd[0], f.kd[1], f.kd[2]);
+        m.emission = Color(f.ke[0], f.ke[1], f.ke[2]);
+        if (f.principled) {
+            float metallic = clamp(f.metallic, 0.0f, 1.0f);
+            float roughness = clamp(f.roughness, 0.0f, 1.0f);
+            // tinyobjloader's Ni is 1 when absent, which would leave no specular at all.
+            float eta = f.ni > 1 ? f.ni : 1.5f;
+            m.typed = true;
+            m.roughness = roughness;
+            m.bsdf = PrincipledBsdf{m.color, metallic, roughness, eta,
+                                    clamp(f.transmission, 0.0f, 1.0f)};
+            // Whitted's view of it, as build_material gives typed materials.
+            m.ambient = 0.1f;
+            m.diffuse = metallic > 0.5f ? 0 : 1;
+            if (metallic > 0.5f) m.reflection = m.color;
+            m.reflection_exponent = roughness_to_exponent(roughness);
+            return m;
+        }
         m.ambient = 0.1f;
         m.diffuse = 1;
         m.specular = Color(f.ks[0], f.ks[1], f.ks[2]);
         m.shininess = std::max(1.0f, f.ns);
-        m.emission = Color(f.ke[0], f.ke[1], f.ke[2]);
         bool mirror = f.illum == 3 || f.illum == 5;
-        bool glass = f.illum == 4 || f.illum == 6 || f.illum == 7 || f.illum == 9 || f.dissolve < 1;
+        // With map_d, d is the cut-out's coverage, not glass.
+        bool faded = f.dissolve < 1 && !f.alpha_mask;
+        bool glass = f.illum == 4 || f.illum == 6 || f.illum == 7 || f.illum == 9 || faded;
         if (mirror) m.reflection = m.specular;
         if (glass) {
-            m.transmission = Color(f.dissolve < 1 ? 1 - f.dissolve : 1.0f);
+            m.transmission = Color(faded ? 1 - f.dissolve : 1.0f);
             m.ior = f.ni > 0 ? f.ni : 1.5f;
             m.fresnel = true;
-            m.diffuse = f.dissolve < 1 ? f.dissolve : 0;
+            m.diffuse = faded ? f.dissolve : 0;
         }
         m.bsdf = whitted_bsdf(m);
         return m;
+    }
+
+    /// The texture of a mesh file's image (-1 if t is empty): `linear` for data, one channel
+    /// of it (ImageTexture::channel) or all, times tint.
+    int add_texture(const FileTexture& t, const SourceLoc& loc, bool linear, int channel = -1,
+                    Color tint = Color(1)) {
+        if (t.empty()) return -1;
+        ImageTexture tex;
+        tex.image = m_images.get(t.file, loc, linear, t.embedded.get());
+        tex.wrap = t.wrap == "clamp" ? WrapMode::Clamp
+                   : t.wrap == "mirror" ? WrapMode::Mirror
+                                        : WrapMode::Repeat;
+        tex.scale_u = std::isfinite(t.scale_u) ? t.scale_u : 1;
+        tex.scale_v = std::isfinite(t.scale_v) ? t.scale_v : 1;
+        tex.channel = channel;
+        tex.tint = tint;
+        scene_textures.push_back(tex);
+        return static_cast<int>(scene_textures.size()) - 1;
+    }
+
+    /// The file material's textures: colour, specular and shininess (Whitted), roughness,
+    /// metallic and emission, the normal or bump map and the alpha cut-out.
+    void add_maps(const FileMaterial& f, const SourceLoc& loc, Material& m) {
+        m.texture = add_texture(f.map_kd, loc, false, -1, f.kd_scales_map ? m.color : Color(1));
+        m.specular_texture = add_texture(f.map_ks, loc, false);
+        m.shininess_texture = add_texture(f.map_ns, loc, true);
+        m.emission_texture = add_texture(f.map_ke, loc, false);
+        const bool packed = f.packed_metallic_roughness;
+        int green = packed ? 1 : -1, blue = packed ? 2 : -1;
+        m.roughness_texture = add_texture(f.map_roughness, loc, true, green);
+        m.metallic_texture = add_texture(f.map_metallic, loc, true, blue);
+        if (!f.map_normal.empty()) {
+            m.normal_texture = add_texture(f.map_normal, loc, true);
+            m.normal_scale = f.normal_scale;
+        } else if (!f.map_bump.empty()) {
+            // map_Bump holds heights, or (as Blender writes it) a normal map: the image tells.
+            m.normal_texture = add_texture(f.map_bump, loc, true);
+            const auto& image = *std::get<ImageTexture>(scene_textures[m.normal_texture]).image;
+            m.normal_is_bump = !looks_like_normal_map(image);
+            m.normal_scale = f.normal_scale;
+        }
+        if (f.alpha_mask) {
+            m.alpha = clamp(f.dissolve, 0.0f, 1.0f);
+            m.alpha_cutoff = f.alpha_cutoff;
+            if (!f.alpha_from_color) {
+                m.alpha_texture = add_texture(f.map_alpha, loc, true);
+            } else if (!f.map_kd.empty()) {
+                // glTF's coverage is the base colour image's alpha; without one, the factor's.
+                auto image = m_images.get(f.map_kd.file, loc, false, f.map_kd.embedded.get());
+                if (!image->alpha.empty()) m.alpha_texture = add_texture(f.map_kd, loc, false);
+            }
+        }
     }
 
     uint32_t get(const ShapeDesc& d, int material, ShapeSet& s) {
@@ -479,12 +575,7 @@ public:
             auto base = static_cast<int>(scene_materials.size());
             for (const FileMaterial& f : mesh.file_materials) {
                 Material m = from_file(f);
-                if (!f.map_kd.empty()) {
-                    ImageTexture tex;
-                    tex.image = m_images.get(f.map_kd, d.loc);
-                    m.texture = static_cast<int>(scene_textures.size());
-                    scene_textures.push_back(tex);
-                }
+                add_maps(f, d.loc, m);
                 scene_materials.push_back(m);
                 scene_material_names.push_back(d.file + ":" + f.name);
             }
@@ -804,10 +895,15 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
 
     std::unordered_map<std::string, int> texture_index;
     ImageCache images;
+    // Textures that materials read as data (normal, bump and alpha maps) are not sRGB-decoded.
+    std::set<std::string> data_textures;
+    for (const MaterialDesc& m : desc.materials)
+        for (const std::string* name : {&m.normal_texture, &m.bump_texture, &m.alpha_texture})
+            if (!name->empty()) data_textures.insert(*name);
     for (const TextureDesc& t : desc.textures) {
         check(texture_index.emplace(t.name, static_cast<int>(scene->textures.size())).second, t.loc,
               "texture '" + t.name + "' is defined twice");
-        scene->textures.push_back(build_texture(t, images));
+        scene->textures.push_back(build_texture(t, images, data_textures.count(t.name) > 0));
     }
 
     std::unordered_map<std::string, int> material_index;
@@ -864,7 +960,10 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     for (const auto& [d, material] : light_shapes)
         build_and_record(d, material, shape_kind_name(d.kind) + std::string(" light"));
     // After the meshes: their MTL materials are appended to the scene's.
-    for (const Material& m : scene->materials) scene->has_transmissive |= m.is_transmissive();
+    for (const Material& m : scene->materials) {
+        scene->has_transmissive |= m.is_transmissive();
+        scene->has_cutouts |= m.has_cutout();
+    }
     for (TriangleMesh* m : {&loose.flat, &loose.smooth}) {
         if (m->indices.empty()) continue;
         m->name = m == &loose.flat ? "triangles" : "patches";

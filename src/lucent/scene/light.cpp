@@ -102,6 +102,9 @@ void add_light_triangle(TriangleLight& light, const Point3f& a, const Point3f& b
 
 bool finish_triangle_light(TriangleLight& light) {
     if (!(light.area > 0)) return false;
+    std::vector<float> areas(light.cdf.size());
+    for (size_t i = 0; i < areas.size(); ++i) areas[i] = light.cdf[i] - (i ? light.cdf[i - 1] : 0);
+    light.by_area = AliasTable(areas);
     for (float& c : light.cdf) c /= light.area;
     light.cdf.back() = 1;
     return true;
@@ -330,8 +333,7 @@ bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick, 
                        disk->emits_both_faces, s);
     }
     const auto& tris = std::get<TriangleLight>(light);
-    size_t i = std::upper_bound(tris.cdf.begin(), tris.cdf.end(), u_pick) - tris.cdf.begin();
-    i = std::min(i, tris.cdf.size() - 1);
+    size_t i = tris.by_area.sample(u_pick);
     const Point3f& a = tris.vertices[3 * i];
     const Point3f& b = tris.vertices[3 * i + 1];
     const Point3f& c = tris.vertices[3 * i + 2];

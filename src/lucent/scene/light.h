@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lucent/core/color.h"
+#include "lucent/core/sampling.h"
 #include "lucent/core/vector.h"
 
 namespace lucent {
@@ -72,6 +73,9 @@ struct TriangleLight {
     std::vector<Point3f> vertices;  ///< Three per triangle.
     std::vector<float> cdf;         ///< Cumulative area fraction, one per triangle, ending at 1.
     std::vector<Normal3f> normals;  ///< Unit normal of each triangle, (b - a) x (c - a).
+    /// Path tracing picks a triangle by area in constant time, however many there are (Whitted's
+    /// shading keeps the cdf's binary search, and so its images).
+    AliasTable by_area;
     float area = 0;
     Color radiance{1, 1, 1};
     bool two_sided = true;

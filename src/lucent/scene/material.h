@@ -51,6 +51,20 @@ struct Material {
     int roughness_texture = -1;     ///< Scales roughness by the texture's grey.
     int metallic_texture = -1;      ///< Scales a principled material's metallic.
     int emission_texture = -1;      ///< Scales emission by the texture's colour.
+
+    // Surface maps (surface_maps.h), for the path tracer.
+    /// A tangent-space normal map (read as linear data, OpenGL's +y up); -1 for none.
+    int normal_texture = -1;
+    /// normal_texture is a height map instead, displacing the surface by normal_scale times its
+    /// grey (in world units) along the normal (bump mapping, OBJ's map_Bump).
+    bool normal_is_bump = false;
+    float normal_scale = 1;     ///< Scales the map's x and y (glTF's scale), or the heights.
+    int alpha_texture = -1;     ///< Coverage (evaluate_coverage) for cut-outs; -1 for none.
+    float alpha = 1;            ///< Constant coverage, times alpha_texture's.
+    float alpha_cutoff = 0.5f;  ///< Where the coverage is below this, the surface is not there.
+
+    /// True if some of the surface may be cut out.
+    bool has_cutout() const { return alpha_texture >= 0 || alpha < alpha_cutoff; }
 };
 
 /// The Phong exponent of a lobe of the given roughness in [0, 1]: 2 / r^2 - 2, the exponent

@@ -49,6 +49,7 @@ struct Scene {
     Color ambient{1, 1, 1};
     RenderSettings settings;
     bool has_transmissive = false;
+    bool has_cutouts = false;  ///< Some material has an alpha cut-out (Material::has_cutout).
     std::vector<std::string> warnings;  ///< Found while building (unsupported mesh-file fields).
     std::unique_ptr<Accel> accel;
     std::vector<ShapeInfo> shape_info;        ///< The described shapes, then visible lights'.

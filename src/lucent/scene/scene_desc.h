@@ -77,6 +77,11 @@ struct MaterialDesc {
     std::string roughness_texture;   ///< Scales roughness by the texture's grey.
     std::string metallic_texture;    ///< Scales metallic by the texture's grey.
     std::string emission_texture;    ///< Scales emission by the texture's colour.
+    std::string normal_texture;      ///< A tangent-space normal map (read as linear data).
+    std::string bump_texture;        ///< A height map (its grey), instead of a normal map.
+    float bump_scale = 1;            ///< World units of displacement per unit of height.
+    std::string alpha_texture;       ///< Coverage: its alpha channel, or its grey.
+    float alpha_cutoff = 0.5f;       ///< Cut out where the coverage is below this.
     SourceLoc loc;
 };
 

@@ -48,22 +48,34 @@ static std::vector<unsigned char> read_file_bytes(const std::string& path) {
     return bytes;
 }
 
-Image load_image(const std::string& path) {
+Image load_image(const std::string& path, bool linear) {
     SourceLoc loc{path, 0, 0};
     std::vector<unsigned char> bytes = read_file_bytes(path);
     if (bytes.empty()) throw Error(loc, "image file is empty");
-    if (bytes.size() > size_t(INT_MAX)) throw Error(loc, "image file is too large (over 2 GiB)");
-    const stbi_uc* data = bytes.data();
-    int size = static_cast<int>(bytes.size());
+    return decode_image(bytes.data(), bytes.size(), path, linear);
+}
+
+Image decode_image(const unsigned char* data_in, size_t size_in, const std::string& name,
+                   bool linear) {
+    SourceLoc loc{name, 0, 0};
+    if (size_in == 0) throw Error(loc, "image file is empty");
+    if (size_in > size_t(INT_MAX)) throw Error(loc, "image file is too large (over 2 GiB)");
+    const stbi_uc* data = data_in;
+    int size = static_cast<int>(size_in);
 
     // Another caller may have asked stb to flip images globally; Image keeps row 0 at the top.
     stbi_set_flip_vertically_on_load_thread(0);
     int w = 0, h = 0, channels = 0;
     bool hdr = stbi_is_hdr_from_memory(data, size) != 0;
-    // Ask for 3 channels: stb replicates grey into RGB and drops alpha.
+    // Grey and grey-alpha files have 1 and 2 channels; only those with alpha ask for 4.
+    int file_channels = 0;
+    bool has_alpha = !hdr && stbi_info_from_memory(data, size, &w, &h, &file_channels) != 0 &&
+                     (file_channels == 2 || file_channels == 4);
+    const int wanted = has_alpha ? 4 : 3;
+    // stb replicates grey into RGB.
     void* decoded =
         hdr ? static_cast<void*>(stbi_loadf_from_memory(data, size, &w, &h, &channels, 3))
-            : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels, 3));
+            : static_cast<void*>(stbi_load_from_memory(data, size, &w, &h, &channels, wanted));
     if (!decoded) {
         const char* reason = stbi_failure_reason();
         throw Error(loc,
@@ -89,10 +101,21 @@ Image load_image(const std::string& path) {
             for (int k = 0; k < 256; ++k) table[k] = srgb_to_linear(k / 255.0f);
             return table;
         }();
+        static const std::array<float, 256> as_data = [] {
+            std::array<float, 256> table{};
+            for (int k = 0; k < 256; ++k) table[k] = k / 255.0f;
+            return table;
+        }();
+        const std::array<float, 256>& decode = linear ? as_data : to_linear;
         const unsigned char* px = static_cast<const unsigned char*>(decoded);
+        const size_t n = size_t(wanted);
         for (size_t i = 0; i < count; ++i)
             image.pixels[i] =
-                Color(to_linear[px[3 * i]], to_linear[px[3 * i + 1]], to_linear[px[3 * i + 2]]);
+                Color(decode[px[n * i]], decode[px[n * i + 1]], decode[px[n * i + 2]]);
+        if (has_alpha) {
+            image.alpha.resize(count);
+            for (size_t i = 0; i < count; ++i) image.alpha[i] = as_data[px[n * i + 3]];
+        }
     }
     return image;
 }
@@ -133,8 +156,9 @@ static int wrap_index(int i, int n, WrapMode wrap) {
 }
 
 // Bilinear filter at texel coordinates (s, t): (0, 0) is the top-left corner of the image and
-// texel (x, y) has its centre at (x + 0.5, y + 0.5).
-static Color bilinear(const Image& image, float s, float t, WrapMode wrap) {
+// texel (x, y) has its centre at (x + 0.5, y + 0.5); texel(x, y) gives the value filtered.
+template <typename T, typename Texel>
+static T bilinear(const Image& image, float s, float t, WrapMode wrap, const Texel& texel) {
     float x = reduce_coordinate(s - 0.5f, image.width, wrap);
     float y = reduce_coordinate(t - 0.5f, image.height, wrap);
     float x_floor = std::floor(x), y_floor = std::floor(y);
@@ -142,20 +166,28 @@ static Color bilinear(const Image& image, float s, float t, WrapMode wrap) {
     int x0 = static_cast<int>(x_floor), y0 = static_cast<int>(y_floor);
     int xa = wrap_index(x0, image.width, wrap), xb = wrap_index(x0 + 1, image.width, wrap);
     int ya = wrap_index(y0, image.height, wrap), yb = wrap_index(y0 + 1, image.height, wrap);
-    Color top = image.at(xa, ya) * (1 - fx) + image.at(xb, ya) * fx;
-    Color bottom = image.at(xa, yb) * (1 - fx) + image.at(xb, yb) * fx;
+    T top = texel(xa, ya) * (1 - fx) + texel(xb, ya) * fx;
+    T bottom = texel(xa, yb) * (1 - fx) + texel(xb, yb) * fx;
     return top * (1 - fy) + bottom * fy;
+}
+
+static bool has_pixels(const Image* image) {
+    return image && image->width > 0 && image->height > 0 &&
+           image->pixels.size() >= size_t(image->width) * size_t(image->height);
 }
 
 static Color evaluate_image(const ImageTexture& texture, const TexCoord& tc) {
     const Image* image = texture.image.get();
-    if (!image || image->width <= 0 || image->height <= 0 ||
-        image->pixels.size() < size_t(image->width) * size_t(image->height))
-        return texture.tint;  // nothing to sample: behave as a white image
+    if (!has_pixels(image)) return texture.tint;  // nothing to sample: behave as a white image
     // v runs up from the bottom row (OpenGL and OBJ), image rows run down from the top.
     float s = tc.u * texture.scale_u * image->width;
     float t = (1 - tc.v * texture.scale_v) * image->height;
-    return bilinear(*image, s, t, texture.wrap) * texture.tint;
+    Color c = bilinear<Color>(*image, s, t, texture.wrap,
+                              [image](int x, int y) { return image->at(x, y); });
+    if (texture.channel == 0) c = Color(c.r);
+    if (texture.channel == 1) c = Color(c.g);
+    if (texture.channel == 2) c = Color(c.b);
+    return c * texture.tint;
 }
 
 // floor(x) as an integer, with NaN and values beyond the range of long long sent to cell 0
@@ -207,6 +239,20 @@ Color evaluate(const Texture& texture, const TexCoord& tc) {
 float evaluate_scalar(const Texture& texture, const TexCoord& tc) {
     Color c = evaluate(texture, tc);
     return (c.r + c.g + c.b) * (1.0f / 3.0f);
+}
+
+float evaluate_coverage(const Texture& texture, const TexCoord& tc) {
+    const auto* it = std::get_if<ImageTexture>(&texture);
+    if (!it || !has_pixels(it->image.get()) ||
+        it->image->alpha.size() != it->image->pixels.size())
+        return evaluate_scalar(texture, tc);
+    const Image& image = *it->image;
+    float s = tc.u * it->scale_u * image.width;
+    float t = (1 - tc.v * it->scale_v) * image.height;
+    float a = bilinear<float>(image, s, t, it->wrap, [&image](int x, int y) {
+        return image.alpha[size_t(y) * image.width + x];
+    });
+    return a * (it->tint.r + it->tint.g + it->tint.b) * (1.0f / 3.0f);
 }
 
 // Ken Perlin's reference permutation (https://mrl.cs.nyu.edu/~perlin/noise/), written twice so

@@ -23,15 +23,22 @@ const char* to_string(WrapMode mode);
 struct Image {
     int width = 0, height = 0;
     std::vector<Color> pixels;
+    std::vector<float> alpha;  ///< One per pixel when the file has an alpha channel, else empty.
 
     /// The texel in column x, row y; both must lie inside the image.
     const Color& at(int x, int y) const { return pixels[std::size_t(y) * width + x]; }
 };
 
 /// Reads a Radiance .hdr file (kept linear) or an 8-bit PNG, JPEG, BMP, TGA... (decoded from
-/// sRGB); grey becomes RGB and alpha is dropped. Throws Error naming path if the file is missing,
-/// empty, corrupt or has no pixels.
-Image load_image(const std::string& path);
+/// sRGB, unless `linear`: data such as normal maps is code / 255); grey becomes RGB and alpha,
+/// always linear, goes to Image::alpha. Throws Error naming path if the file is missing, empty,
+/// corrupt or has no pixels.
+Image load_image(const std::string& path, bool linear = false);
+
+/// load_image for an encoded file already in memory (a glTF's embedded PNG or JPEG); `name`
+/// appears in errors.
+Image decode_image(const unsigned char* data, size_t size, const std::string& name,
+                   bool linear = false);
 
 /// Where a texture is evaluated: the hit point, its shading normal and surface coordinates.
 struct TexCoord {
@@ -46,6 +53,9 @@ struct ImageTexture {
     WrapMode wrap = WrapMode::Repeat;
     float scale_u = 1, scale_v = 1;
     Color tint{1, 1, 1};  ///< Multiplies every texel.
+    /// 0, 1 or 2: every channel takes that one of the image (glTF packs roughness in green and
+    /// metallic in blue of one image); -1: RGB as it is.
+    int channel = -1;
 };
 
 // material.h still defines an older lucent::CheckerTexture; the inline namespace gives this one
@@ -78,6 +88,10 @@ Color evaluate(const Texture& texture, const TexCoord& tc);
 
 /// The mean of the texture's RGB channels at tc, for scalar parameters such as roughness.
 float evaluate_scalar(const Texture& texture, const TexCoord& tc);
+
+/// How much of the surface is there at tc, for alpha cut-outs: an image's alpha channel times
+/// the tint's mean, or the grey (evaluate_scalar) of images without one and other textures.
+float evaluate_coverage(const Texture& texture, const TexCoord& tc);
 
 /// Ken Perlin's improved noise (2002): smooth, deterministic, zero at integer points, in about
 /// [-1, 1], with period 256 along each axis.
