@@ -244,6 +244,36 @@ TEST(PathImage, ErrorHalvesWhenSamplesQuadruple) {
     }
 }
 
+TEST(PathImage, WhittedWeightTexturesReachThePathTracer) {
+    // A Whitted floor of colour 0.8 whose diffuse weight is a 1/0 checker, under a uniform
+    // environment of radiance 1: an infinite Lambertian plane of albedo a shows a, so the cells
+    // are 0.8 and 0 (MTL's map_Kd, map_Ks and map_Ns travel the same way).
+    SceneDesc d = camera_scene(32, 32, 30, {0, 0, 10}, {0, 0, 0}, {0, 1, 0}, 16);
+    d.settings.integrator = "path";
+    d.background = Color(1);
+    TextureDesc checker;
+    checker.name = "cells";
+    checker.even = Color(1);
+    checker.odd = Color(0);
+    checker.size = 1;
+    d.textures.push_back(checker);
+    MaterialDesc floor = testing::white_diffuse();
+    floor.name = "floor";
+    floor.color = Color(0.8f);
+    floor.diffuse_texture = "cells";
+    d.materials.push_back(floor);
+    d.shapes.push_back(ground_plane("floor"));
+    Film film = render(d, 2);
+    int dark = 0, lit = 0;
+    for (const Color& c : film.pixels()) {
+        if (c.r < 0.02f) ++dark;
+        if (std::fabs(c.r - 0.8f) < 0.08f) ++lit;
+    }
+    int n = int(film.pixels().size());
+    EXPECT_GT(dark, n / 3) << dark << " dark of " << n;
+    EXPECT_GT(lit, n / 3) << lit << " lit of " << n;
+}
+
 TEST(PathImage, SameImageForAnyThreadCount) {
     SceneDesc d = floor_under_panel(8, 0, PathSampling::Mis);
     d.shapes.push_back(sphere_shape({0, 0, 0.3f}, 0.3f, "floor"));

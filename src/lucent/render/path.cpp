@@ -38,18 +38,22 @@ inline float mis_weight(PathSampling strategy, float own, float other, bool from
 // True if the BSDF sends light through the surface, so both sides of it are told apart.
 bool transmits(const Bsdf& bsdf) { return (bsdf_flags(bsdf) & kBsdfTransmission) != 0; }
 
-// Sets the colour parameter of the BSDF (Lambert's reflectance, the base colour...).
-void set_color(Bsdf& bsdf, const Color& c, float diffuse_weight) {
-    if (auto* d = std::get_if<DiffuseBsdf>(&bsdf))
+// Sets the colour parameter of the BSDF (Lambert's reflectance, the base colour...). Whitted's
+// colour texture is the diffuse colour only: its mirrors and glass keep kr and kt.
+void set_color(Bsdf& bsdf, const Color& c, float diffuse_weight, bool whitted) {
+    if (auto* d = std::get_if<DiffuseBsdf>(&bsdf)) {
         d->reflectance = c * diffuse_weight;
-    else if (auto* p = std::get_if<PlasticBsdf>(&bsdf))
+    } else if (auto* p = std::get_if<PlasticBsdf>(&bsdf)) {
         p->diffuse = c * diffuse_weight;
-    else if (auto* q = std::get_if<PrincipledBsdf>(&bsdf))
+    } else if (whitted) {
+        return;
+    } else if (auto* q = std::get_if<PrincipledBsdf>(&bsdf)) {
         q->base_color = c;
-    else if (auto* m = std::get_if<ConductorBsdf>(&bsdf)) {
+    } else if (auto* m = std::get_if<ConductorBsdf>(&bsdf)) {
         if (m->use_f0) m->f0 = c;
-    } else if (auto* g = std::get_if<DielectricBsdf>(&bsdf))
+    } else if (auto* g = std::get_if<DielectricBsdf>(&bsdf)) {
         g->tint = c;
+    }
 }
 
 void set_roughness(Bsdf& bsdf, float roughness) {
@@ -78,12 +82,22 @@ bool needs_pick(const Scene& scene, int light) {
 }  // namespace
 
 Bsdf bsdf_at(const Scene& scene, const Material& m, const SurfaceHit& hit) {
-    Bsdf bsdf = m.bsdf;
-    if (m.texture < 0 && m.roughness_texture < 0 && m.metallic_texture < 0) return bsdf;
+    bool weights = !m.typed && m.has_weight_textures();
+    if (m.texture < 0 && m.roughness_texture < 0 && m.metallic_texture < 0 && !weights)
+        return m.bsdf;
     TexCoord tc = scene.tex_coord(hit);
+    // Whitted materials with weight textures (MTL's map_Ks, map_Ns...) map as they shade there.
+    Material textured;
+    const Material* w = &m;
+    if (weights) {
+        textured = with_weight_textures(m, scene.textures, tc);
+        w = &textured;
+    }
+    Bsdf bsdf = weights ? whitted_bsdf(textured) : m.bsdf;
     // Whitted materials keep kd as a weight on their texture, as Whitted's shading does.
     if (m.texture >= 0)
-        set_color(bsdf, evaluate(scene.textures[m.texture], tc), m.typed ? 1.0f : m.diffuse);
+        set_color(bsdf, evaluate(scene.textures[m.texture], tc), m.typed ? 1.0f : w->diffuse,
+                  !m.typed);
     if (m.roughness_texture >= 0)
         set_roughness(bsdf, m.roughness * evaluate_scalar(scene.textures[m.roughness_texture], tc));
     if (m.metallic_texture >= 0)

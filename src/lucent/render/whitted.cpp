@@ -124,20 +124,7 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
         TexCoord tc = scene.tex_coord(hit);
         if (m.texture >= 0) base = evaluate(scene.textures[m.texture], tc);
         if (m.has_weight_textures()) {
-            textured = m;
-            if (m.specular_texture >= 0)
-                textured.specular = m.specular * evaluate(scene.textures[m.specular_texture], tc);
-            if (m.diffuse_texture >= 0)
-                textured.diffuse = m.diffuse * evaluate_scalar(scene.textures[m.diffuse_texture], tc);
-            if (m.reflection_texture >= 0)
-                textured.reflection =
-                    m.reflection * evaluate(scene.textures[m.reflection_texture], tc);
-            if (m.transmission_texture >= 0)
-                textured.transmission =
-                    m.transmission * evaluate(scene.textures[m.transmission_texture], tc);
-            if (m.shininess_texture >= 0)
-                textured.shininess =
-                    m.shininess * evaluate_scalar(scene.textures[m.shininess_texture], tc);
+            textured = with_weight_textures(m, scene.textures, tc);
             mat = &textured;
         }
     }

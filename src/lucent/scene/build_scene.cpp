@@ -341,31 +341,6 @@ Bsdf typed_bsdf(const MaterialDesc& m) {
     return DiffuseBsdf{m.color};
 }
 
-// The BSDF Whitted's weights map to (docs/path-tracing.md): transmitting materials are glass,
-// mirrors without diffuse are metals of reflectance kr, highlights or mirrors over a diffuse
-// colour are plastic, the rest Lambert. The Phong exponent n of a lobe or highlight becomes the
-// GGX width sqrt(2 / (n + 2)) (Walter et al. 2007).
-Bsdf whitted_bsdf(const Material& m) {
-    auto alpha_of = [](float exponent) {
-        return exponent > 0 ? std::sqrt(2 / (exponent + 2)) : 0.0f;
-    };
-    Color kd = m.color * m.diffuse;
-    if (m.is_transmissive()) {
-        float a = alpha_of(m.transmission_exponent);
-        return DielectricBsdf{m.ior > 0 ? m.ior : 1.5f, a, a, m.transmission};
-    }
-    if (!m.reflection.is_black() && kd.is_black()) {
-        ConductorBsdf c;
-        c.use_f0 = true;
-        c.f0 = m.reflection;
-        c.alpha_x = c.alpha_y = alpha_of(m.reflection_exponent);
-        return c;
-    }
-    if (!m.reflection.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.reflection_exponent)};
-    if (!m.specular.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.shininess)};
-    return DiffuseBsdf{kd};
-}
-
 Material build_material(const MaterialDesc& m,
                         const std::unordered_map<std::string, int>& texture_index) {
     check(finite(m.color) && finite(m.specular) && finite(m.reflection) &&

@@ -24,4 +24,41 @@ float fresnel_dielectric(float cos_i, float eta) {
     return 0.5f * (r_s * r_s + r_p * r_p);
 }
 
+Material with_weight_textures(const Material& m, const std::vector<Texture>& textures,
+                              const TexCoord& tc) {
+    Material textured = m;
+    if (m.specular_texture >= 0)
+        textured.specular = m.specular * evaluate(textures[m.specular_texture], tc);
+    if (m.diffuse_texture >= 0)
+        textured.diffuse = m.diffuse * evaluate_scalar(textures[m.diffuse_texture], tc);
+    if (m.reflection_texture >= 0)
+        textured.reflection = m.reflection * evaluate(textures[m.reflection_texture], tc);
+    if (m.transmission_texture >= 0)
+        textured.transmission = m.transmission * evaluate(textures[m.transmission_texture], tc);
+    if (m.shininess_texture >= 0)
+        textured.shininess = m.shininess * evaluate_scalar(textures[m.shininess_texture], tc);
+    return textured;
+}
+
+Bsdf whitted_bsdf(const Material& m) {
+    auto alpha_of = [](float exponent) {
+        return exponent > 0 ? std::sqrt(2 / (exponent + 2)) : 0.0f;
+    };
+    Color kd = m.color * m.diffuse;
+    if (m.is_transmissive()) {
+        float a = alpha_of(m.transmission_exponent);
+        return DielectricBsdf{m.ior > 0 ? m.ior : 1.5f, a, a, m.transmission};
+    }
+    if (!m.reflection.is_black() && kd.is_black()) {
+        ConductorBsdf c;
+        c.use_f0 = true;
+        c.f0 = m.reflection;
+        c.alpha_x = c.alpha_y = alpha_of(m.reflection_exponent);
+        return c;
+    }
+    if (!m.reflection.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.reflection_exponent)};
+    if (!m.specular.is_black()) return PlasticBsdf{kd, 1.5f, alpha_of(m.shininess)};
+    return DiffuseBsdf{kd};
+}
+
 }  // namespace lucent

@@ -7,6 +7,7 @@
 #include "lucent/bsdf/bsdf.h"
 #include "lucent/core/color.h"
 #include "lucent/core/vector.h"
+#include "lucent/scene/texture.h"
 
 namespace lucent {
 
@@ -66,6 +67,17 @@ struct Material {
     /// True if some of the surface may be cut out.
     bool has_cutout() const { return alpha_texture >= 0 || alpha < alpha_cutoff; }
 };
+
+/// The material with its weight textures (specular, diffuse, reflection, transmission,
+/// shininess) applied at tc: what Whitted's shading, and the path tracer's mapping of it, see.
+Material with_weight_textures(const Material& m, const std::vector<Texture>& textures,
+                              const TexCoord& tc);
+
+/// The BSDF Whitted's weights map to in path tracing (docs/path-tracing.md): transmitting
+/// materials are glass, mirrors without diffuse are metals of reflectance kr, highlights or
+/// mirrors over a diffuse colour are plastic, the rest Lambert; a Phong exponent n of a lobe or
+/// highlight becomes the GGX width sqrt(2 / (n + 2)) (Walter et al. 2007).
+Bsdf whitted_bsdf(const Material& m);
 
 /// The Phong exponent of a lobe of the given roughness in [0, 1]: 2 / r^2 - 2, the exponent
 /// whose lobe matches a Beckmann distribution of that roughness (Walter et al. 2007); 0 for r = 0.
