@@ -12,6 +12,8 @@
 #include <random>
 #include <vector>
 
+#include "statistics.h"
+
 namespace lucent {
 namespace {
 
@@ -35,36 +37,7 @@ private:
     std::mt19937 m_rng;
 };
 
-// Upper tail Q(a, x) of the regularised incomplete gamma function (Numerical Recipes' series
-// and continued fraction).
-double gamma_q(double a, double x) {
-    if (x <= 0) return 1.0;
-    double log_prefix = -x + a * std::log(x) - std::lgamma(a);
-    if (x < a + 1) {
-        double term = 1.0 / a, sum = term;
-        for (int n = 1; n < 1000; ++n) {
-            term *= x / (a + n);
-            sum += term;
-            if (std::fabs(term) < std::fabs(sum) * 1e-15) break;
-        }
-        return 1.0 - sum * std::exp(log_prefix);
-    }
-    const double tiny = 1e-300;
-    double b = x + 1 - a, c = 1 / tiny, d = 1 / b, h = d;
-    for (int i = 1; i < 1000; ++i) {
-        double an = -i * (i - a);
-        b += 2;
-        d = an * d + b;
-        if (std::fabs(d) < tiny) d = tiny;
-        c = b + an / c;
-        if (std::fabs(c) < tiny) c = tiny;
-        d = 1 / d;
-        double delta = d * c;
-        h *= delta;
-        if (std::fabs(delta - 1) < 1e-15) break;
-    }
-    return std::exp(log_prefix) * h;
-}
+using testing::gamma_q;
 
 // p-value of Pearson's chi-square statistic. Cells expecting fewer than 5 samples are pooled
 // (smallest first, as Nori's chi2test does); a sample in a cell of zero probability fails outright.

@@ -56,6 +56,36 @@ float sample_sphere_cone(const Point3f& ref, const Point3f& center, float radius
     return one_minus_cos;
 }
 
+// The area of a disk or annulus.
+float disk_area(const DiskLight& disk) {
+    return kPi * (disk.radius * disk.radius - disk.inner_radius * disk.inner_radius);
+}
+
+// A point uniform in area on the disk (or annulus).
+Point3f point_on_disk(const DiskLight& disk, Point2f u) {
+    float r2_in = disk.inner_radius * disk.inner_radius;
+    float r2_out = disk.radius * disk.radius;
+    Point2f q;
+    if (r2_in > 0) {
+        // Uniform over the annulus: r^2 uniform between the radii.
+        float r = std::sqrt(r2_in + u.x * (r2_out - r2_in)) / disk.radius;
+        float phi = 2 * kPi * u.y;
+        q = Point2f(r * std::cos(phi), r * std::sin(phi));
+    } else {
+        q = sample_uniform_disk_concentric(u);
+    }
+    return disk.center + (disk.u * q.x + disk.v * q.y) * disk.radius;
+}
+
+// A point uniform in area on triangle i of the light.
+Point3f point_on_triangle(const TriangleLight& tris, size_t i, Point2f u) {
+    const Point3f& a = tris.vertices[3 * i];
+    const Point3f& b = tris.vertices[3 * i + 1];
+    const Point3f& c = tris.vertices[3 * i + 2];
+    Point2f bary = sample_uniform_triangle(u);
+    return a + (b - a) * bary.x + (c - a) * bary.y;
+}
+
 }  // namespace
 
 bool is_area_light(const Light& light) {
@@ -162,33 +192,16 @@ bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float
     }
     if (const auto* disk = std::get_if<DiskLight>(&light)) {
         if (!disk->two_sided && dot(disk->normal, ref - disk->center) <= 0) return false;
-        float r2_in = disk->inner_radius * disk->inner_radius;
-        float r2_out = disk->radius * disk->radius;
-        Point2f q;
-        if (r2_in > 0) {
-            // Uniform over the annulus: r^2 uniform between the radii.
-            float r = std::sqrt(r2_in + u.x * (r2_out - r2_in)) / disk->radius;
-            float phi = 2 * kPi * u.y;
-            q = Point2f(r * std::cos(phi), r * std::sin(phi));
-        } else {
-            q = sample_uniform_disk_concentric(u);
-        }
-        Point3f p = disk->center + (disk->u * q.x + disk->v * q.y) * disk->radius;
-        return area_sample(ref, p, disk->normal, kPi * (r2_out - r2_in), disk->radiance,
-                           disk->two_sided, s);
+        return area_sample(ref, point_on_disk(*disk, u), disk->normal, disk_area(*disk),
+                           disk->radiance, disk->two_sided, s);
     }
     const auto& tris = std::get<TriangleLight>(light);
     size_t i = std::upper_bound(tris.cdf.begin(), tris.cdf.end(), u_pick) - tris.cdf.begin();
     i = std::min(i, tris.cdf.size() - 1);
-    const Point3f& a = tris.vertices[3 * i];
-    const Point3f& b = tris.vertices[3 * i + 1];
-    const Point3f& c = tris.vertices[3 * i + 2];
-    Point2f bary = sample_uniform_triangle(u);
-    Point3f p = a + (b - a) * bary.x + (c - a) * bary.y;
-    const Normal3f& n = tris.normals[i];
     // Choosing triangle i with probability area_i / A and a point uniformly on it is uniform
     // sampling of the whole area A.
-    return area_sample(ref, p, n, tris.area, tris.radiance, tris.two_sided, s);
+    return area_sample(ref, point_on_triangle(tris, i, u), tris.normals[i], tris.area,
+                       tris.radiance, tris.two_sided, s);
 }
 
 }  // namespace lucent
@@ -322,25 +335,13 @@ bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick, 
         Point3f p = rect->corner + rect->edge_u * u.x + rect->edge_v * u.y;
         return area_li(ref, p, rect->normal, rect->area, rect->radiance, rect->emits_both_faces, s);
     }
-    if (const auto* disk = std::get_if<DiskLight>(&light)) {
-        // The same point as Whitted's sampling; only the weights differ.
-        LightSample whitted;
-        DiskLight any_side = *disk;
-        any_side.two_sided = true;
-        if (!sample_other_light(any_side, ref, u, u_pick, &whitted)) return false;
-        float r2_in = disk->inner_radius * disk->inner_radius, r2 = disk->radius * disk->radius;
-        return area_li(ref, whitted.target, disk->normal, kPi * (r2 - r2_in), disk->radiance,
-                       disk->emits_both_faces, s);
-    }
+    if (const auto* disk = std::get_if<DiskLight>(&light))
+        return area_li(ref, point_on_disk(*disk, u), disk->normal, disk_area(*disk),
+                       disk->radiance, disk->emits_both_faces, s);
     const auto& tris = std::get<TriangleLight>(light);
     size_t i = tris.by_area.sample(u_pick);
-    const Point3f& a = tris.vertices[3 * i];
-    const Point3f& b = tris.vertices[3 * i + 1];
-    const Point3f& c = tris.vertices[3 * i + 2];
-    Point2f bary = sample_uniform_triangle(u);
-    Point3f p = a + (b - a) * bary.x + (c - a) * bary.y;
-    const Normal3f& n = tris.normals[i];
-    return area_li(ref, p, n, tris.area, tris.radiance, tris.emits_both_faces, s);
+    return area_li(ref, point_on_triangle(tris, i, u), tris.normals[i], tris.area, tris.radiance,
+                   tris.emits_both_faces, s);
 }
 
 float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Normal3f& n) {
@@ -367,10 +368,8 @@ float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Nor
         if (rect_by_solid_angle(*rect, ref, &sr)) return 1 / solid_angle(sr);
         return area_pdf(ref, p, rect->normal, rect->area, rect->emits_both_faces);
     }
-    if (const auto* disk = std::get_if<DiskLight>(&light)) {
-        float r2_in = disk->inner_radius * disk->inner_radius, r2 = disk->radius * disk->radius;
-        return area_pdf(ref, p, disk->normal, kPi * (r2 - r2_in), disk->emits_both_faces);
-    }
+    if (const auto* disk = std::get_if<DiskLight>(&light))
+        return area_pdf(ref, p, disk->normal, disk_area(*disk), disk->emits_both_faces);
     if (const auto* tris = std::get_if<TriangleLight>(&light))
         return area_pdf(ref, p, n, tris->area, tris->emits_both_faces);
     return 0;  // point and directional lights: deltas
@@ -388,10 +387,8 @@ float light_power(const Light& light, float scene_radius) {
                sphere->radius * luminance(sphere->radiance);
     if (const auto* rect = std::get_if<RectLight>(&light))
         return (rect->emits_both_faces ? 2 : 1) * kPi * rect->area * luminance(rect->radiance);
-    if (const auto* disk = std::get_if<DiskLight>(&light)) {
-        float area = kPi * (disk->radius * disk->radius - disk->inner_radius * disk->inner_radius);
-        return (disk->emits_both_faces ? 2 : 1) * kPi * area * luminance(disk->radiance);
-    }
+    if (const auto* disk = std::get_if<DiskLight>(&light))
+        return (disk->emits_both_faces ? 2 : 1) * kPi * disk_area(*disk) * luminance(disk->radiance);
     const auto& tris = std::get<TriangleLight>(light);
     return (tris.emits_both_faces ? 2 : 1) * kPi * tris.area * luminance(tris.radiance);
 }
