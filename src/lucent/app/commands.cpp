@@ -193,8 +193,14 @@ int run_info(const std::string& path) {
     if (!bounds.empty())
         std::printf("bounds     (%g, %g, %g) to (%g, %g, %g)\n", bounds.min.x, bounds.min.y,
                     bounds.min.z, bounds.max.x, bounds.max.y, bounds.max.z);
-    std::printf("render     max depth %d, min weight %g%s\n", desc.settings.max_depth,
-                desc.settings.min_weight, desc.settings.spd_rules ? ", SPD rules" : "");
+    if (desc.settings.integrator == "path")
+        std::printf("render     path tracing, at most %d segments, roulette from segment %d%s\n",
+                    desc.settings.max_depth, desc.settings.rr_depth,
+                    desc.settings.clamp > 0 ? fmt::format(", clamp {}", desc.settings.clamp).c_str()
+                                            : "");
+    else
+        std::printf("render     max depth %d, min weight %g%s\n", desc.settings.max_depth,
+                    desc.settings.min_weight, desc.settings.spd_rules ? ", SPD rules" : "");
     const RenderSettings& rs = desc.settings;
     std::printf("sampling   %d spp, %s sampler, seed %u, %s filter", rs.spp, rs.sampler.c_str(),
                 rs.seed, rs.filter.c_str());
