@@ -86,6 +86,7 @@ add_library(lucent_core STATIC
     src/lucent/render/false_color.cpp
     src/lucent/render/ray_tree.cpp
     src/lucent/render/aov.cpp
+    src/lucent/render/tonemap.cpp
 )
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
@@ -99,7 +100,7 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 
 add_executable(lucent src/lucent/app/main.cpp)
@@ -153,6 +154,8 @@ if(LUCENT_BUILD_TESTS)
         tests/path_cli_test.cpp
         src/lucent/app/compare_test.cpp
         tests/compare_cli_test.cpp
+        src/lucent/render/tonemap_test.cpp
+        tests/tonemap_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

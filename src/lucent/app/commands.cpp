@@ -25,6 +25,7 @@
 #include "lucent/io/yaml_reader.h"
 #include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
+#include "lucent/render/tonemap.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent {
@@ -248,6 +249,7 @@ SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string
                                                  desc.camera.width, desc.camera.height));
     if (args.max_depth) desc.settings.max_depth = *args.max_depth;
     apply_sampling_args(args, desc.settings);
+    apply_tonemap_args(args.tone, desc.tonemap);
     if (desc.settings.integrator == "path" && desc.ambient_set && warnings)
         warnings->push_back(desc.ambient_loc.to_string() +
                             ": warning: 'ambient' is ignored by the path tracer, which computes "
@@ -292,10 +294,15 @@ int run_render(const RenderArgs& args) {
     }
 
     std::unique_ptr<Scene> scene;
+    ToneMapSettings tone;
     double build_seconds = 0;
     try {
         std::vector<std::string> warnings;
         SceneDesc desc = load_scene_as_rendered(args, &warnings);
+        tone = desc.tonemap;
+        if (args.tone.op && !is_display_path(args.output))
+            warnings.push_back("lucent: warning: --tonemap develops .png and .ppm images only; " +
+                               args.output + " stays scene-linear (see 'lucent tonemap')");
         if (!args.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         auto t_build = std::chrono::steady_clock::now();
@@ -328,9 +335,11 @@ int run_render(const RenderArgs& args) {
     auto t_write = std::chrono::steady_clock::now();
     try {
         if (aov_kinds.empty())
-            write_image(film, args.output, args.exposure);
+            write_developed_image(film, args.output, tone);
+        else if (is_display_path(args.output))
+            write_image_with_aovs(tone_map(film, tone), args.output, 0, aovs, aov_kinds);
         else
-            write_image_with_aovs(film, args.output, args.exposure, aovs, aov_kinds);
+            write_image_with_aovs(film, args.output, tone.exposure, aovs, aov_kinds);
         t.wall = seconds_since(t_start);
         if (!args.stats_path.empty())
             write_file_atomically(args.stats_path,

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "lucent/app/tonemap.h"
 #include "lucent/scene/build_scene.h"
 #include "lucent/scene/scene_desc.h"
 
@@ -22,7 +23,7 @@ struct RenderArgs {
     int threads = 0;  ///< 0: all hardware threads.
     std::string stats_path;
     std::string accel = "bvh";  ///< bvh, embree or linear (brute force).
-    float exposure = 0;
+    ToneMapArgs tone;  ///< --tonemap, --exposure and the operators' parameters.
     bool quiet = false;
     // Sampling; unset options keep the scene's own `render:` settings.
     std::optional<int> spp, seed, max_spp;
@@ -40,7 +41,7 @@ SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);
 
 /// The scene `render` would draw for these arguments: read (load_scene), with the command line's
-/// resolution, depth and sampling options applied; throws Error on bad input.
+/// resolution, depth, sampling and tone options applied; throws Error on bad input.
 SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings);
 
 /// The accelerator named on the command line (bvh, embree, linear).

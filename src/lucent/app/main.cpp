@@ -7,7 +7,9 @@
 #include "lucent/app/commands.h"
 #include "lucent/app/compare.h"
 #include "lucent/app/explain.h"
+#include "lucent/app/tonemap.h"
 #include "lucent/render/aov.h"
+#include "lucent/render/tonemap.h"
 
 namespace {
 
@@ -60,6 +62,36 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
         ->check(CLI::Range(0.0f, 1e30f));
 }
 
+// The tone reproduction options, shared by `render` and `tonemap` (docs/photography.md).
+void add_tone_options(CLI::App* cmd, lucent::ToneMapArgs& args) {
+    using namespace lucent;
+    std::vector<std::string> names(std::begin(kToneOperatorNames), std::end(kToneOperatorNames));
+    cmd->add_option("--tonemap", args.op,
+                    "Tone operator for .png and .ppm: clamp (default), reinhard, reinhard-local, "
+                    "ward, aces or khronos-neutral")
+        ->check(CLI::IsMember(names));
+    CLI::Option* exposure = cmd->add_option(
+        "--exposure", args.exposure, "Scale the image by 2^EXPOSURE before the tone operator");
+    cmd->add_flag("--auto-exposure", args.auto_exposure,
+                  "Choose the exposure that maps the log-average luminance to the key")
+        ->excludes(exposure);
+    cmd->add_option("--key", args.key,
+                    "Reinhard: the key a that the log-average luminance maps to (default 0.18)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--white", args.white,
+                    "Reinhard: the smallest scaled luminance shown as white (default: the largest)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--display-max", args.display_max,
+                    "Ward: the display's maximum luminance in cd/m^2 (default 100)")
+        ->check(CLI::PositiveNumber);
+    cmd->add_option("--phi", args.phi,
+                    "Reinhard's local operator: the sharpening parameter phi (default 8)")
+        ->check(CLI::NonNegativeNumber);
+    cmd->add_option("--epsilon", args.epsilon,
+                    "Reinhard's local operator: the scale-selection threshold (default 0.05)")
+        ->check(CLI::PositiveNumber);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -78,7 +110,7 @@ int main(int argc, char** argv) {
     add_image_options(render, args);
     render->add_option("--threads", args.threads, "Worker threads (default: all cores)")
         ->check(CLI::Range(1, 1024));
-    render->add_option("--exposure", args.exposure, "Scale the image by 2^EXPOSURE before writing");
+    add_tone_options(render, args.tone);
     render->add_option("--stats", args.stats_path, "Write timings and ray counts as JSON");
     std::vector<std::string> aov_names;
     for (AovKind kind : kAllAovKinds) aov_names.push_back(aov_name(kind));
@@ -131,6 +163,16 @@ int main(int argc, char** argv) {
         "Exit status: 0; 1 for an unreadable image, different sizes or RMSE above --max-rmse;\n"
         "2 for bad usage or an output that cannot be written.");
 
+    TonemapCommandArgs tonemap_args;
+    CLI::App* tonemap = app.add_subcommand(
+        "tonemap", "Develop a linear image (.exr, .pfm) again, without rendering it again");
+    tonemap->add_option("input", tonemap_args.input, "Linear image (.exr, .pfm)")->required();
+    tonemap->add_option("-o,--output", tonemap_args.output,
+                        "Output image: .png/.ppm in sRGB, .exr/.pfm the operator's "
+                        "display-linear values")
+        ->required();
+    add_tone_options(tonemap, tonemap_args.tone);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -152,6 +194,7 @@ int main(int argc, char** argv) {
             return run_explain(explain_args);
         }
         if (compare->parsed()) return run_compare(compare_args);
+        if (tonemap->parsed()) return run_tonemap(tonemap_args);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "lucent: error: out of memory\n");
         return kExitBadInput;

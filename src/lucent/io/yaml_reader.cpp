@@ -15,6 +15,7 @@
 #include "lucent/bsdf/bsdf.h"
 #include "lucent/io/file_io.h"
 #include "lucent/render/estimator.h"
+#include "lucent/render/tonemap.h"
 
 namespace lucent {
 namespace {
@@ -87,6 +88,7 @@ public:
             if (auto v = r.get("clamp")) st.clamp = number(v, 0);
             if (auto v = r.get("rr_depth")) st.rr_depth = integer(v, 1, 1000);
         }
+        if (auto n = keys.get("tonemap")) parse_tonemap(n, desc.tonemap);
         parse_entities(keys, desc);
         return desc;
     }
@@ -306,6 +308,35 @@ private:
         if (!n.IsSequence()) fail(n, fmt::format("'{}' must be a list", what));
         for (const auto& e : n) out.push_back(e);
         return out;
+    }
+
+    // The `tonemap:` map: the operator and its parameters (docs/photography.md).
+    void parse_tonemap(const YAML::Node& n, ToneMapSettings& t) {
+        Keys k(*this, n, "tonemap");
+        if (auto v = k.get("operator")) {
+            t.op = string(v);
+            ToneOperator op;
+            if (!parse_tone_operator(t.op, &op))
+                fail(v, "unknown tone operator '" + t.op + "' (known: " + tone_operator_names() +
+                            ")");
+        }
+        auto positive = [&](const YAML::Node& v, const char* what) {
+            float x = number(v);
+            if (!(x > 0)) fail(v, fmt::format("{} must be > 0, got {}", what, x));
+            return x;
+        };
+        if (auto v = k.get("exposure")) t.exposure = number(v, -100, 100);
+        if (auto v = k.get("auto_exposure")) {
+            t.auto_exposure = boolean(v);
+            if (t.auto_exposure && k.get("exposure"))
+                fail(v, "auto_exposure chooses the exposure: give 'exposure' or 'auto_exposure', "
+                        "not both");
+        }
+        if (auto v = k.get("key")) t.key = positive(v, "key");
+        if (auto v = k.get("white")) t.white = positive(v, "white");
+        if (auto v = k.get("display_max")) t.display_max = positive(v, "display_max");
+        if (auto v = k.get("phi")) t.phi = number(v, 0, 100);
+        if (auto v = k.get("epsilon")) t.epsilon = positive(v, "epsilon");
     }
 
     void parse_camera(const YAML::Node& n, CameraDesc& c) {

@@ -147,6 +147,19 @@ struct RenderSettings {
     PathSampling path_sampling = PathSampling::Mis;
 };
 
+/// How the image is developed for display (docs/photography.md): the tone operator and its
+/// parameters. Only PNG and PPM outputs are developed; EXR and PFM stay scene-linear.
+struct ToneMapSettings {
+    std::string op = "clamp";    ///< clamp, reinhard, reinhard-local, ward, aces, khronos-neutral
+    float exposure = 0;          ///< Stops: the image is scaled by 2^exposure before the operator.
+    bool auto_exposure = false;  ///< Choose the exposure that maps the log-average to `key`.
+    float key = 0.18f;           ///< Reinhard's key a (> 0); also auto exposure's target.
+    float white = 0;             ///< Reinhard's L_white (> 0); 0: the largest scaled luminance.
+    float display_max = 100;     ///< Ward: the display's maximum luminance, cd/m^2 (> 0).
+    float phi = 8;               ///< Reinhard's local operator: the sharpening parameter (>= 0).
+    float epsilon = 0.05f;       ///< Reinhard's local operator: scale-selection threshold (> 0).
+};
+
 struct SceneDesc {
     std::string source;  ///< The file it was read from.
     CameraDesc camera;
@@ -159,6 +172,7 @@ struct SceneDesc {
     std::vector<MaterialDesc> materials;
     std::vector<ShapeDesc> shapes;
     RenderSettings settings;
+    ToneMapSettings tonemap;  ///< The `tonemap:` map of a YAML scene.
 };
 
 }  // namespace lucent
