@@ -95,7 +95,7 @@ TEST_F(CompareCli, MissingOrCorruptImageExitsOneNamingItAndWritesNothing) {
 
 TEST_F(CompareCli, UnwritableOrUnknownDiffIsAUsageError) {
     write(pattern(4, 3), "a.pfm");
-    EXPECT_EQ(run("compare a.pfm a.pfm -o diff.jpg").exit_code, 2);
+    EXPECT_EQ(run("compare a.pfm a.pfm -o diff.gif").exit_code, 2);
     EXPECT_EQ(run("compare a.pfm a.pfm -o no-folder/diff.png").exit_code, 2);
     EXPECT_EQ(run("compare a.pfm a.pfm --json no-folder/d.json").exit_code, 2);
     EXPECT_EQ(run("compare a.pfm").exit_code, 2);

@@ -3,6 +3,7 @@
 // `lucent tonemap` developing a linear render again, and bad input that writes nothing.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 #include <set>
 #include <string>
@@ -233,6 +234,56 @@ TEST_F(TonemapCli, RenderWarnsThatLinearOutputsAreNotDeveloped) {
     ASSERT_EQ(run("render scene.nff -o plain.exr -q").exit_code, 0);
     EXPECT_EQ(read_image((m_work / "out.exr").string()).hash(),
               read_image((m_work / "plain.exr").string()).hash());
+}
+
+}  // namespace
+}  // namespace lucent
+
+namespace lucent {
+namespace {
+
+class JpegCli : public testing::CliTest {};
+
+// Mean absolute difference of two images of the same size, over channels.
+double mean_difference(const Film& a, const Film& b) {
+    double sum = 0;
+    for (size_t i = 0; i < a.pixels().size(); ++i) {
+        const Color &p = a.pixels()[i], &q = b.pixels()[i];
+        sum += std::fabs(p.r - q.r) + std::fabs(p.g - q.g) + std::fabs(p.b - q.b);
+    }
+    return sum / (3.0 * a.pixels().size());
+}
+
+TEST_F(JpegCli, JpegIsTheDevelopedImageWithinItsQuality) {
+    write_file(m_work / "scene.yaml", std::string(R"(camera: {from: [0, 0, 5], at: [0, 0, 0], resolution: [64, 48]}
+background: [0.2, 0.3, 0.5]
+lights:
+  - {position: [2, 2, 5], color: 1}
+materials: [{name: m, color: [1, 0.5, 0.25]}]
+shapes:
+  - {type: sphere, center: [0, 0, 0], radius: 1.5, material: m}
+)"));
+    ASSERT_EQ(run("render scene.yaml -o ref.png -q --tonemap aces").exit_code, 0);
+    RunResult r = run("render scene.yaml -o out.jpg -q --tonemap aces --jpeg-quality 95");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    std::string bytes = testing::read_file(m_work / "out.jpg");
+    ASSERT_GT(bytes.size(), 2u);
+    EXPECT_EQ(uint8_t(bytes[0]), 0xFF);  // a JPEG's start-of-image marker
+    EXPECT_EQ(uint8_t(bytes[1]), 0xD8);
+    Film png = read_image((m_work / "ref.png").string());
+    Film jpg = read_image((m_work / "out.jpg").string());
+    ASSERT_EQ(jpg.width(), 64);
+    ASSERT_EQ(jpg.height(), 48);
+    EXPECT_LT(mean_difference(png, jpg), 0.01);
+    // Lower quality, smaller file; `lucent tonemap` writes JPEG too.
+    ASSERT_EQ(run("render scene.yaml -o low.jpg -q --tonemap aces --jpeg-quality 10").exit_code, 0);
+    EXPECT_LT(testing::read_file(m_work / "low.jpg").size(), bytes.size());
+    ASSERT_EQ(run("render scene.yaml -o lin.pfm -q").exit_code, 0);
+    ASSERT_EQ(run("tonemap lin.pfm -o dev.jpg --tonemap aces --jpeg-quality 95").exit_code, 0);
+    EXPECT_TRUE(testing::read_file(m_work / "dev.jpg") == bytes);
+    r = run("render scene.yaml -o bad.jpg --jpeg-quality 0");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_FALSE(fs::exists(m_work / "bad.jpg"));
 }
 
 }  // namespace

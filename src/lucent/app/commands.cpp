@@ -335,7 +335,7 @@ int run_render(const RenderArgs& args) {
     auto t_write = std::chrono::steady_clock::now();
     try {
         if (aov_kinds.empty())
-            write_developed_image(film, args.output, tone);
+            write_developed_image(film, args.output, tone, args.tone.jpeg_quality);
         else if (is_display_path(args.output))
             write_image_with_aovs(tone_map(film, tone), args.output, 0, aovs, aov_kinds);
         else

@@ -67,7 +67,8 @@ void add_tone_options(CLI::App* cmd, lucent::ToneMapArgs& args) {
     using namespace lucent;
     std::vector<std::string> names(std::begin(kToneOperatorNames), std::end(kToneOperatorNames));
     cmd->add_option("--tonemap", args.op,
-                    "Tone operator for .png and .ppm: clamp (default), reinhard, reinhard-local, "
+                    "Tone operator for .png, .jpg and .ppm: clamp (default), reinhard, "
+                    "reinhard-local, "
                     "ward, aces or khronos-neutral")
         ->check(CLI::IsMember(names));
     CLI::Option* exposure = cmd->add_option(
@@ -75,6 +76,9 @@ void add_tone_options(CLI::App* cmd, lucent::ToneMapArgs& args) {
     cmd->add_flag("--auto-exposure", args.auto_exposure,
                   "Choose the exposure that maps the log-average luminance to the key")
         ->excludes(exposure);
+    cmd->add_option("--jpeg-quality", args.jpeg_quality,
+                    "Quality of a .jpg output, 1 to 100 (default 90)")
+        ->check(CLI::Range(1, 100));
     cmd->add_option("--key", args.key,
                     "Reinhard: the key a that the log-average luminance maps to (default 0.18)")
         ->check(CLI::PositiveNumber);
@@ -105,7 +109,7 @@ int main(int argc, char** argv) {
     render->add_option("scene", args.scene,
                        "Scene (.nff, .yaml, .yml) or mesh (.obj, .ply, .stl, .gltf, .glb)")
         ->required();
-    render->add_option("-o,--output", args.output, "Output image (.png, .pfm, .ppm, .exr)")
+    render->add_option("-o,--output", args.output, "Output image (.png, .jpg, .ppm; .pfm, .exr scene-linear)")
         ->required();
     add_image_options(render, args);
     render->add_option("--threads", args.threads, "Worker threads (default: all cores)")
@@ -168,7 +172,7 @@ int main(int argc, char** argv) {
         "tonemap", "Develop a linear image (.exr, .pfm) again, without rendering it again");
     tonemap->add_option("input", tonemap_args.input, "Linear image (.exr, .pfm)")->required();
     tonemap->add_option("-o,--output", tonemap_args.output,
-                        "Output image: .png/.ppm in sRGB, .exr/.pfm the operator's "
+                        "Output image: .png/.jpg/.ppm in sRGB, .exr/.pfm the operator's "
                         "display-linear values")
         ->required();
     add_tone_options(tonemap, tonemap_args.tone);

@@ -32,13 +32,13 @@ void apply_tonemap_args(const ToneMapArgs& args, ToneMapSettings& settings) {
 
 bool is_display_path(const std::string& path) {
     ImageFormat format = image_format_for(path);
-    return format == ImageFormat::Png || format == ImageFormat::Ppm;
+    return format == ImageFormat::Png || format == ImageFormat::Ppm || format == ImageFormat::Jpeg;
 }
 
 void write_developed_image(const Film& film, const std::string& path,
-                           const ToneMapSettings& settings) {
+                           const ToneMapSettings& settings, int jpeg_quality) {
     if (is_display_path(path))
-        write_image(tone_map(film, settings), path);
+        write_image(tone_map(film, settings), path, 0, jpeg_quality);
     else
         write_image(film, path, settings.exposure);
 }
@@ -71,7 +71,7 @@ int run_tonemap(const TonemapCommandArgs& args) {
     }
     try {
         // Every output format gets the developed values: .exr and .pfm before the sRGB curve.
-        write_image(tone_map(film, settings), args.output);
+        write_image(tone_map(film, settings), args.output, 0, args.tone.jpeg_quality);
     } catch (const Error& e) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;

@@ -6,6 +6,7 @@
 #include <optional>
 #include <string>
 
+#include "lucent/io/image_io.h"
 #include "lucent/render/film.h"
 #include "lucent/scene/scene_desc.h"
 
@@ -16,19 +17,22 @@ struct ToneMapArgs {
     std::optional<std::string> op;  ///< --tonemap
     std::optional<float> exposure, key, white, display_max, phi, epsilon;
     bool auto_exposure = false;
+    int jpeg_quality = kDefaultJpegQuality;  ///< --jpeg-quality, for .jpg outputs
 };
 
 /// Applies the options given on the command line over `settings`; --exposure turns off a
 /// scene's auto exposure and --auto-exposure replaces its exposure.
 void apply_tonemap_args(const ToneMapArgs& args, ToneMapSettings& settings);
 
-/// True for the formats that are developed for display (PNG, PPM); EXR and PFM stay linear.
+/// True for the formats that are developed for display (PNG, JPEG, PPM); EXR and PFM stay
+/// linear.
 bool is_display_path(const std::string& path);
 
 /// Writes `film` to `path`: display formats developed by the settings' operator, linear formats
 /// scaled by 2^exposure only (never auto exposure) as `render` always did. Throws Error.
 void write_developed_image(const Film& film, const std::string& path,
-                           const ToneMapSettings& settings);
+                           const ToneMapSettings& settings,
+                           int jpeg_quality = kDefaultJpegQuality);
 
 struct TonemapCommandArgs {
     std::string input;  ///< A linear image: .exr or .pfm.

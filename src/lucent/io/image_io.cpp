@@ -15,6 +15,7 @@
 #include <vector>
 
 #include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
 #include <zlib.h>
 
 #include "lucent/core/error.h"
@@ -31,8 +32,9 @@ ImageFormat image_format_for(const std::string& path) {
     if (ext == ".pfm") return ImageFormat::Pfm;
     if (ext == ".ppm") return ImageFormat::Ppm;
     if (ext == ".exr") return ImageFormat::Exr;
+    if (ext == ".jpg" || ext == ".jpeg") return ImageFormat::Jpeg;
     throw Error(SourceLoc{path, 0, 0},
-                "unknown image format '" + ext + "' (use .png, .pfm, .ppm or .exr)");
+                "unknown image format '" + ext + "' (use .png, .jpg, .pfm, .ppm or .exr)");
 }
 
 float linear_to_srgb(float v) {
@@ -143,12 +145,30 @@ static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& r
     return out;
 }
 
-static std::vector<unsigned char> encode(const Film& film, ImageFormat format, float scale) {
+// Baseline JPEG through stb_image_write, 4:2:0 chroma below quality 90 as stb chooses.
+static std::vector<unsigned char> encode_jpeg(const std::vector<unsigned char>& rgb, int w, int h,
+                                              int quality) {
+    std::vector<unsigned char> out;
+    auto append = [](void* context, void* data, int size) {
+        auto* bytes = static_cast<std::vector<unsigned char>*>(context);
+        bytes->insert(bytes->end(), static_cast<unsigned char*>(data),
+                      static_cast<unsigned char*>(data) + size);
+    };
+    if (!stbi_write_jpg_to_func(append, &out, w, h, 3, rgb.data(), std::clamp(quality, 1, 100)))
+        throw Error("JPEG encoding failed");
+    return out;
+}
+
+static std::vector<unsigned char> encode(const Film& film, ImageFormat format, float scale,
+                                         int jpeg_quality) {
     std::vector<unsigned char> out;
     int w = film.width(), h = film.height();
     switch (format) {
         case ImageFormat::Png:
             out = encode_png(encode_8bit(film, scale), w, h);
+            break;
+        case ImageFormat::Jpeg:
+            out = encode_jpeg(encode_8bit(film, scale), w, h, jpeg_quality);
             break;
         case ImageFormat::Ppm: {
             std::string header = "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
@@ -184,7 +204,7 @@ void check_writable(const std::string& path) {
     check_output_path(path);
 }
 
-void write_image(const Film& film, const std::string& path, float exposure) {
+void write_image(const Film& film, const std::string& path, float exposure, int jpeg_quality) {
     ImageFormat format = image_format_for(path);
     if (format == ImageFormat::Exr) {
         const float scale = std::exp2(exposure);
@@ -195,7 +215,7 @@ void write_image(const Film& film, const std::string& path, float exposure) {
         write_exr(path, film.width(), film.height(), {beauty});
         return;
     }
-    std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure));
+    std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure), jpeg_quality);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 

@@ -8,7 +8,10 @@
 
 namespace lucent {
 
-enum class ImageFormat { Png, Pfm, Ppm, Exr };
+enum class ImageFormat { Png, Pfm, Ppm, Exr, Jpeg };
+
+/// JPEG quality (1-100) when none is asked for.
+inline constexpr int kDefaultJpegQuality = 90;
 
 /// The format named by the path's extension (case-insensitive); throws Error if unknown.
 ImageFormat image_format_for(const std::string& path);
@@ -21,7 +24,8 @@ float srgb_to_linear(float v);
 /// 32-bit floats, io/exr_io.h) as linear floats. The data
 /// goes to a temporary file in the same folder that is then renamed, so a reader never sees a
 /// half-written image. Throws Error on failure (and leaves nothing behind).
-void write_image(const Film& film, const std::string& path, float exposure = 0);
+void write_image(const Film& film, const std::string& path, float exposure = 0,
+                 int jpeg_quality = kDefaultJpegQuality);
 
 /// Checks that an image could be written at path (the folder exists and is writable) before a
 /// long render; throws Error if not.
