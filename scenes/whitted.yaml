@@ -1,6 +1,6 @@
 # Turner Whitted, "An Improved Illumination Model for Shaded Display" (CACM 1980): a red and
 # yellow checkerboard slab, an opaque mirror sphere behind and a hollow glass sphere in front.
-# The same scene as ../shared/peers/whitted.pov, with x mirrored because POV-Ray is left-handed.
+# The same scene as peers/whitted.pov of the shared data, with x mirrored because POV-Ray is left-handed.
 camera:
   from: [0, 1.2, -1]
   at: [0, -1.2, 10]

@@ -81,8 +81,7 @@ TEST(Explain, PixelIsTheRenderedPixelForThePathTracer) {
 }
 
 TEST(Explain, PixelIsTheRenderedPixelForAnNffScene) {
-    std::string path = std::string(LUCENT_SOURCE_DIR) + "/../shared/scenes/spd/balls-s2.nff";
-    if (!std::ifstream(path)) GTEST_SKIP() << "needs ../shared";
+    std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/balls-s2.nff";
     SceneDesc d = read_nff(path);
     d.camera.width = d.camera.height = 64;
     d.settings.spp = 2;

@@ -3,10 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <sstream>
 
 #include "lucent/io/yaml_reader.h"
-#include "cli_fixture.h"
 #include "test_scenes.h"
 
 namespace lucent {
@@ -17,14 +15,6 @@ class Gallery : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(Gallery, SceneRendersAnImageWithSomethingInIt) {
     std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/" + GetParam();
-    // Only scenes whose files are in the shared data need it beside the checkout.
-    bool needs_shared = false;
-    std::istringstream lines(testing::read_file(path));
-    for (std::string line; std::getline(lines, line);)
-        needs_shared |= line.find("file:") != std::string::npos &&
-                        line.find("shared/") != std::string::npos;
-    if (needs_shared && !fs::exists(std::string(LUCENT_SOURCE_DIR) + "/../shared/scenes"))
-        GTEST_SKIP() << "this scene's meshes live in ../shared";
     std::vector<std::string> warnings;
     SceneDesc d = read_yaml_scene(path, &warnings);
     EXPECT_TRUE(warnings.empty()) << warnings.front();

@@ -12,7 +12,7 @@ namespace lucent {
 namespace {
 
 std::string spd(const std::string& name) {
-    return std::string(LUCENT_SOURCE_DIR) + "/../shared/scenes/spd/" + name;
+    return std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/" + name;
 }
 
 RayStats spd_stats(const std::string& name) {
@@ -25,7 +25,6 @@ RayStats spd_stats(const std::string& name) {
 }
 
 TEST(SpdStatistics, BallsMatchesThePublishedTable) {
-    if (!std::filesystem::exists(spd("balls-s4.nff"))) GTEST_SKIP() << "../shared not present";
     RayStats s = spd_stats("balls-s4.nff");  // the default size, as in the table
     EXPECT_EQ(s.camera, 263169u);
     EXPECT_NEAR(double(s.camera_hits), 263169, 0.10 * 263169);
@@ -35,7 +34,6 @@ TEST(SpdStatistics, BallsMatchesThePublishedTable) {
 }
 
 TEST(SpdStatistics, DiffuseTetraSpawnsNoSecondaryRays) {
-    if (!std::filesystem::exists(spd("tetra-s2.nff"))) GTEST_SKIP() << "../shared not present";
     RayStats s = spd_stats("tetra-s2.nff");
     EXPECT_GT(s.camera_hits, 0u);
     EXPECT_EQ(s.reflected, 0u);
@@ -45,7 +43,6 @@ TEST(SpdStatistics, DiffuseTetraSpawnsNoSecondaryRays) {
 }
 
 TEST(SpdStatistics, MountGlassSpawnsBothRaysWithinTheDepthLimit) {
-    if (!std::filesystem::exists(spd("mount-s2.nff"))) GTEST_SKIP() << "../shared not present";
     RayStats s = spd_stats("mount-s2.nff");
     EXPECT_GT(s.refracted, 0u);
     // Every transmitter hit spawns a reflection ray; a refraction ray unless it reflects totally.

@@ -23,13 +23,13 @@ shapes:
     transform: {translate: [0, 0, 0]}
     children:
       - type: mesh
-        file: ../../../shared/scenes/meshes/stanford-bunny.obj
+        file: ../meshes/stanford-bunny.obj
         material: clay
       - type: mesh
-        file: ../../../shared/scenes/meshes/stanford-bunny.obj
+        file: ../meshes/stanford-bunny.obj
         material: clay
         transform: [{scale: [0.6, 1.3, 0.6]}, {rotate: {axis: [0, 1, 0], angle: 90}}, {translate: [0.14, 0, -0.05]}]
       - type: mesh
-        file: ../../../shared/scenes/meshes/stanford-bunny.obj
+        file: ../meshes/stanford-bunny.obj
         material: clay
         transform: [{scale: 0.7}, {euler: [0, -60, 0]}, {translate: [-0.15, 0.01, -0.02]}]

@@ -1,4 +1,4 @@
-# Keenan Crane's Spot (public domain, ../shared/scenes/meshes/spot) with its image texture on
+# Keenan Crane's Spot (public domain, scenes/meshes/spot) with its image texture on
 # the mesh's uvs, on a uv checkerboard floor.
 camera:
   from: [2.2, 1.1, 2.6]
@@ -9,7 +9,7 @@ background: [0.55, 0.7, 0.85]
 textures:
   - name: hide
     type: image
-    file: ../../../shared/scenes/meshes/spot/spot_texture.png
+    file: ../meshes/spot/spot_texture.png
   - name: tiles
     type: checker
     mapping: uv
@@ -38,6 +38,6 @@ shapes:
     point: [0, -0.74, 0]
     material: floor
   - type: mesh
-    file: ../../../shared/scenes/meshes/spot/spot_triangulated.obj
+    file: ../meshes/spot/spot_triangulated.obj
     material: cow
     transform: {rotate: {axis: [0, 1, 0], angle: 180}}

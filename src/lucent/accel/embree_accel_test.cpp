@@ -18,13 +18,12 @@
 namespace lucent {
 namespace {
 
-std::string shared_path(const std::string& rel) {
-    return std::string(LUCENT_SOURCE_DIR) + "/../shared/" + rel;
+std::string repo_path(const std::string& rel) {
+    return std::string(LUCENT_SOURCE_DIR) + "/" + rel;
 }
 
 TEST(EmbreeAccel, SameClosestHitsAsTheBvhOnAMesh) {
-    std::string path = shared_path("scenes/meshes/bunny-npm-lowres.obj");
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared not present";
+    std::string path = repo_path("scenes/meshes/bunny-npm-lowres.obj");
     ShapeSet shapes;
     shapes.add_mesh(read_mesh(path));
     shapes.spheres.push_back(Sphere{Point3f(0, 0, 0), 2, 0, false});
@@ -71,7 +70,7 @@ TEST(EmbreeAccel, RendersTheSameImagesAsTheBvh) {
     scenes.push_back(read_yaml_scene(std::string(LUCENT_SOURCE_DIR) + "/scenes/whitted.yaml"));
     for (const char* name : {"scenes/spd/balls-s2.nff", "scenes/spd/teapot-s2.nff", "scenes/spd/mount-s2.nff",
                              "scenes/spd/extra/jacks-s1.nff"})
-        if (std::filesystem::exists(shared_path(name))) scenes.push_back(read_nff(shared_path(name)));
+        scenes.push_back(read_nff(repo_path(name)));
     for (SceneDesc& d : scenes) {
         d.camera.width = 128;
         d.camera.height = 96;

@@ -316,8 +316,7 @@ TEST(NffReader, WindowsLineEndingsKeepLineNumbers) {
 }
 
 TEST(NffReader, ReadsBallsS2) {
-    std::string path = std::string(LUCENT_SOURCE_DIR) + "/../shared/scenes/spd/balls-s2.nff";
-    if (!std::filesystem::exists(path)) GTEST_SKIP() << "../shared is not beside the checkout";
+    std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/balls-s2.nff";
     SceneDesc d = read_nff(path);
     size_t spheres = 0, polygons = 0;
     for (const ShapeDesc& s : d.shapes) {
