@@ -56,6 +56,16 @@ float sample_sphere_cone(const Point3f& ref, const Point3f& center, float radius
     return one_minus_cos;
 }
 
+// Whether light sampling takes the rectangle by solid angle from ref (else by area), and the
+// spherical rectangle when it does.
+bool rect_by_solid_angle(const RectLight& rect, const Point3f& ref, SphericalRectangle* sr) {
+    bool rectangular = std::fabs(dot(rect.edge_u, rect.edge_v)) <=
+                       1e-4f * length(rect.edge_u) * length(rect.edge_v);
+    if (!rectangular || dot(rect.normal, ref - rect.corner) == 0) return false;
+    *sr = make_spherical_rectangle(ref, rect.corner, rect.edge_u, rect.edge_v);
+    return solid_angle(*sr) > kMinSolidAngle;
+}
+
 // The area of a disk or annulus.
 float disk_area(const DiskLight& disk) {
     return kPi * (disk.radius * disk.radius - disk.inner_radius * disk.inner_radius);
@@ -172,20 +182,15 @@ bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float
         float side = dot(rect->normal, ref - rect->corner);
         if (!rect->two_sided && side <= 0) return false;
         // Solid-angle sampling is exact for rectangles; parallelograms fall back to area.
-        bool rectangular = std::fabs(dot(rect->edge_u, rect->edge_v)) <=
-                           1e-4f * length(rect->edge_u) * length(rect->edge_v);
-        if (rectangular && side != 0) {
-            SphericalRectangle sr =
-                make_spherical_rectangle(ref, rect->corner, rect->edge_u, rect->edge_v);
+        SphericalRectangle sr;
+        if (rect_by_solid_angle(*rect, ref, &sr)) {
             float omega = solid_angle(sr);
-            if (omega > kMinSolidAngle) {
-                Point3f p = sample_spherical_rectangle(sr, u);
-                Vector3f d = p - ref;
-                float dist = length(d);
-                if (!(dist > 0)) return false;
-                *s = LightSample{d / dist, p, false, rect->radiance * (omega / kPi)};
-                return true;
-            }
+            Point3f p = sample_spherical_rectangle(sr, u);
+            Vector3f d = p - ref;
+            float dist = length(d);
+            if (!(dist > 0)) return false;
+            *s = LightSample{d / dist, p, false, rect->radiance * (omega / kPi)};
+            return true;
         }
         Point3f p = rect->corner + rect->edge_u * u.x + rect->edge_v * u.y;
         return area_sample(ref, p, rect->normal, rect->area, rect->radiance, rect->two_sided, s);
@@ -237,16 +242,6 @@ bool area_li(const Point3f& ref, const Point3f& p, const Normal3f& n, float area
     if (!std::isfinite(pdf)) return false;
     *s = LightLiSample{radiance, wi, p, pdf, false, false};
     return true;
-}
-
-// Whether sample_li takes the rectangle by solid angle from ref (else by area), and the
-// spherical rectangle when it does.
-bool rect_by_solid_angle(const RectLight& rect, const Point3f& ref, SphericalRectangle* sr) {
-    bool rectangular = std::fabs(dot(rect.edge_u, rect.edge_v)) <=
-                       1e-4f * length(rect.edge_u) * length(rect.edge_v);
-    if (!rectangular || dot(rect.normal, ref - rect.corner) == 0) return false;
-    *sr = make_spherical_rectangle(ref, rect.corner, rect.edge_u, rect.edge_v);
-    return solid_angle(*sr) > kMinSolidAngle;
 }
 
 // Points this close to a sphere (relative to r^2) or inside it take the sphere by area: the cone
