@@ -41,14 +41,7 @@ TEST(DistributionImage, IrradianceUnderARectangleLightIsItsFormFactor) {
     SceneDesc d = camera_scene(48, 48, 70, {0.3f, 0.2f, 4}, {0.3f, 0.2f, 0}, {0, 1, 0}, 64);
     d.materials.push_back(white_diffuse());
     d.shapes.push_back(ground_plane("white"));
-    LightDesc panel;
-    panel.kind = LightDesc::Kind::Rect;
-    panel.corner = Point3f(-0.5f, -1, 1);
-    panel.edge_u = Vector3f(0, 2, 0);
-    panel.edge_v = Vector3f(1, 0, 0);  // edge_u x edge_v points down, to the floor
-    panel.color = Color(2);
-    panel.visible = false;
-    d.lights.push_back(panel);
+    d.lights.push_back(testing::floor_panel(false));
     auto scene = build_scene(d);
     Film film = render(d);
     double worst = 0;

@@ -144,13 +144,7 @@ SceneDesc floor_under_panel(int spp, uint32_t seed, PathSampling strategy) {
     d.settings.path_sampling = strategy;
     d.materials.push_back(typed("floor", "diffuse", Color(0.5f)));
     d.shapes.push_back(ground_plane("floor"));
-    LightDesc panel;
-    panel.kind = LightDesc::Kind::Rect;
-    panel.corner = Point3f(-0.5f, -1, 1);
-    panel.edge_u = Vector3f(0, 2, 0);
-    panel.edge_v = Vector3f(1, 0, 0);  // edge_u x edge_v points down, to the floor
-    panel.color = Color(2);
-    d.lights.push_back(panel);
+    d.lights.push_back(testing::floor_panel(true));
     return d;
 }
 

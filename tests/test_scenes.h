@@ -98,6 +98,19 @@ inline double rect_form_factor(double x0, double x1, double y0, double y1, doubl
     return corner(x1, y1) - corner(x0, y1) - corner(x1, y0) + corner(x0, y0);
 }
 
+/// A 1 x 2 panel of radiance 2 at height 1 above the floor z = 0, facing down to it, spanning
+/// x in [-0.5, 0.5], y in [-1, 1]; visible: also an emitting shape that rays hit.
+inline LightDesc floor_panel(bool visible) {
+    LightDesc panel;
+    panel.kind = LightDesc::Kind::Rect;
+    panel.corner = Point3f(-0.5f, -1, 1);
+    panel.edge_u = Vector3f(0, 2, 0);
+    panel.edge_v = Vector3f(1, 0, 0);  // edge_u x edge_v points down, to the floor
+    panel.color = Color(2);
+    panel.visible = visible;
+    return panel;
+}
+
 inline Film render(const SceneDesc& desc, int threads = 1, RayStats* stats = nullptr,
                    AccelKind accel = AccelKind::Bvh) {
     auto scene = build_scene(desc, accel);
