@@ -49,6 +49,7 @@ add_library(lucent_core STATIC
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
     src/lucent/core/sampling.cpp
+    src/lucent/core/piecewise.cpp
     src/lucent/bsdf/microfacet.cpp
     src/lucent/bsdf/bsdf.cpp
     src/lucent/geometry/sphere.cpp
@@ -62,6 +63,8 @@ add_library(lucent_core STATIC
     src/lucent/accel/bvh_accel.cpp
     src/lucent/scene/camera.cpp
     src/lucent/scene/light.cpp
+    src/lucent/scene/environment.cpp
+    src/lucent/scene/sky.cpp
     src/lucent/scene/material.cpp
     src/lucent/scene/texture.cpp
     src/lucent/scene/surface_maps.cpp
@@ -119,6 +122,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/core/vector_test.cpp
         src/lucent/core/transform_test.cpp
         src/lucent/core/sampling_test.cpp
+        src/lucent/core/piecewise_test.cpp
         src/lucent/bsdf/bsdf_test.cpp
         src/lucent/geometry/sphere_test.cpp
         src/lucent/geometry/plane_test.cpp
@@ -133,6 +137,9 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/filter_test.cpp
         src/lucent/render/aov_test.cpp
         src/lucent/scene/light_test.cpp
+        src/lucent/scene/environment_test.cpp
+        src/lucent/scene/sky_test.cpp
+        src/lucent/scene/camera_test.cpp
         tests/distribution_images_test.cpp
         tests/path_images_test.cpp
         tests/explain_test.cpp
@@ -156,6 +163,8 @@ if(LUCENT_BUILD_TESTS)
         tests/compare_cli_test.cpp
         src/lucent/render/tonemap_test.cpp
         tests/tonemap_cli_test.cpp
+        tests/photography_images_test.cpp
+        tests/photography_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

@@ -1,9 +1,12 @@
 // SPDX-License-Identifier: MIT
-// Statistics for tests of Monte Carlo code: the tail of the chi-square distribution.
+// Statistics for tests of Monte Carlo code: the tail of the chi-square distribution and
+// Pearson's goodness-of-fit test.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
+#include <vector>
 
 namespace lucent::testing {
 
@@ -36,6 +39,45 @@ inline double gamma_q(double a, double x) {
         if (std::fabs(delta - 1) < 1e-15) break;
     }
     return std::exp(log_prefix) * h;
+}
+
+/// p-value of Pearson's chi-square statistic. Cells expecting fewer than 5 samples are pooled
+/// (smallest first, as Nori's chi2test does); a sample in a cell of zero probability fails outright.
+inline double chi_square_p_value(const std::vector<double>& observed,
+                          const std::vector<double>& expected) {
+    std::vector<size_t> order(expected.size());
+    std::iota(order.begin(), order.end(), size_t(0));
+    std::sort(order.begin(), order.end(),
+              [&](size_t a, size_t b) { return expected[a] < expected[b]; });
+    double chi2 = 0, pooled_observed = 0, pooled_expected = 0;
+    int cells = 0;
+    for (size_t i : order) {
+        if (expected[i] <= 0) {
+            if (observed[i] > 0) return 0.0;
+            continue;
+        }
+        if (expected[i] < 5 || pooled_expected > 0) {
+            pooled_observed += observed[i];
+            pooled_expected += expected[i];
+            if (pooled_expected >= 5) {
+                double diff = pooled_observed - pooled_expected;
+                chi2 += diff * diff / pooled_expected;
+                ++cells;
+                pooled_observed = pooled_expected = 0;
+            }
+            continue;
+        }
+        double diff = observed[i] - expected[i];
+        chi2 += diff * diff / expected[i];
+        ++cells;
+    }
+    if (pooled_expected > 0) {
+        double diff = pooled_observed - pooled_expected;
+        chi2 += diff * diff / pooled_expected;
+        ++cells;
+    }
+    if (cells < 2) return 1.0;
+    return gamma_q(0.5 * (cells - 1), 0.5 * chi2);
 }
 
 }  // namespace lucent::testing

@@ -138,11 +138,12 @@ SceneDesc quick_look_scene(const std::string& path) {
     return d;
 }
 
-SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings) {
+SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
+                     NffColors nff_colors) {
     std::string ext = lower_extension(path);
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(SourceLoc{path, 0, 0}, "no such file");
-    if (ext == ".nff") return read_nff(path);
+    if (ext == ".nff") return read_nff(path, nff_colors);
     if (ext == ".yaml" || ext == ".yml") return read_yaml_scene(path, warnings);
     if (is_any_mesh_file(path)) return quick_look_scene(path);
     throw Error(SourceLoc{path, 0, 0},
@@ -240,7 +241,8 @@ AccelKind accel_kind(const std::string& name) {
 }
 
 SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings) {
-    SceneDesc desc = load_scene(args.scene, warnings);
+    SceneDesc desc = load_scene(args.scene, warnings,
+                                args.nff_colors == "linear" ? NffColors::Linear : NffColors::Srgb);
     apply_resolution(desc.camera, args.width, args.height);
     // 2^28 pixels (16384 x 16384) take 3 GiB of floats; beyond that, refuse rather than die.
     if (int64_t(desc.camera.width) * desc.camera.height > (int64_t(1) << 28))
@@ -301,8 +303,14 @@ int run_render(const RenderArgs& args) {
         SceneDesc desc = load_scene_as_rendered(args, &warnings);
         tone = desc.tonemap;
         if (args.tone.op && !is_display_path(args.output))
-            warnings.push_back("lucent: warning: --tonemap develops .png and .ppm images only; " +
-                               args.output + " stays scene-linear (see 'lucent tonemap')");
+            warnings.push_back("lucent: warning: --tonemap develops .png, .jpg and .ppm images "
+                               "only; " + args.output + " stays scene-linear (see 'lucent tonemap')");
+        ImageFormat format = image_format_for(args.output);
+        if (args.tone.encoding.bit_depth != 8 && format != ImageFormat::Png &&
+            format != ImageFormat::Ppm)
+            warnings.push_back(fmt::format("lucent: warning: --bit-depth {} applies to .png and "
+                                           ".ppm images; {} is written as its format is",
+                                           args.tone.encoding.bit_depth, args.output));
         if (!args.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         auto t_build = std::chrono::steady_clock::now();
@@ -335,7 +343,7 @@ int run_render(const RenderArgs& args) {
     auto t_write = std::chrono::steady_clock::now();
     try {
         if (aov_kinds.empty())
-            write_developed_image(film, args.output, tone, args.tone.jpeg_quality);
+            write_developed_image(film, args.output, tone, args.tone.encoding);
         else if (is_display_path(args.output))
             write_image_with_aovs(tone_map(film, tone), args.output, 0, aovs, aov_kinds);
         else

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "lucent/app/tonemap.h"
+#include "lucent/io/nff_reader.h"
 #include "lucent/scene/build_scene.h"
 #include "lucent/scene/scene_desc.h"
 
@@ -23,6 +24,7 @@ struct RenderArgs {
     int threads = 0;  ///< 0: all hardware threads.
     std::string stats_path;
     std::string accel = "bvh";  ///< bvh, embree or linear (brute force).
+    std::string nff_colors = "srgb";  ///< --nff-colors: srgb or linear.
     ToneMapArgs tone;  ///< --tonemap, --exposure and the operators' parameters.
     bool quiet = false;
     // Sampling; unset options keep the scene's own `render:` settings.
@@ -35,7 +37,8 @@ struct RenderArgs {
 
 /// Reads a scene by its extension (.nff, .yaml, .yml), or makes one around a bare mesh file
 /// (camera framing its bounds, two lights, a neutral material); throws Error on bad input.
-SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings);
+SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
+                     NffColors nff_colors = NffColors::Srgb);
 
 /// Applies --width/--height: one alone keeps the aspect ratio; the field of view is kept.
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);

@@ -57,6 +57,10 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "Path tracing: clamp each sample's largest channel to this (default: none; "
                     "biased, trades fireflies for energy)")
         ->check(CLI::Range(0.0f, 1e30f));
+    cmd->add_option("--nff-colors", args.nff_colors,
+                    "How NFF colours are read: srgb (display values, decoded; default) or "
+                    "linear (taken as radiance, as Lucent read them before)")
+        ->check(CLI::IsMember({"srgb", "linear"}));
     cmd->add_option("--light-radius", args.light_radius,
                     "Turn point lights into spheres of this radius, for soft shadows")
         ->check(CLI::Range(0.0f, 1e30f));
@@ -76,9 +80,12 @@ void add_tone_options(CLI::App* cmd, lucent::ToneMapArgs& args) {
     cmd->add_flag("--auto-exposure", args.auto_exposure,
                   "Choose the exposure that maps the log-average luminance to the key")
         ->excludes(exposure);
-    cmd->add_option("--jpeg-quality", args.jpeg_quality,
+    cmd->add_option("--jpeg-quality", args.encoding.jpeg_quality,
                     "Quality of a .jpg output, 1 to 100 (default 90)")
         ->check(CLI::Range(1, 100));
+    cmd->add_option("--bit-depth", args.encoding.bit_depth,
+                    "Bits per channel of a .png or .ppm output: 8 (default) or 16")
+        ->check(CLI::IsMember({8, 16}));
     cmd->add_option("--key", args.key,
                     "Reinhard: the key a that the log-average luminance maps to (default 0.18)")
         ->check(CLI::PositiveNumber);

@@ -36,9 +36,9 @@ bool is_display_path(const std::string& path) {
 }
 
 void write_developed_image(const Film& film, const std::string& path,
-                           const ToneMapSettings& settings, int jpeg_quality) {
+                           const ToneMapSettings& settings, const ImageEncoding& encoding) {
     if (is_display_path(path))
-        write_image(tone_map(film, settings), path, 0, jpeg_quality);
+        write_image(tone_map(film, settings), path, 0, encoding);
     else
         write_image(film, path, settings.exposure);
 }
@@ -71,7 +71,7 @@ int run_tonemap(const TonemapCommandArgs& args) {
     }
     try {
         // Every output format gets the developed values: .exr and .pfm before the sRGB curve.
-        write_image(tone_map(film, settings), args.output, 0, args.tone.jpeg_quality);
+        write_image(tone_map(film, settings), args.output, 0, args.tone.encoding);
     } catch (const Error& e) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;

@@ -17,7 +17,7 @@ struct ToneMapArgs {
     std::optional<std::string> op;  ///< --tonemap
     std::optional<float> exposure, key, white, display_max, phi, epsilon;
     bool auto_exposure = false;
-    int jpeg_quality = kDefaultJpegQuality;  ///< --jpeg-quality, for .jpg outputs
+    ImageEncoding encoding;  ///< --jpeg-quality and --bit-depth
 };
 
 /// Applies the options given on the command line over `settings`; --exposure turns off a
@@ -31,8 +31,7 @@ bool is_display_path(const std::string& path);
 /// Writes `film` to `path`: display formats developed by the settings' operator, linear formats
 /// scaled by 2^exposure only (never auto exposure) as `render` always did. Throws Error.
 void write_developed_image(const Film& film, const std::string& path,
-                           const ToneMapSettings& settings,
-                           int jpeg_quality = kDefaultJpegQuality);
+                           const ToneMapSettings& settings, const ImageEncoding& encoding = {});
 
 struct TonemapCommandArgs {
     std::string input;  ///< A linear image: .exr or .pfm.

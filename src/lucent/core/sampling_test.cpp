@@ -37,46 +37,7 @@ private:
     std::mt19937 m_rng;
 };
 
-using testing::gamma_q;
-
-// p-value of Pearson's chi-square statistic. Cells expecting fewer than 5 samples are pooled
-// (smallest first, as Nori's chi2test does); a sample in a cell of zero probability fails outright.
-double chi_square_p_value(const std::vector<double>& observed,
-                          const std::vector<double>& expected) {
-    std::vector<size_t> order(expected.size());
-    std::iota(order.begin(), order.end(), size_t(0));
-    std::sort(order.begin(), order.end(),
-              [&](size_t a, size_t b) { return expected[a] < expected[b]; });
-    double chi2 = 0, pooled_observed = 0, pooled_expected = 0;
-    int cells = 0;
-    for (size_t i : order) {
-        if (expected[i] <= 0) {
-            if (observed[i] > 0) return 0.0;
-            continue;
-        }
-        if (expected[i] < 5 || pooled_expected > 0) {
-            pooled_observed += observed[i];
-            pooled_expected += expected[i];
-            if (pooled_expected >= 5) {
-                double diff = pooled_observed - pooled_expected;
-                chi2 += diff * diff / pooled_expected;
-                ++cells;
-                pooled_observed = pooled_expected = 0;
-            }
-            continue;
-        }
-        double diff = observed[i] - expected[i];
-        chi2 += diff * diff / expected[i];
-        ++cells;
-    }
-    if (pooled_expected > 0) {
-        double diff = pooled_observed - pooled_expected;
-        chi2 += diff * diff / pooled_expected;
-        ++cells;
-    }
-    if (cells < 2) return 1.0;
-    return gamma_q(0.5 * (cells - 1), 0.5 * chi2);
-}
+using testing::chi_square_p_value;
 
 // The significance of each chi-square test: 1% over the whole file, split Sidak-style over the
 // bounded number of goodness-of-fit tests it runs.

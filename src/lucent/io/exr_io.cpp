@@ -10,6 +10,7 @@
 #include <OpenEXR/ImfIO.h>
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
 
 #include <cstring>
 #include <exception>
@@ -82,6 +83,9 @@ void write_exr(const std::string& path, int width, int height,
     if (layers.empty()) throw Error(loc, "no layers to write to the EXR image");
     Imf::Header header(width, height);
     header.compression() = Imf::ZIP_COMPRESSION;
+    // The colour space of the values: linear Rec. 709 / sRGB primaries with a D65 white (the
+    // Chromaticities default), so that readers need not guess.
+    Imf::addChromaticities(header, Imf::Chromaticities());
     Imf::FrameBuffer frame;
     std::set<std::string> seen;
     const size_t pixel_count = size_t(width) * height;

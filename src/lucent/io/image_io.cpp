@@ -108,10 +108,25 @@ static void put_chunk(std::vector<unsigned char>& out, const char* type, const u
     put_u32(out, static_cast<uint32_t>(crc));
 }
 
+// 16-bit sRGB codes, big-endian as PNG and PPM store them.
+static std::vector<unsigned char> encode_16bit(const Film& film, float scale) {
+    std::vector<unsigned char> rgb;
+    rgb.reserve(size_t(film.width()) * film.height() * 6);
+    for (const Color& c : film.pixels())
+        for (float v : {c.r, c.g, c.b}) {
+            long code = std::lround(linear_to_srgb(v * scale) * 65535.0f);
+            rgb.push_back(static_cast<unsigned char>(code >> 8));
+            rgb.push_back(static_cast<unsigned char>(code & 0xff));
+        }
+    return rgb;
+}
+
 // PNG (RFC 2083) with zlib at a fast level and the "up" filter on every row: a quarter of the
-// time of stb's encoder on rendered images, for files of about the same size.
-static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& rgb, int w, int h) {
-    size_t row = size_t(w) * 3;
+// time of stb's encoder on rendered images, for files of about the same size. The filters work
+// on bytes, so 16-bit samples take the same path with twice the bytes per row.
+static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& rgb, int w, int h,
+                                             int bit_depth) {
+    size_t row = size_t(w) * 3 * (bit_depth / 8);
     std::vector<unsigned char> filtered((row + 1) * h);
     for (int y = 0; y < h; ++y) {
         unsigned char* dst = filtered.data() + (row + 1) * y;
@@ -130,16 +145,29 @@ static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& r
                   3) != Z_OK)
         throw Error("PNG compression failed");
     std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    auto be32 = [](unsigned char* at, uint32_t v) {
+        for (int b = 0; b < 4; ++b) at[b] = static_cast<unsigned char>(v >> (24 - 8 * b));
+    };
     unsigned char header[13];
-    const uint32_t dims[2] = {static_cast<uint32_t>(w), static_cast<uint32_t>(h)};
-    for (int i = 0; i < 2; ++i)
-        for (int b = 0; b < 4; ++b) header[4 * i + b] = static_cast<unsigned char>(dims[i] >> (24 - 8 * b));
-    header[8] = 8;   // bits per channel
+    be32(header, static_cast<uint32_t>(w));
+    be32(header + 4, static_cast<uint32_t>(h));
+    header[8] = static_cast<unsigned char>(bit_depth);  // bits per channel
     header[9] = 2;   // RGB
     header[10] = 0;  // deflate
     header[11] = 0;  // adaptive filtering, per row
     header[12] = 0;  // not interlaced
     put_chunk(out, "IHDR", header, sizeof header);
+    // The colour space: sRGB (perceptual intent), and for readers that do not know the sRGB
+    // chunk, the gAMA and cHRM values the PNG specification (11.3.3.5) pairs with it.
+    const unsigned char intent = 0;
+    put_chunk(out, "sRGB", &intent, 1);
+    unsigned char gamma[4];
+    be32(gamma, 45455);
+    put_chunk(out, "gAMA", gamma, 4);
+    const uint32_t chromaticities[8] = {31270, 32900, 64000, 33000, 30000, 60000, 15000, 6000};
+    unsigned char chrm[32];
+    for (int i = 0; i < 8; ++i) be32(chrm + 4 * i, chromaticities[i]);
+    put_chunk(out, "cHRM", chrm, sizeof chrm);
     put_chunk(out, "IDAT", packed.data(), packed_size);
     put_chunk(out, "IEND", nullptr, 0);
     return out;
@@ -160,20 +188,23 @@ static std::vector<unsigned char> encode_jpeg(const std::vector<unsigned char>& 
 }
 
 static std::vector<unsigned char> encode(const Film& film, ImageFormat format, float scale,
-                                         int jpeg_quality) {
+                                         const ImageEncoding& encoding) {
+    const bool deep = encoding.bit_depth == 16;
     std::vector<unsigned char> out;
     int w = film.width(), h = film.height();
     switch (format) {
         case ImageFormat::Png:
-            out = encode_png(encode_8bit(film, scale), w, h);
+            out = encode_png(deep ? encode_16bit(film, scale) : encode_8bit(film, scale), w, h,
+                             deep ? 16 : 8);
             break;
         case ImageFormat::Jpeg:
-            out = encode_jpeg(encode_8bit(film, scale), w, h, jpeg_quality);
+            out = encode_jpeg(encode_8bit(film, scale), w, h, encoding.jpeg_quality);
             break;
         case ImageFormat::Ppm: {
-            std::string header = "P6\n" + std::to_string(w) + " " + std::to_string(h) + "\n255\n";
+            std::string header = "P6\n" + std::to_string(w) + " " + std::to_string(h) +
+                                 (deep ? "\n65535\n" : "\n255\n");
             out.assign(header.begin(), header.end());
-            std::vector<unsigned char> rgb = encode_8bit(film, scale);
+            std::vector<unsigned char> rgb = deep ? encode_16bit(film, scale) : encode_8bit(film, scale);
             out.insert(out.end(), rgb.begin(), rgb.end());
             break;
         }
@@ -204,7 +235,10 @@ void check_writable(const std::string& path) {
     check_output_path(path);
 }
 
-void write_image(const Film& film, const std::string& path, float exposure, int jpeg_quality) {
+void write_image(const Film& film, const std::string& path, float exposure,
+                 const ImageEncoding& encoding) {
+    if (encoding.bit_depth != 8 && encoding.bit_depth != 16)
+        throw Error(SourceLoc{path, 0, 0}, "bit depth must be 8 or 16");
     ImageFormat format = image_format_for(path);
     if (format == ImageFormat::Exr) {
         const float scale = std::exp2(exposure);
@@ -215,7 +249,7 @@ void write_image(const Film& film, const std::string& path, float exposure, int 
         write_exr(path, film.width(), film.height(), {beauty});
         return;
     }
-    std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure), jpeg_quality);
+    std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure), encoding);
     write_file_atomically(path, std::string_view(reinterpret_cast<const char*>(bytes.data()), bytes.size()));
 }
 
@@ -239,9 +273,31 @@ static Film read_pfm(const std::string& path, const std::string& data) {
     return film;
 }
 
+// Radiance's RGBE (.hdr) through stb_image, which returns linear floats as written.
+static Film read_hdr(const std::string& path, const std::string& data) {
+    int w, h, n;
+    float* pixels = stbi_loadf_from_memory(reinterpret_cast<const unsigned char*>(data.data()),
+                                           static_cast<int>(data.size()), &w, &h, &n, 3);
+    if (!pixels)
+        throw Error(SourceLoc{path, 0, 0},
+                    std::string("cannot decode Radiance HDR image: ") + stbi_failure_reason());
+    Film film(w, h);
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            const float* p = pixels + (size_t(y) * w + x) * 3;
+            film.at(x, y) = Color(p[0], p[1], p[2]);
+        }
+    stbi_image_free(pixels);
+    return film;
+}
+
 Film read_image(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, "cannot open image");
+    if (lower_extension(path) == ".hdr") {
+        std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        return read_hdr(path, data);
+    }
     if (image_format_for(path) == ImageFormat::Exr) return read_exr(path);
     std::string data((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (image_format_for(path) == ImageFormat::Pfm) return read_pfm(path, data);

@@ -13,6 +13,12 @@ enum class ImageFormat { Png, Pfm, Ppm, Exr, Jpeg };
 /// JPEG quality (1-100) when none is asked for.
 inline constexpr int kDefaultJpegQuality = 90;
 
+/// How display images are encoded.
+struct ImageEncoding {
+    int jpeg_quality = kDefaultJpegQuality;  ///< .jpg: 1 to 100.
+    int bit_depth = 8;                       ///< .png and .ppm: 8 or 16 bits per channel.
+};
+
 /// The format named by the path's extension (case-insensitive); throws Error if unknown.
 ImageFormat image_format_for(const std::string& path);
 
@@ -20,12 +26,14 @@ ImageFormat image_format_for(const std::string& path);
 float linear_to_srgb(float v);
 float srgb_to_linear(float v);
 
-/// Writes film * 2^exposure to path: PNG and PPM as 8-bit sRGB, PFM and EXR (one RGB layer of
-/// 32-bit floats, io/exr_io.h) as linear floats. The data
-/// goes to a temporary file in the same folder that is then renamed, so a reader never sees a
-/// half-written image. Throws Error on failure (and leaves nothing behind).
+/// Writes film * 2^exposure to path: PNG and PPM as 8- or 16-bit sRGB, JPEG as 8-bit sRGB, PFM
+/// and EXR (one RGB layer of 32-bit floats, io/exr_io.h) as linear floats. Each says its colour
+/// space where the format has a place for it: PNG's sRGB chunk (with gAMA and cHRM for older
+/// readers), EXR's chromaticities (Rec. 709 primaries, D65). The data goes to a temporary file
+/// in the same folder that is then renamed, so a reader never sees a half-written image.
+/// Throws Error on failure (and leaves nothing behind).
 void write_image(const Film& film, const std::string& path, float exposure = 0,
-                 int jpeg_quality = kDefaultJpegQuality);
+                 const ImageEncoding& encoding = {});
 
 /// Checks that an image could be written at path (the folder exists and is writable) before a
 /// long render; throws Error if not.

@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "lucent/io/file_io.h"
+#include "lucent/io/image_io.h"
 
 namespace lucent {
 namespace {
@@ -90,7 +91,8 @@ bool parse_float(std::string_view w, float* out) {
 
 class NffParser {
 public:
-    NffParser(std::string_view text, const std::string& file) : m_lex(text, file) {
+    NffParser(std::string_view text, const std::string& file, NffColors colors)
+        : m_lex(text, file), m_colors(colors) {
         m_desc.source = file;
         m_desc.settings.max_depth = 5;     // SPD: five levels, counting the eye ray
         m_desc.settings.min_weight = 0;    // SPD forbids ray-tree pruning
@@ -103,7 +105,7 @@ public:
             if (t.text == "v") {
                 parse_view();
             } else if (t.text == "b") {
-                m_desc.background = read_color("background colour");
+                m_desc.background = read_color("background colour", true);
             } else if (t.text == "l") {
                 parse_light();
             } else if (t.text == "f") {
@@ -183,9 +185,14 @@ private:
         float x = read_float(what), y = read_float(what), z = read_float(what);
         return {x, y, z};
     }
-    Color read_color(const char* what) {
+    // `display`: a surface's or the background's colour, decoded from sRGB unless the file's
+    // colours are to be read as linear; a light's colour is an intensity and stays as written.
+    Color read_color(const char* what, bool display = false) {
         float r = read_float(what), g = read_float(what), b = read_float(what);
-        return {r, g, b};
+        if (!display || m_colors == NffColors::Linear) return {r, g, b};
+        // Values above 1 are not display values: their excess stays linear.
+        auto decode = [](float v) { return v > 1 ? v : srgb_to_linear(std::max(0.0f, v)); };
+        return {decode(r), decode(g), decode(b)};
     }
 
     void expect_word(const char* word) {
@@ -234,7 +241,7 @@ private:
         m.loc = m_lex.loc(m_cmd.line);
         // Named by position, not just line: several commands may share a line.
         m.name = fmt::format("f#{} (line {})", m_desc.materials.size() + 1, m_cmd.line);
-        m.color = read_color("colour");
+        m.color = read_color("colour", true);
         m.diffuse = read_float("Kd");
         float ks = read_float("Ks");
         float shine = read_float("Shine");
@@ -313,6 +320,7 @@ private:
     Token m_cmd;
     std::string m_material;
     std::vector<bool> m_light_coloured;
+    NffColors m_colors;
     bool m_have_view = false;
     std::string m_last_cmd_name;
     int m_last_cmd_line = 0;
@@ -320,10 +328,12 @@ private:
 
 }  // namespace
 
-SceneDesc parse_nff(const std::string& text, const std::string& filename) {
-    return NffParser(text, filename).parse();
+SceneDesc parse_nff(const std::string& text, const std::string& filename, NffColors colors) {
+    return NffParser(text, filename, colors).parse();
 }
 
-SceneDesc read_nff(const std::string& path) { return parse_nff(read_text_file(path), path); }
+SceneDesc read_nff(const std::string& path, NffColors colors) {
+    return parse_nff(read_text_file(path), path, colors);
+}
 
 }  // namespace lucent

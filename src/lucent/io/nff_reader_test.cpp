@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <string>
 
+#include "lucent/io/image_io.h"
 #include "lucent/scene/build_scene.h"
 #include "test_helpers.h"
 
@@ -81,8 +82,27 @@ TEST(NffReader, SettingsFollowSpdRules) {
 TEST(NffReader, BackgroundColour) {
     EXPECT_TRUE(parse_nff(kView, "t.nff").background.is_black());
     // SPD writes 'b' before 'v'.
-    SceneDesc d = parse_nff("b 0.078 0.361 0.753\n" + kView, "t.nff");
+    SceneDesc d = parse_nff("b 0.078 0.361 0.753\n" + kView, "t.nff", NffColors::Linear);
     expect_color(d.background, 0.078f, 0.361f, 0.753f);
+}
+
+// SPD's published pictures show this background as the pixel (20, 92, 192): read as display
+// values, the colour comes out of an 8-bit sRGB image as the file wrote it.
+TEST(NffReader, ColoursAreDisplayValuesDecodedFromSrgb) {
+    SceneDesc d = parse_nff("b 0.078 0.361 0.753\n" + kView + "f 0.5 0.2 1 0.6 0.3 20 0 1.5\n",
+                            "t.nff");
+    auto byte = [](float linear) { return std::lround(linear_to_srgb(linear) * 255); };
+    EXPECT_EQ(byte(d.background.r), 20);
+    EXPECT_EQ(byte(d.background.g), 92);
+    EXPECT_EQ(byte(d.background.b), 192);
+    // IEC 61966-2-1: ((0.5 + 0.055) / 1.055)^2.4 = 0.21404, and 0.2 -> 0.033105; 1 stays 1.
+    const MaterialDesc& m = d.materials[0];
+    EXPECT_NEAR(m.color.r, 0.21404f, 1e-5f);
+    EXPECT_NEAR(m.color.g, 0.033105f, 1e-5f);
+    EXPECT_FLOAT_EQ(m.color.b, 1.0f);
+    // The weights are not colours: they stay as written.
+    EXPECT_FLOAT_EQ(m.diffuse, 0.6f);
+    expect_color(m.specular, 0.3f, 0.3f, 0.3f);
 }
 
 TEST(NffReader, ColouredLightKeepsItsColour) {
@@ -121,7 +141,8 @@ TEST(NffReader, UncolouredLightBeforeAShapeLeavesTheShapeIntact) {
 }
 
 TEST(NffReader, OpaqueMaterialMapsToWhittedWeights) {
-    SceneDesc d = parse_nff(kView + "f 0.9 0.8 0.7 0.6 0.3 20 0 1.5\ns 0 0 0 1\n", "t.nff");
+    SceneDesc d = parse_nff(kView + "f 0.9 0.8 0.7 0.6 0.3 20 0 1.5\ns 0 0 0 1\n", "t.nff",
+                            NffColors::Linear);
     ASSERT_EQ(d.materials.size(), 1u);
     const MaterialDesc& m = d.materials[0];
     expect_color(m.color, 0.9f, 0.8f, 0.7f);
@@ -317,7 +338,7 @@ TEST(NffReader, WindowsLineEndingsKeepLineNumbers) {
 
 TEST(NffReader, ReadsBallsS2) {
     std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/balls-s2.nff";
-    SceneDesc d = read_nff(path);
+    SceneDesc d = read_nff(path, NffColors::Linear);
     size_t spheres = 0, polygons = 0;
     for (const ShapeDesc& s : d.shapes) {
         spheres += s.kind == ShapeDesc::Kind::Sphere;

@@ -48,6 +48,17 @@ public:
             fail(root, "the scene has no 'camera'");
         }
         if (auto n = keys.get("background")) desc.background = color(n);
+        if (auto n = keys.get("environment")) parse_environment(n, desc);
+        if (auto n = keys.get("sky")) {
+            if (keys.get("environment"))
+                fail(n, "give 'environment' (a map) or 'sky', not both: each is the light from "
+                        "outside the scene");
+            parse_sky(n, desc);
+        }
+        if (desc.environment.kind != EnvironmentDesc::Kind::None && keys.get("background"))
+            fail(keys.get("background"),
+                 "'background' is the constant environment: with an environment map or a sky, "
+                 "leave it out");
         if (auto n = keys.get("ambient")) {
             desc.ambient = color(n);
             desc.ambient_set = true;
@@ -339,13 +350,52 @@ private:
         if (auto v = k.get("epsilon")) t.epsilon = positive(v, "epsilon");
     }
 
+    // `environment:` a latitude-longitude HDR map (docs/photography.md).
+    void parse_environment(const YAML::Node& n, SceneDesc& desc) {
+        Keys k(*this, n, "environment");
+        EnvironmentDesc& e = desc.environment;
+        e.kind = EnvironmentDesc::Kind::Map;
+        e.loc = loc(n);
+        e.file = resolve(string(k.require("file")));
+        if (auto v = k.get("rotation")) e.rotation = number(v, -3600, 3600);
+        if (auto v = k.get("intensity")) e.intensity = number(v, 0);
+    }
+
+    // `sky:` Preetham's daylight: the sun by elevation and azimuth (or a direction).
+    void parse_sky(const YAML::Node& n, SceneDesc& desc) {
+        Keys k(*this, n, "sky");
+        EnvironmentDesc& e = desc.environment;
+        e.kind = EnvironmentDesc::Kind::Sky;
+        e.loc = loc(n);
+        if (auto v = k.get("sun_direction")) {
+            if (k.get("sun_elevation") || k.get("sun_azimuth"))
+                fail(v, "give sun_direction or sun_elevation and sun_azimuth, not both");
+            e.sun = vector(v);
+            if (!(length(e.sun) > 0)) fail(v, "sun_direction must not be zero");
+            e.sun = normalize(e.sun);
+        } else {
+            float elevation = k.get("sun_elevation") ? number(k.get("sun_elevation"), -90, 90) : 45;
+            float azimuth = k.get("sun_azimuth") ? number(k.get("sun_azimuth"), -3600, 3600) : 0;
+            // Azimuth 0 looks along -Z, 90 along +X: the compass of the environment map's u.
+            float el = radians(elevation), az = radians(azimuth);
+            e.sun = Vector3f(std::cos(el) * std::sin(az), std::sin(el), -std::cos(el) * std::cos(az));
+        }
+        if (auto v = k.get("turbidity")) e.turbidity = number(v, 1.7f, 10);
+        if (auto v = k.get("intensity")) e.intensity = number(v, 0);
+        if (auto v = k.get("sun")) e.sun_disk = boolean(v);
+        if (auto v = k.get("resolution")) e.resolution = integer(v, 16, 8192);
+    }
+
     void parse_camera(const YAML::Node& n, CameraDesc& c) {
         Keys k(*this, n, "camera");
         c.loc = loc(n);
         c.from = point(k.require("from"));
         c.at = point(k.require("at"));
         if (auto v = k.get("up")) c.up = vector(v);
-        if (auto v = k.get("fov")) c.fov = number(v);
+        if (auto v = k.get("fov")) {
+            c.fov = number(v);
+            c.fov_set = true;
+        }
         if (auto v = k.get("hither")) c.hither = number(v);
         if (auto v = k.get("resolution")) {
             if (!v.IsSequence() || v.size() != 2)
@@ -359,11 +409,45 @@ private:
             if (c.focus_distance <= 0) fail(v, "focus_distance must be > 0");
         }
         if (auto v = k.get("shutter")) {
-            auto t = numbers(v, 2, "a shutter [open, close]");
-            if (t[1] < t[0]) fail(v, "shutter closes before it opens");
-            c.shutter_open = t[0];
-            c.shutter_close = t[1];
+            if (v.IsScalar()) {
+                // A shutter time (seconds): open at 0, as a camera's exposure.
+                float t = number(v);
+                if (!(t > 0)) fail(v, fmt::format("shutter time must be > 0 seconds, got {}", t));
+                c.shutter_close = c.exposure_time = t;
+                c.physical = true;
+            } else {
+                auto t = numbers(v, 2, "a shutter time or [open, close]");
+                if (t[1] < t[0]) fail(v, "shutter closes before it opens");
+                c.shutter_open = t[0];
+                c.shutter_close = t[1];
+            }
         }
+        auto positive = [&](const YAML::Node& v, const char* what) {
+            float x = number(v);
+            if (!(x > 0)) fail(v, fmt::format("{} must be > 0, got {}", what, x));
+            return x;
+        };
+        if (auto v = k.get("iso")) {
+            c.iso = positive(v, "iso");
+            c.physical = true;
+        }
+        if (auto v = k.get("f_number")) {
+            c.f_number = positive(v, "f_number");
+            c.f_number_set = c.physical = true;
+        }
+        if (auto v = k.get("focal_length")) {
+            if (c.fov_set) fail(v, "give fov or focal_length, not both: each sets the field of view");
+            c.focal_length = positive(v, "focal_length (millimetres)");
+        }
+        if (auto v = k.get("sensor")) {
+            if (!k.get("focal_length")) fail(v, "sensor needs a focal_length to give a field of view");
+            c.sensor = positive(v, "sensor (millimetres)");
+        }
+        if (auto v = k.get("meters_per_unit")) c.meters_per_unit = positive(v, "meters_per_unit");
+        if (auto v = k.get("vignetting")) c.vignetting = boolean(v);
+        if (c.f_number_set && c.focal_length > 0 && k.get("aperture"))
+            fail(k.get("aperture"), "give aperture or f_number with focal_length, not both: "
+                                    "each sets the lens's radius");
     }
 
     void parse_texture(const YAML::Node& n, SceneDesc& desc) {
@@ -581,6 +665,7 @@ private:
         } else if (type == "directional") {
             l.kind = LightDesc::Kind::Directional;
             l.direction = vector(k.require("direction"));
+            if (auto v = k.get("angle")) l.angle = number(v, 0, 90);
         } else if (type == "rect") {
             l.kind = LightDesc::Kind::Rect;
             l.corner = point(k.require("corner"));

@@ -195,7 +195,9 @@ Film Integrator::render_image(const Scene& scene, const RenderOptions& options,
                               RayStats* stats) const {
     SampleFilm sums(scene.camera.width(), scene.camera.height());
     render(scene, sums, options, stats);
-    return sums.develop();
+    Film image = sums.develop();
+    expose(scene.camera, image);
+    return image;
 }
 
 void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,

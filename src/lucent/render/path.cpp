@@ -150,20 +150,27 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         SurfaceHit hit;
         if (!scene.intersect(ray, &hit)) {
             if (observer) {
-                observer->miss(scene.background);
+                observer->miss(scene.escaped(ray.d));
                 // A black environment adds nothing; said so that explain shows the path's end.
-                if (environment < 0) observer->path_emission(-1, Color(0), 1, Color(0));
+                if (environment < 0 && scene.distant_disks.empty())
+                    observer->path_emission(-1, Color(0), 1, Color(0));
             }
-            if (environment >= 0) {
+            // The environment and the distant disks the ray sees, each weighed against the
+            // light sample that could have found it.
+            auto add_escaped = [&](int light, const Color& Le, float light_pdf) {
                 float w = 1;
                 if (!previous_specular)
                     w = mis_weight(settings.path_sampling, previous_pdf,
-                                   scene.light_choice.pmf(environment) * uniform_sphere_pdf(),
-                                   false);
-                L += beta * scene.background * w;
-                if (observer)
-                    observer->path_emission(environment, scene.background, w,
-                                            beta * scene.background * w);
+                                   scene.light_choice.pmf(light) * light_pdf, false);
+                L += beta * Le * w;
+                if (observer) observer->path_emission(light, Le, w, beta * Le * w);
+            };
+            if (environment >= 0)
+                add_escaped(environment, scene.environment.radiance(ray.d),
+                            scene.environment.pdf(ray.d));
+            for (int i : scene.distant_disks) {
+                const auto& disk = std::get<DistantDiskLight>(scene.lights[i]);
+                if (sees(disk, ray.d)) add_escaped(i, disk.radiance, 1 / solid_angle(disk));
             }
             return finish(false);
         }
@@ -226,10 +233,9 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
             LightLiSample ls;
             bool sampled = false;
             if (light == environment) {
-                Vector3f wi = sample_uniform_sphere(u_light_point);
-                ls = LightLiSample{scene.background,     wi,    Point3f(),
-                                   uniform_sphere_pdf(), false, true};
-                sampled = true;
+                ls.delta = false;
+                ls.infinite = true;
+                sampled = scene.environment.sample(u_light_point, &ls.wi, &ls.L, &ls.pdf);
             } else {
                 sampled = sample_li(scene.lights[light], hit.p, u_light_point, u_light_pick, &ls);
             }
@@ -239,7 +245,9 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
                 bool geometric_side = transmits(bsdf) || dot(ng, ls.wi) > 0;
                 // Rays can hit emitting shapes and the environment, so BSDF sampling competes
                 // for those; the other lights only this strategy finds.
-                bool hittable = size_t(light) >= scene.first_emitter_light;
+                bool hittable = size_t(light) >= scene.first_emitter_light ||
+                                light == environment ||
+                                std::holds_alternative<DistantDiskLight>(scene.lights[light]);
                 float w = 1;
                 if (!ls.delta && hittable)
                     w = mis_weight(settings.path_sampling, pmf * ls.pdf,

@@ -36,6 +36,35 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
                   const Vector3f& wo, const Material& m, const Color& base, Sampler& sampler,
                   RayStats& stats, RayObserver* observer) {
     Color result = base * scene.ambient * m.ambient;
+    // One shadow ray towards a sampled point of a light, then kd C N.L + ks (R.V)^n.
+    auto shade = [&](int light_index, const LightSample& ls) {
+        const Vector3f& wi = ls.wi;
+        auto shadow_ray = [&] {
+            return ls.infinite ? spawn_ray(hit, wi) : spawn_ray_to(hit, ls.target);
+        };
+        if (dot(n, wi) <= 0) {  // facing away from the light: no shadow ray
+            if (observer) observer->shadow(light_index, ls, shadow_ray(), false, Color(0), Color(0));
+            return;
+        }
+        Ray shadow = shadow_ray();
+        ++stats.shadow;
+        Color visible = transmittance(scene, shadow);
+        if (visible.is_black()) {
+            ++stats.shadow_blocked;
+            if (observer) observer->shadow(light_index, ls, shadow, true, visible, Color(0));
+            return;
+        }
+        float cos_theta = dot(n, wi);
+        Color c = base * (m.diffuse * cos_theta);
+        if (!m.specular.is_black()) {
+            // Phong: the mirror direction of the light against the direction to the viewer.
+            float r_dot_v = dot(reflect(-wi, n), wo);
+            if (r_dot_v > 0) c += m.specular * std::pow(r_dot_v, m.shininess);
+        }
+        result += c * ls.intensity * visible;
+        if (observer)
+            observer->shadow(light_index, ls, shadow, true, visible, c * ls.intensity * visible);
+    };
     for (size_t light_index = 0; light_index < scene.lights.size(); ++light_index) {
         const Light& light = scene.lights[light_index];
         // Area lights take a point of their own for every shading point: over many pixel
@@ -47,35 +76,20 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
             if (std::holds_alternative<TriangleLight>(light)) u_pick = sampler.get_1d();
         }
         LightSample ls;
-        if (!sample_light(light, hit.p, u, u_pick, &ls)) continue;
-        const Vector3f& wi = ls.wi;
-        const Color& intensity = ls.intensity;
-        auto shadow_ray = [&] {
-            return ls.infinite ? spawn_ray(hit, wi) : spawn_ray_to(hit, ls.target);
-        };
-        if (dot(n, wi) <= 0) {  // facing away from the light: no shadow ray
-            if (observer)
-                observer->shadow(int(light_index), ls, shadow_ray(), false, Color(0), Color(0));
-            continue;
+        if (sample_light(light, hit.p, u, u_pick, &ls)) shade(int(light_index), ls);
+    }
+    // An environment map (or sky) is an area light all around: one direction by importance,
+    // L / (pi pdf) as for the other area lights. The constant background only shows behind.
+    if (scene.environment.has_map()) {
+        LightSample ls;
+        Color L;
+        float pdf = 0;
+        ls.infinite = true;
+        if (scene.environment.sample(sampler.get_2d(), &ls.wi, &L, &pdf) && pdf > 0 &&
+            !L.is_black()) {
+            ls.intensity = L * (1 / (kPi * pdf));
+            shade(int(scene.lights.size()), ls);
         }
-        Ray shadow = shadow_ray();
-        ++stats.shadow;
-        Color visible = transmittance(scene, shadow);
-        if (visible.is_black()) {
-            ++stats.shadow_blocked;
-            if (observer) observer->shadow(int(light_index), ls, shadow, true, visible, Color(0));
-            continue;
-        }
-        float cos_theta = dot(n, wi);
-        Color c = base * (m.diffuse * cos_theta);
-        if (!m.specular.is_black()) {
-            // Phong: the mirror direction of the light against the direction to the viewer.
-            float r_dot_v = dot(reflect(-wi, n), wo);
-            if (r_dot_v > 0) c += m.specular * std::pow(r_dot_v, m.shininess);
-        }
-        result += c * intensity * visible;
-        if (observer)
-            observer->shadow(int(light_index), ls, shadow, true, visible, c * intensity * visible);
     }
     return result;
 }
@@ -104,8 +118,9 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
                     Sampler& sampler, RayStats& stats, RayObserver* observer) {
     SurfaceHit hit;
     if (!scene.intersect(ray, &hit)) {
-        if (observer) observer->miss(scene.background);
-        return scene.background;
+        Color L = scene.escaped(ray.d);
+        if (observer) observer->miss(L);
+        return L;
     }
     if (depth == 1) ++stats.camera_hits;
     const Material& m = scene.materials[hit.material];

@@ -14,7 +14,9 @@
 #include "lucent/accel/embree_accel.h"
 #endif
 #include "lucent/geometry/polygon.h"
+#include "lucent/io/image_io.h"
 #include "lucent/io/mesh_reader.h"
+#include "lucent/scene/sky.h"
 #include "lucent/scene/surface_maps.h"
 
 namespace lucent {
@@ -51,9 +53,26 @@ Camera build_camera(const CameraDesc& c) {
     check(std::isfinite(c.shutter_open) && std::isfinite(c.shutter_close) &&
               c.shutter_close >= c.shutter_open,
           c.loc, "camera shutter must be [open, close] with open <= close");
-    Camera camera(c.from, c.at, c.up, c.fov, c.hither, c.width, c.height);
-    camera.set_lens(c.aperture, c.focus_distance > 0 ? c.focus_distance : length(c.at - c.from));
+    float fov = c.fov, aperture = c.aperture;
+    if (c.focal_length > 0) {
+        // The sensor spans the image's longer side (Blender's "auto" fit); the field of view is
+        // taken across the shorter side, as `fov` is.
+        float half_long = std::atan(0.5f * c.sensor / c.focal_length);
+        float shorter = float(std::min(c.width, c.height)), longer = float(std::max(c.width, c.height));
+        fov = 2 * std::atan(std::tan(half_long) * shorter / longer) * 180 / kPi;
+        // f-number N = focal length / aperture diameter, in the scene's units.
+        if (c.f_number_set) aperture = 0.5f * c.focal_length * 1e-3f / c.meters_per_unit / c.f_number;
+    }
+    Camera camera(c.from, c.at, c.up, fov, c.hither, c.width, c.height);
+    camera.set_lens(aperture, c.focus_distance > 0 ? c.focus_distance : length(c.at - c.from));
     camera.set_shutter(c.shutter_open, c.shutter_close);
+    if (c.physical) {
+        float t = c.exposure_time > 0 ? c.exposure_time
+                  : c.shutter_close > c.shutter_open ? c.shutter_close - c.shutter_open
+                                                     : 1.0f / 125;
+        camera.set_photographic_exposure(c.iso, t, c.f_number);
+    }
+    camera.set_vignetting(c.vignetting);
     return camera;
 }
 
@@ -98,7 +117,16 @@ void build_light(const LightDesc& l, float light_radius, std::vector<Light>& lig
         case LightDesc::Kind::Directional:
             check(finite(l.direction) && length(l.direction) > 0, l.loc,
                   "light direction must be finite and non-zero");
-            lights.emplace_back(DirectionalLight{normalize(l.direction), l.color});
+            check(std::isfinite(l.angle) && l.angle >= 0 && l.angle <= 90, l.loc,
+                  "directional light angle must be between 0 and 90 degrees");
+            if (l.angle > 0) {
+                // The same irradiance as the delta light, spread over the disk's solid angle.
+                DistantDiskLight disk = make_distant_disk(-l.direction, radians(l.angle) / 2, l.color);
+                disk.radiance = l.color * (1 / solid_angle(disk));
+                lights.emplace_back(disk);
+            } else {
+                lights.emplace_back(DirectionalLight{normalize(l.direction), l.color});
+            }
             return;
         case LightDesc::Kind::Rect: {
             check(finite(l.corner) && finite(l.edge_u) && finite(l.edge_v), l.loc,
@@ -858,6 +886,59 @@ Bounds3f shape_set_bounds(const ShapeSet& s) {
     return bounds;
 }
 
+// The light from outside the scene: the background's constant, an HDR map, or Preetham's sky
+// baked into a map with the sun as a distant disk light.
+Environment build_environment(const SceneDesc& desc, std::vector<Light>& lights,
+                              std::vector<std::string>& light_names,
+                              std::vector<std::string>& warnings) {
+    const EnvironmentDesc& e = desc.environment;
+    check(std::isfinite(e.intensity) && e.intensity >= 0, e.loc,
+          "environment intensity must be a finite number >= 0");
+    switch (e.kind) {
+        case EnvironmentDesc::Kind::None:
+            return Environment(desc.background);
+        case EnvironmentDesc::Kind::Map: {
+            Film map(1, 1);
+            try {
+                map = read_image(e.file);
+            } catch (const Error& err) {
+                throw Error(e.loc, "cannot read environment map: " + std::string(err.what()));
+            }
+            for (const Color& c : map.pixels())
+                check(finite(c), e.loc,
+                      "environment map " + e.file + " has an infinite or NaN pixel");
+            // Lossy EXR compression (DWA) leaves tiny negatives around dark texels: no light.
+            for (int y = 0; y < map.height(); ++y)
+                for (int x = 0; x < map.width(); ++x) {
+                    Color& c = map.at(x, y);
+                    c = Color(std::max(0.0f, c.r), std::max(0.0f, c.g), std::max(0.0f, c.b));
+                }
+            if (map.width() != 2 * map.height())
+                warnings.push_back(fmt::format(
+                    "{}: warning: environment map {} is {} x {}, not 2:1: a latitude-longitude "
+                    "map spans 360 degrees across and 180 down, so it will look stretched",
+                    e.loc.to_string(), e.file, map.width(), map.height()));
+            return Environment(map, e.rotation, e.intensity);
+        }
+        case EnvironmentDesc::Kind::Sky: {
+            PreethamSky sky(e.sun, e.turbidity);
+            if (!sky.sun_up()) {
+                warnings.push_back(e.loc.to_string() +
+                                   ": warning: the sun is below the horizon: Preetham's model "
+                                   "is a daylight sky, so the night sky is dark");
+                return Environment();
+            }
+            if (e.sun_disk) {
+                lights.emplace_back(make_distant_disk(e.sun, kSunAngularRadius,
+                                                      sky.sun_radiance() * e.intensity));
+                light_names.push_back("the sun (sky at " + e.loc.to_string() + ")");
+            }
+            return Environment(sky.bake(e.resolution, e.resolution / 2), 0, e.intensity);
+        }
+    }
+    return Environment();
+}
+
 std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     auto scene = std::make_unique<Scene>();
     scene->camera = build_camera(desc.camera);
@@ -901,6 +982,11 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
             scene->light_names.push_back(std::string(kLightKinds[int(l.kind)]) + " light at " +
                                          l.loc.to_string());
     }
+    scene->environment =
+        build_environment(desc, scene->lights, scene->light_names, scene->warnings);
+    for (size_t i = 0; i < scene->lights.size(); ++i)
+        if (std::holds_alternative<DistantDiskLight>(scene->lights[i]))
+            scene->distant_disks.push_back(int(i));
 
     LooseTriangles loose;
     MeshCache meshes(scene->materials, scene->material_names, scene->textures, images,
@@ -955,9 +1041,12 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     // radius R sends 4 pi^2 R^2 L (pbrt-v4's UniformInfiniteLight::Phi).
     std::vector<float> power;
     for (const Light& l : scene->lights) power.push_back(light_power(l, scene->scene_radius));
-    if (!scene->background.is_black())
-        power.push_back(4 * kPi * kPi * scene->scene_radius * scene->scene_radius *
-                        luminance(scene->background));
+    if (!scene->environment.is_black()) {
+        // pi R^2 times the integral of L over the sphere: 4 pi^2 R^2 L for a constant.
+        scene->environment_light = int(scene->lights.size());
+        power.push_back(kPi * scene->scene_radius * scene->scene_radius *
+                        scene->environment.luminance_integral());
+    }
     scene->light_choice = AliasTable(power);
     scene->accel = make_accel(scene->shapes, accel);
     return scene;

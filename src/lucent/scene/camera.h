@@ -3,6 +3,7 @@
 #pragma once
 
 #include "lucent/core/ray.h"
+#include "lucent/render/film.h"
 
 namespace lucent {
 
@@ -21,6 +22,13 @@ public:
     void set_lens(float aperture_radius, float focus_distance);
     /// Rays carry times uniformly in [open, close]; equal values freeze time.
     void set_shutter(float open, float close);
+    /// Makes it a physical camera: the image is scaled by the saturation-based exposure
+    /// 1 / (1.2 * 2^EV100) with EV100 = log2(N^2 / t * 100 / S) (ISO 12232; Lagarde and de
+    /// Rousiers, "Moving Frostbite to PBR", 2014), so radiance in cd/m^2 comes out as a
+    /// photograph's exposure: doubling t or S, or halving N^2, adds one stop.
+    void set_photographic_exposure(float iso, float seconds, float f_number);
+    /// Natural vignetting: the image darkens by cos^4 of the angle off the view axis.
+    void set_vignetting(bool on) { m_vignetting = on; }
 
     /// The pinhole ray through image position (x, y) in pixels; (0, 0) is the top-left corner and
     /// (x + 0.5, y + 0.5) is the centre of pixel (x, y).
@@ -42,6 +50,16 @@ public:
     bool has_shutter() const { return m_shutter_close > m_shutter_open; }
     /// Width of one pixel on the view plane at distance 1 along the view direction.
     float pixel_size() const { return 2 * m_half_w / m_width; }
+    /// Half the field of view across the shorter side, radians.
+    float half_fov() const;
+    bool is_physical() const { return m_physical; }
+    float ev100() const { return m_ev100; }
+    /// The factor radiance is scaled by on the way to the image (1 unless physical).
+    float exposure_scale() const { return m_exposure_scale; }
+    bool vignetting() const { return m_vignetting; }
+    /// What the sensor makes of radiance at image position (x, y), pixels: the exposure scale,
+    /// times cos^4 off the axis when vignetting.
+    float response(float x, float y) const;
 
 private:
     Point3f m_eye;
@@ -51,6 +69,12 @@ private:
     float m_aperture = 0, m_focus = 1;
     float m_shutter_open = 0, m_shutter_close = 0;
     int m_width = 1, m_height = 1;
+    bool m_physical = false, m_vignetting = false;
+    float m_ev100 = 0, m_exposure_scale = 1;
 };
+
+/// Applies the camera's response (exposure and vignetting) to a developed image, pixel centre
+/// by pixel centre; nothing for a camera that has neither.
+void expose(const Camera& camera, Film& image);
 
 }  // namespace lucent

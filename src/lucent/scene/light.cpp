@@ -103,6 +103,39 @@ bool is_area_light(const Light& light) {
            !std::holds_alternative<DirectionalLight>(light);
 }
 
+DistantDiskLight make_distant_disk(const Vector3f& to_light, float radius, const Color& radiance) {
+    DistantDiskLight d;
+    d.to_light = normalize(to_light);
+    coordinate_system(d.to_light, &d.u, &d.v);
+    // 1 - cos r = 2 sin^2(r / 2): exact for the sun's 4.65 mrad, where 1 - cosf(r) keeps only
+    // two significant digits.
+    double half = std::sin(double(radius) / 2);
+    d.one_minus_cos = float(2 * half * half);
+    d.radiance = radiance;
+    return d;
+}
+
+float solid_angle(const DistantDiskLight& light) { return 2 * kPi * light.one_minus_cos; }
+
+bool sees(const DistantDiskLight& light, const Vector3f& d) {
+    // 1 - cos of the angle to the centre, from the chord: |d - to_light|^2 = 2 (1 - cos).
+    Vector3f chord = d - light.to_light;
+    return 0.5f * dot(chord, chord) <= light.one_minus_cos;
+}
+
+namespace {
+
+// A direction uniformly within the distant disk's cone.
+Vector3f sample_distant_disk(const DistantDiskLight& light, Point2f u) {
+    float one_minus_cos = u.x * light.one_minus_cos;
+    float sin_theta = std::sqrt(std::max(0.0f, one_minus_cos * (2 - one_minus_cos)));
+    float phi = 2 * kPi * u.y;
+    return normalize(light.u * (sin_theta * std::cos(phi)) + light.v * (sin_theta * std::sin(phi)) +
+                     light.to_light * (1 - one_minus_cos));
+}
+
+}  // namespace
+
 RectLight make_rect_light(const Point3f& corner, const Vector3f& edge_u, const Vector3f& edge_v,
                           const Color& radiance, bool two_sided) {
     RectLight r;
@@ -154,6 +187,13 @@ bool sample_other_light(const Light& light, const Point3f& ref, Point2f u, float
                         LightSample* s) {
     if (const auto* dir = std::get_if<DirectionalLight>(&light)) {
         *s = LightSample{-dir->direction, Point3f(), true, dir->intensity};
+        return true;
+    }
+    if (const auto* disk = std::get_if<DistantDiskLight>(&light)) {
+        // A directional light with a size: its irradiance L omega, as a directional light's
+        // intensity, from a direction spread over the disk (soft shadows, same brightness).
+        *s = LightSample{sample_distant_disk(*disk, u), Point3f(), true,
+                         disk->radiance * solid_angle(*disk)};
         return true;
     }
     if (const auto* blurred = std::get_if<SphericalPointLight>(&light)) {
@@ -278,6 +318,11 @@ bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick, 
         *s = LightLiSample{dir->intensity, -dir->direction, Point3f(), 1, true, true};
         return true;
     }
+    if (const auto* disk = std::get_if<DistantDiskLight>(&light)) {
+        *s = LightLiSample{disk->radiance, sample_distant_disk(*disk, u), Point3f(),
+                           1 / solid_angle(*disk), false, true};
+        return true;
+    }
     if (const auto* blurred = std::get_if<SphericalPointLight>(&light)) {
         Vector3f wi;
         Point3f target;
@@ -367,6 +412,7 @@ float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Nor
         return area_pdf(ref, p, disk->normal, disk_area(*disk), disk->emits_both_faces);
     if (const auto* tris = std::get_if<TriangleLight>(&light))
         return area_pdf(ref, p, n, tris->area, tris->emits_both_faces);
+    if (const auto* disk = std::get_if<DistantDiskLight>(&light)) return 1 / solid_angle(*disk);
     return 0;  // point and directional lights: deltas
 }
 
@@ -377,6 +423,8 @@ float light_power(const Light& light, float scene_radius) {
         return kPi * scene_radius * scene_radius * luminance(dir->intensity);
     if (const auto* blurred = std::get_if<SphericalPointLight>(&light))
         return 4 * kPi * luminance(blurred->intensity);
+    if (const auto* disk = std::get_if<DistantDiskLight>(&light))
+        return kPi * scene_radius * scene_radius * solid_angle(*disk) * luminance(disk->radiance);
     if (const auto* sphere = std::get_if<SphereLight>(&light))
         return (sphere->emits_both_faces ? 2 : 1) * 4 * kPi * kPi * sphere->radius *
                sphere->radius * luminance(sphere->radiance);

@@ -24,6 +24,24 @@ struct DirectionalLight {
     Color intensity{1, 1, 1};
 };
 
+/// A distant disk: light from every direction within a small cone about `to_light`, of uniform
+/// radiance (the sun, or a directional light given an angular size). Its irradiance at normal
+/// incidence is radiance times the cone's solid angle: Whitted's shading takes that as a
+/// directional light's intensity, the path tracer samples the cone.
+struct DistantDiskLight {
+    Vector3f to_light{0, 1, 0};  ///< Unit: towards the centre of the disk.
+    Vector3f u{1, 0, 0}, v{0, 0, 1};  ///< Unit tangents completing the frame.
+    float one_minus_cos = 0;     ///< 1 - cos of the angular radius, kept apart for precision.
+    Color radiance{1, 1, 1};
+};
+
+/// The distant disk of angular radius `radius` (radians) about the unit direction to_light.
+DistantDiskLight make_distant_disk(const Vector3f& to_light, float radius, const Color& radiance);
+/// The solid angle a distant disk covers.
+float solid_angle(const DistantDiskLight& light);
+/// True if a ray leaving the scene along the unit direction d sees the disk.
+bool sees(const DistantDiskLight& light, const Vector3f& d);
+
 /// A point light given a radius (`--light-radius`, or `radius:` on a point light): shadow rays aim
 /// at points spread uniformly over the solid angle the sphere covers, so shadows soften, while the
 /// unshadowed light stays the point light's (no falloff), so the scene keeps its brightness.
@@ -83,7 +101,7 @@ struct TriangleLight {
 };
 
 using Light = std::variant<PointLight, DirectionalLight, SphericalPointLight, RectLight, DiskLight,
-                           SphereLight, TriangleLight>;
+                           SphereLight, TriangleLight, DistantDiskLight>;
 
 /// One shadow-ray target of a light, seen from a shading point.
 struct LightSample {
@@ -138,7 +156,8 @@ bool sample_li(const Light& light, const Point3f& ref, Point2f u, float u_pick,
                LightLiSample* sample);
 
 /// The density (solid angle at ref) with which sample_li picks the point p, of unit normal n,
-/// on the light; 0 for delta lights and points it cannot pick.
+/// on the light; 0 for delta lights and points it cannot pick. A distant disk's density is
+/// constant over its cone, whatever p.
 float pdf_li(const Light& light, const Point3f& ref, const Point3f& p, const Normal3f& n);
 
 /// True for point and directional lights: found by light sampling only.

@@ -76,6 +76,15 @@ int Scene::shape_of(const SurfaceHit& hit) const {
     }
 }
 
+Color Scene::escaped(const Vector3f& d) const {
+    Color L = environment.radiance(d);
+    for (int i : distant_disks) {
+        const auto& disk = std::get<DistantDiskLight>(lights[i]);
+        if (sees(disk, d)) L += disk.radiance;
+    }
+    return L;
+}
+
 int Scene::light_of(const SurfaceHit& hit) const {
     auto lookup = [](const std::vector<int>& table, uint32_t i) {
         return i < table.size() ? table[i] : -1;

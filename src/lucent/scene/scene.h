@@ -10,6 +10,7 @@
 #include "lucent/core/sampling.h"
 #include "lucent/geometry/shape_set.h"
 #include "lucent/scene/camera.h"
+#include "lucent/scene/environment.h"
 #include "lucent/scene/light.h"
 #include "lucent/scene/material.h"
 #include "lucent/scene/scene_desc.h"
@@ -46,6 +47,10 @@ struct Scene {
     std::vector<Light> lights;
     Camera camera;
     Color background;
+    /// What rays that leave the scene see: the background's constant, an HDR map or a sky.
+    Environment environment;
+    /// The distant disk lights (the sun), which rays that leave the scene can see.
+    std::vector<int> distant_disks;
     Color ambient{1, 1, 1};
     RenderSettings settings;
     bool has_transmissive = false;
@@ -61,17 +66,18 @@ struct Scene {
     /// directions, invisible area lights) only light sampling finds.
     size_t first_emitter_light = 0;
     /// Path tracing: lights chosen in proportion to their power; the entry after the last light
-    /// is the environment (the background's radiance) when it is not black.
+    /// is the environment when it is not black.
     AliasTable light_choice;
+    int environment_light = -1;  ///< Its index in light_choice; -1 when it is black.
     float scene_radius = 1;  ///< Of the bounding sphere of the bounded shapes.
 
     /// The light of the emitter the hit is on; -1 if it is on none.
     int light_of(const SurfaceHit& hit) const;
-    /// The index of the environment in light_choice; -1 when the background is black.
-    int environment_choice() const {
-        return !background.is_black() && light_choice.size() > lights.size() ? int(lights.size())
-                                                                             : -1;
-    }
+    /// The index of the environment in light_choice; -1 when it is black.
+    int environment_choice() const { return environment_light; }
+    /// The radiance a ray leaving the scene along the unit direction d brings back: the
+    /// environment's and that of every distant disk it sees.
+    Color escaped(const Vector3f& d) const;
 
     /// The index into shape_info of the shape the hit is on; -1 if unknown.
     int shape_of(const SurfaceHit& hit) const;

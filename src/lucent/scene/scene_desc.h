@@ -23,6 +23,18 @@ struct CameraDesc {
     float aperture = 0;        ///< Lens radius (world units); 0 is a pinhole, all in focus.
     float focus_distance = 0;  ///< Distance of the sharp plane along the view; 0: |at - from|.
     float shutter_open = 0, shutter_close = 0;  ///< Times the eye rays are spread over.
+    // The physical camera (docs/photography.md): the image's exposure follows from ISO, shutter
+    // time and f-number by EV100 = log2(N^2 / t * 100 / S).
+    bool physical = false;       ///< iso, f_number or a shutter time was given.
+    float iso = 100;             ///< S, the sensor's sensitivity.
+    float exposure_time = 0;     ///< t, seconds; 0: the shutter interval's length, else 1/125.
+    float f_number = 16;         ///< N; with focal_length it also sets the lens's aperture.
+    bool f_number_set = false;
+    float focal_length = 0;      ///< Millimetres; 0: none (fov gives the field of view).
+    float sensor = 36;           ///< Millimetres across the image's longer side (full frame).
+    bool fov_set = false;
+    float meters_per_unit = 1;   ///< The scene's unit, for the aperture a focal length gives.
+    bool vignetting = false;     ///< Natural vignetting: cos^4 of the angle off the axis.
     SourceLoc loc;
 };
 
@@ -99,6 +111,21 @@ struct LightDesc {
     Vector3f normal{0, 0, -1};     ///< Disk: the side it emits to.
     bool two_sided = false;        ///< Rect, disk: emit from both faces.
     bool visible = true;           ///< Rect, disk, sphere: also a shape that rays see.
+    float angle = 0;               ///< Directional: angular diameter, degrees (0: a delta light).
+    SourceLoc loc;
+};
+
+/// Light from outside the scene: a latitude-longitude HDR map or Preetham's daylight sky
+/// (the constant `background` is the third kind, kept in SceneDesc::background).
+struct EnvironmentDesc {
+    enum class Kind { None, Map, Sky } kind = Kind::None;
+    std::string file;        ///< Map: .exr, .hdr or .pfm, resolved against the scene's folder.
+    float rotation = 0;      ///< Degrees about +Y (right-handed).
+    float intensity = 1;     ///< Scales the radiance (and the sun's).
+    Vector3f sun{0, 1, 0};   ///< Sky: unit direction towards the sun.
+    float turbidity = 3;     ///< Sky: 2 very clear, 3 clear, 6 hazy.
+    bool sun_disk = true;    ///< Sky: the sun as a distant disk light.
+    int resolution = 512;    ///< Sky: width of the map it is baked into (height half).
     SourceLoc loc;
 };
 
@@ -164,6 +191,7 @@ struct SceneDesc {
     std::string source;  ///< The file it was read from.
     CameraDesc camera;
     Color background{0, 0, 0};
+    EnvironmentDesc environment;
     Color ambient{1, 1, 1};  ///< Ambient light intensity Ia.
     bool ambient_set = false;  ///< The scene gave `ambient` (which path tracing ignores).
     SourceLoc ambient_loc;
