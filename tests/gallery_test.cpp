@@ -36,7 +36,10 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Gallery,
                          ::testing::Values("whitted.yaml", "gallery/bunnies.yaml",
                                            "gallery/spot.yaml", "gallery/textures.yaml",
                                            "gallery/cornell.yaml", "gallery/distribution.yaml",
-                                           "gallery/materials.yaml"),
+                                           "gallery/materials.yaml", "gallery/environment.yaml",
+                                           "gallery/outdoor/noon.yaml",
+                                           "gallery/outdoor/afternoon.yaml",
+                                           "gallery/outdoor/sunset.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              for (char& c : name)

@@ -91,6 +91,18 @@ TEST_F(PhotographyCli, SkyWithPhysicalCameraIsExposedLikeADaylightPhotograph) {
     EXPECT_LT(lit, 0.95f);
 }
 
+TEST_F(PhotographyCli, InfoShowsTheExposureTheSkyAndTheToneOperator) {
+    write_file(m_work / "scene.yaml",
+               "camera: {from: [0, 1, 4], at: [0, 0.5, 0], iso: 100, shutter: 0.008, f_number: 16}\n"
+               "sky: {sun_elevation: 30, turbidity: 4}\ntonemap: {operator: aces}\n" + kBody);
+    RunResult r = run("info scene.yaml");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    // EV100 = log2(16^2 / 0.008 * 100 / 100) = 14.97.
+    EXPECT_TRUE(contains(r.out, "ISO 100, 0.008 s at f/16: EV100 14.97")) << r.out;
+    EXPECT_TRUE(contains(r.out, "Preetham sky, turbidity 4, sun 30.0 degrees up")) << r.out;
+    EXPECT_TRUE(contains(r.out, "tonemap    aces")) << r.out;
+}
+
 TEST_F(PhotographyCli, BadPhotographicKeysNameTheirLine) {
     const struct {
         std::string camera_keys, message;

@@ -155,6 +155,24 @@ TEST(SkyImage, FloorUnderSunAndSkyMatchesTheModelsIrradiance) {
     EXPECT_NEAR(measured, expected, 0.02 * expected);
 }
 
+TEST(DistantDiskImage, DirectionalLightGivenASizeKeepsItsIrradiance) {
+    for (const char* integrator : {"path", "whitted"}) {
+        double mean[2];
+        for (int sized = 0; sized < 2; ++sized) {
+            SceneDesc d = floor_from_above(integrator, 16);
+            LightDesc sun;
+            sun.kind = LightDesc::Kind::Directional;
+            sun.direction = Vector3f(0.3f, -1, 0.2f);
+            sun.color = Color(2);
+            sun.angle = sized ? 10 : 0;
+            d.lights.push_back(sun);
+            mean[sized] = mean_red(render(d, 2));
+        }
+        // The disk's cone averages cos over 5 degrees about the axis: 1 - 2e-3 relative at most.
+        EXPECT_NEAR(mean[1], mean[0], 5e-3 * mean[0]) << integrator;
+    }
+}
+
 TEST(PhysicalCameraImage, DoublingShutterOrIsoAddsOneStopToEveryPixel) {
     SceneDesc d = floor_from_above("path", 4);
     LightDesc sun;

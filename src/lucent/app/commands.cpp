@@ -212,10 +212,36 @@ int run_info(const std::string& path) {
                     rs.max_spp > 0 ? rs.max_spp : 16 * rs.spp);
     if (rs.light_radius > 0) std::printf(", light radius %g", rs.light_radius);
     std::printf("\n");
-    if (c.aperture > 0 || c.shutter_close > c.shutter_open)
-        std::printf("lens       aperture %g, focus distance %g, shutter [%g, %g]\n", c.aperture,
-                    c.focus_distance > 0 ? c.focus_distance : length(c.at - c.from),
-                    c.shutter_open, c.shutter_close);
+    const Camera& cam = scene->camera;
+    if (cam.has_lens() || c.shutter_close > c.shutter_open)
+        std::printf("lens       aperture %g, focus distance %g, shutter [%g, %g]\n",
+                    cam.aperture_radius(), cam.focus_distance(), c.shutter_open, c.shutter_close);
+    if (cam.is_physical())
+        std::printf("exposure   ISO %g, %g s at f/%g: EV100 %.2f (radiance scaled by %.4g)%s\n",
+                    c.iso, c.exposure_time > 0 ? c.exposure_time
+                           : c.shutter_close > c.shutter_open ? c.shutter_close - c.shutter_open
+                                                              : 1.0f / 125,
+                    c.f_number, cam.ev100(), cam.exposure_scale(),
+                    cam.vignetting() ? ", cos^4 vignetting" : "");
+    else if (cam.vignetting())
+        std::printf("exposure   cos^4 vignetting\n");
+    const EnvironmentDesc& env = desc.environment;
+    if (env.kind == EnvironmentDesc::Kind::Map)
+        std::printf("environment %s, %d x %d, rotated %g degrees, intensity %g\n", env.file.c_str(),
+                    scene->environment.width(), scene->environment.height(), env.rotation,
+                    env.intensity);
+    else if (env.kind == EnvironmentDesc::Kind::Sky)
+        std::printf("environment Preetham sky, turbidity %g, sun %.1f degrees up%s, intensity %g\n",
+                    env.turbidity, std::asin(std::clamp(env.sun.y, -1.0f, 1.0f)) * 180 / kPi,
+                    env.sun_disk && env.sun.y > 0 ? " (a distant disk light)" : "", env.intensity);
+    else if (!desc.background.is_black())
+        std::printf("environment constant (%g, %g, %g)\n", desc.background.r, desc.background.g,
+                    desc.background.b);
+    const ToneMapSettings& tm = desc.tonemap;
+    std::printf("tonemap    %s%s\n", tm.op.c_str(),
+                tm.auto_exposure ? ", auto exposure"
+                : tm.exposure != 0 ? fmt::format(", exposure {:+g} stops", tm.exposure).c_str()
+                                   : "");
     for (const std::string& w : warnings) std::printf("%s\n", w.c_str());
     for (const std::string& w : scene->warnings) std::printf("%s\n", w.c_str());
     return 0;

@@ -1,0 +1,16 @@
+# An outdoor scene under Preetham's daylight sky (docs/photography.md). The sun 25 degrees up, on the right: one stop more than noon (f/11).
+#   lucent render scenes/gallery/outdoor/afternoon.yaml -o afternoon.png
+camera:
+  from: [0, 0.9, 5.4]
+  at: [0, 0.75, 0]
+  focal_length: 35      # mm on a 36 mm sensor
+  resolution: [480, 270]
+  iso: 100
+  shutter: 0.008
+  f_number: 11
+sky: {sun_elevation: 25, sun_azimuth: 60, turbidity: 3}
+tonemap: {operator: khronos-neutral}
+# The sun reflected by gold and focused by glass onto the ground makes rare, very bright paths:
+# clamped at 1e5 cd/m^2 (a sunlit white wall is about 3e4), a small bias for a clean picture.
+render: {integrator: path, spp: 64, clamp: 1e5}
+include: set.yaml
