@@ -54,7 +54,7 @@ std::string material_name(const Scene& scene, int material) {
 
 std::string light_name(const Scene& scene, int light) {
     if (light >= 0 && light < int(scene.light_names.size())) return scene.light_names[light];
-    if (light >= 0 && light == scene.environment_choice()) return "the environment (background)";
+    if (light >= 0 && light == scene.environment_choice()) return scene.environment_name;
     if (light < 0) return "an emitter that is not a sampled light";
     return "light " + std::to_string(light);
 }

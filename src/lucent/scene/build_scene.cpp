@@ -984,6 +984,10 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     }
     scene->environment =
         build_environment(desc, scene->lights, scene->light_names, scene->warnings);
+    if (desc.environment.kind == EnvironmentDesc::Kind::Map)
+        scene->environment_name = "the environment map " + desc.environment.file;
+    else if (desc.environment.kind == EnvironmentDesc::Kind::Sky)
+        scene->environment_name = "the sky (" + desc.environment.loc.to_string() + ")";
     for (size_t i = 0; i < scene->lights.size(); ++i)
         if (std::holds_alternative<DistantDiskLight>(scene->lights[i]))
             scene->distant_disks.push_back(int(i));

@@ -49,6 +49,7 @@ struct Scene {
     Color background;
     /// What rays that leave the scene see: the background's constant, an HDR map or a sky.
     Environment environment;
+    std::string environment_name = "the environment (background)";  ///< For reports.
     /// The distant disk lights (the sun), which rays that leave the scene can see.
     std::vector<int> distant_disks;
     Color ambient{1, 1, 1};
