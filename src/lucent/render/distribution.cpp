@@ -44,25 +44,6 @@ struct TileBuffer {
     std::vector<PixelSum> pixels;
 };
 
-// Running mean and variance of a pixel's sample luminance (Welford), for adaptive refinement.
-struct Spread {
-    int n = 0;
-    double mean = 0, m2 = 0;
-    void add(double v) {
-        ++n;
-        double d = v - mean;
-        mean += d / n;
-        m2 += d * (v - mean);
-    }
-    // Standard error of the mean, relative to the mean (with a floor so that dark pixels do
-    // not ask for endless samples over noise nobody can see).
-    double relative_error() const {
-        if (n < 2) return 0;
-        double variance = m2 / (n - 1);
-        return std::sqrt(variance / n) / std::max(mean, 0.05);
-    }
-};
-
 bool is_finite(const Color& c) {
     return std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b);
 }
@@ -130,33 +111,32 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
 
 namespace {
 
-// Traces every sample of pixel (x, y), adaptive batches included, and hands each finite one to
-// splat(film_position, radiance) in order. Broken samples (NaN, infinite) are counted in stats
-// with their pixel and dropped; negative ones are counted and kept.
+// One pass over pixel (x, y): up to `batch` more samples, never past the end of an adaptive
+// batch of spp, each finite one handed to splat(film_position, radiance) in order. At the end of
+// a batch the pixel is done unless it is adaptive, its samples disagree by more than the
+// threshold and max_spp leaves room for another batch. Broken samples (NaN, infinite) are
+// counted in stats with their pixel and dropped; negative ones are counted and kept.
 template <typename Splat>
-void sample_pixel(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x, int y,
-                  RayStats& stats, Splat&& splat) {
-    Spread spread;
-    int taken = 0;
-    // Batches of spp samples; after each, a pixel whose samples disagree by more than the
-    // threshold takes another batch, up to max_spp.
-    do {
-        for (int i = 0; i < plan.spp; ++i) {
-            Point2f p;
-            Color L = trace_pixel_sample(scene, plan, sampler, x, y, taken + i, &p, stats);
-            if (!is_finite(L)) {
-                bool nan = std::isnan(L.r) || std::isnan(L.g) || std::isnan(L.b);
-                stats.note_sample_problem(nan ? SampleProblem::NaN : SampleProblem::Infinite,
-                                          x, y);
-                continue;  // a broken sample must not spoil the image
-            }
-            if (L.r < 0 || L.g < 0 || L.b < 0) stats.note_sample_problem(SampleProblem::Negative, x, y);
-            splat(p, L);
-            if (plan.adaptive_threshold > 0) spread.add(luminance(L));
+void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, Sampler& sampler, int x,
+                 int y, PixelProgress& pixel, RayStats& stats, Splat&& splat) {
+    if (pixel.done) return;
+    const int n = std::min(batch, plan.spp - pixel.taken % plan.spp);
+    for (int i = 0; i < n; ++i) {
+        Point2f p;
+        Color L = trace_pixel_sample(scene, plan, sampler, x, y, pixel.taken + i, &p, stats);
+        if (!is_finite(L)) {
+            bool nan = std::isnan(L.r) || std::isnan(L.g) || std::isnan(L.b);
+            stats.note_sample_problem(nan ? SampleProblem::NaN : SampleProblem::Infinite, x, y);
+            continue;  // a broken sample must not spoil the image
         }
-        taken += plan.spp;
-    } while (plan.adaptive_threshold > 0 && taken + plan.spp <= plan.max_spp &&
-             spread.relative_error() > plan.adaptive_threshold);
+        if (L.r < 0 || L.g < 0 || L.b < 0) stats.note_sample_problem(SampleProblem::Negative, x, y);
+        splat(p, L);
+        if (plan.adaptive_threshold > 0) pixel.add(luminance(L));
+    }
+    pixel.taken += n;
+    if (pixel.taken % plan.spp == 0)
+        pixel.done = !(plan.adaptive_threshold > 0 && pixel.taken + plan.spp <= plan.max_spp &&
+                       pixel.relative_error() > plan.adaptive_threshold);
 }
 
 // How many pixels beyond its own a sample can reach.
@@ -164,83 +144,19 @@ int filter_reach(const FilterTable& filter) {
     return std::max(0, static_cast<int>(std::ceil(filter.radius() - 0.5f)));
 }
 
-}  // namespace
-
-Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
-    const SamplingPlan plan = make_sampling_plan(scene.settings);
-    const FilterTable filter(plan.filter);
-    const int reach = filter_reach(filter);
-    const int width = scene.camera.width(), height = scene.camera.height();
-    const int tiles_x = (width + kTileSize - 1) / kTileSize;
-    const int tiles_y = (height + kTileSize - 1) / kTileSize;
-    Sampler sampler(plan.sampler, plan.spp, plan.seed);
-    // The render's order exactly: tiles in order, each summed on its own, then added in.
-    PixelSum total;
-    for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
-        TileRect t = tile_rect(tile, tiles_x, width, height);
-        if (t.x1 + reach <= px || t.x0 - reach > px || t.y1 + reach <= py || t.y0 - reach > py)
-            continue;
-        PixelSum in_tile;
-        for (int y = std::max(t.y0, py - reach); y < std::min(t.y1, py + reach + 1); ++y)
-            for (int x = std::max(t.x0, px - reach); x < std::min(t.x1, px + reach + 1); ++x)
-                sample_pixel(scene, plan, sampler, x, y, stats, [&](Point2f p, const Color& L) {
-                    add_sample(in_tile, filter, px, py, p, L);
-                });
-        total.add(in_tile);
-    }
-    return total.value();
-}
-
-Film Integrator::render_image(const Scene& scene, const RenderOptions& options,
-                              RayStats* stats) const {
-    SampleFilm sums(scene.camera.width(), scene.camera.height());
-    render(scene, sums, options, stats);
-    Film image = sums.develop();
-    expose(scene.camera, image);
-    return image;
-}
-
-void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,
-                                    const RenderOptions& options, RayStats* stats) const {
-    const SamplingPlan plan = make_sampling_plan(scene.settings);
-    const FilterTable filter(plan.filter);
-    const int reach = filter_reach(filter);
+// One pass of a filter that reaches past the pixel: each tile's samples are splatted into a
+// buffer of the tile grown by the reach, and the buffers are merged into the film strictly in
+// tile order, whichever thread finishes first, so that every pixel adds its overlapping
+// contributions in one order. Tiles whose pixels are all done are skipped.
+template <typename TileActive>
+void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
+                       int reach, int batch, SampleFilm& film, std::vector<PixelProgress>& pixels,
+                       int tiles_x, int threads, std::vector<RayStats>& per_thread,
+                       TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();
-    const int tiles_x = (width + kTileSize - 1) / kTileSize;
-    const int tiles_y = (height + kTileSize - 1) / kTileSize;
-    const int tiles = tiles_x * tiles_y;
-    const int threads = std::max(1, options.threads);
-
-    std::vector<RayStats> per_thread(threads);
-    ProgressBar progress(tiles, options.progress);
-    if (reach == 0) {
-        // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
-        // pixel is its own samples' mean, written directly. The sums are those of the general
-        // path below, in the same order, so the result is the same to the bit.
-        parallel_for(tiles, threads, [&](int tile, int thread) {
-            RayStats& local = per_thread[thread];
-            Sampler sampler(plan.sampler, plan.spp, plan.seed);
-            TileRect t = tile_rect(tile, tiles_x, width, height);
-            for (int y = t.y0; y < t.y1; ++y)
-                for (int x = t.x0; x < t.x1; ++x) {
-                    PixelSum& a = film.at(x, y);
-                    a = PixelSum();
-                    sample_pixel(scene, plan, sampler, x, y, local, [&](Point2f p, const Color& L) {
-                        add_sample(a, filter, x, y, p, L);
-                    });
-                }
-            progress.tick();
-        });
-        progress.finish();
-        if (stats)
-            for (const RayStats& s : per_thread) stats->add(s);
-        return;
-    }
-
-    // Sums for the whole image. Tiles are merged into it strictly in tile order, whichever
-    // thread finishes first, so every pixel adds its overlapping contributions in one order.
-    film = SampleFilm(width, height);
+    const int tiles = tiles_x * ((height + kTileSize - 1) / kTileSize);
     std::vector<std::unique_ptr<TileBuffer>> finished(tiles);
+    std::vector<char> ready(tiles, 0);
     int next_to_merge = 0;
     std::mutex merge_mutex;
     auto merge = [&](const TileBuffer& b) {
@@ -257,51 +173,193 @@ void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,
 
     parallel_for(tiles, threads, [&](int tile, int thread) {
         RayStats& local = per_thread[thread];
-        Sampler sampler(plan.sampler, plan.spp, plan.seed);
         TileRect t = tile_rect(tile, tiles_x, width, height);
-        auto buffer = std::make_unique<TileBuffer>();
-        buffer->x0 = t.x0 - reach;
-        buffer->y0 = t.y0 - reach;
-        buffer->size = kTileSize + 2 * reach;
-        buffer->pixels.resize(size_t(buffer->size) * buffer->size);
-
-        auto splat = [&](Point2f p, const Color& L) {
-            // Pixels whose centres lie within the radius: x + 0.5 - p.x in (-radius, radius].
-            int px0 = static_cast<int>(std::floor(p.x - 0.5f - filter.radius()));
-            int px1 = static_cast<int>(std::ceil(p.x - 0.5f + filter.radius()));
-            int py0 = static_cast<int>(std::floor(p.y - 0.5f - filter.radius()));
-            int py1 = static_cast<int>(std::ceil(p.y - 0.5f + filter.radius()));
-            px0 = std::max(px0, buffer->x0);
-            py0 = std::max(py0, buffer->y0);
-            px1 = std::min(px1, buffer->x0 + buffer->size - 1);
-            py1 = std::min(py1, buffer->y0 + buffer->size - 1);
-            for (int y = py0; y <= py1; ++y) {
-                float wy = filter.evaluate_1d(y + 0.5f - p.y);
-                if (wy == 0) continue;
-                for (int x = px0; x <= px1; ++x) {
-                    float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
-                    if (w == 0) continue;
-                    buffer->pixels[size_t(y - buffer->y0) * buffer->size + (x - buffer->x0)].add(L, w);
+        std::unique_ptr<TileBuffer> buffer;
+        if (tile_active(t)) {
+            Sampler sampler(plan.sampler, plan.spp, plan.seed);
+            buffer = std::make_unique<TileBuffer>();
+            buffer->x0 = t.x0 - reach;
+            buffer->y0 = t.y0 - reach;
+            buffer->size = kTileSize + 2 * reach;
+            buffer->pixels.resize(size_t(buffer->size) * buffer->size);
+            TileBuffer& b = *buffer;
+            auto splat = [&](Point2f p, const Color& L) {
+                // Pixels whose centres lie within the radius: x + 0.5 - p.x in (-radius, radius].
+                int px0 = static_cast<int>(std::floor(p.x - 0.5f - filter.radius()));
+                int px1 = static_cast<int>(std::ceil(p.x - 0.5f + filter.radius()));
+                int py0 = static_cast<int>(std::floor(p.y - 0.5f - filter.radius()));
+                int py1 = static_cast<int>(std::ceil(p.y - 0.5f + filter.radius()));
+                px0 = std::max(px0, b.x0);
+                py0 = std::max(py0, b.y0);
+                px1 = std::min(px1, b.x0 + b.size - 1);
+                py1 = std::min(py1, b.y0 + b.size - 1);
+                for (int y = py0; y <= py1; ++y) {
+                    float wy = filter.evaluate_1d(y + 0.5f - p.y);
+                    if (wy == 0) continue;
+                    for (int x = px0; x <= px1; ++x) {
+                        float w = wy * filter.evaluate_1d(x + 0.5f - p.x);
+                        if (w == 0) continue;
+                        b.pixels[size_t(y - b.y0) * b.size + (x - b.x0)].add(L, w);
+                    }
                 }
-            }
-        };
-
-        for (int y = t.y0; y < t.y1; ++y)
-            for (int x = t.x0; x < t.x1; ++x) sample_pixel(scene, plan, sampler, x, y, local, splat);
-
+            };
+            for (int y = t.y0; y < t.y1; ++y)
+                for (int x = t.x0; x < t.x1; ++x)
+                    sample_pass(scene, plan, batch, sampler, x, y, pixels[size_t(y) * width + x],
+                                local, splat);
+        }
         std::lock_guard lock(merge_mutex);
         finished[tile] = std::move(buffer);
-        while (next_to_merge < tiles && finished[next_to_merge]) {
-            merge(*finished[next_to_merge]);
+        ready[tile] = 1;
+        while (next_to_merge < tiles && ready[next_to_merge]) {
+            if (finished[next_to_merge]) merge(*finished[next_to_merge]);
             finished[next_to_merge].reset();
             ++next_to_merge;
         }
         progress.tick();
     });
-    progress.finish();
+}
 
+}  // namespace
+
+double PixelProgress::relative_error() const {
+    if (n < 2) return 0;
+    double variance = m2 / (n - 1);
+    return std::sqrt(variance / n) / std::max(mean, 0.05);
+}
+
+bool RenderState::complete() const {
+    return std::all_of(pixels.begin(), pixels.end(), [](const PixelProgress& p) { return p.done; });
+}
+
+uint64_t RenderState::samples() const {
+    uint64_t n = 0;
+    for (const PixelProgress& p : pixels) n += uint64_t(p.taken);
+    return n;
+}
+
+int pass_samples(const SamplingPlan& plan) { return std::max(1, (plan.spp + 15) / 16); }
+
+Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const FilterTable filter(plan.filter);
+    const int reach = filter_reach(filter);
+    const int width = scene.camera.width(), height = scene.camera.height();
+    const int tiles_x = (width + kTileSize - 1) / kTileSize;
+    const int tiles_y = (height + kTileSize - 1) / kTileSize;
+    Sampler sampler(plan.sampler, plan.spp, plan.seed);
+    const int batch = pass_samples(plan);
+    // The progress of the pixels within reach, which are all that add to this one.
+    const int side = 2 * reach + 1;
+    std::vector<PixelProgress> near(size_t(side) * side);
+    auto progress_of = [&](int x, int y) -> PixelProgress& {
+        return near[size_t(y - (py - reach)) * side + (x - (px - reach))];
+    };
+    for (int y = py - reach; y <= py + reach; ++y)
+        for (int x = px - reach; x <= px + reach; ++x)
+            if (x < 0 || y < 0 || x >= width || y >= height) progress_of(x, y).done = 1;
+    // The render's order exactly: pass by pass; within a pass, without a filter reach, the
+    // samples straight into the pixel, and with one, tiles in order, each summed on its own.
+    PixelSum total;
+    for (bool active = true; active;) {
+        active = false;
+        for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
+            TileRect t = tile_rect(tile, tiles_x, width, height);
+            if (t.x1 + reach <= px || t.x0 - reach > px || t.y1 + reach <= py || t.y0 - reach > py)
+                continue;
+            PixelSum in_tile;
+            bool tile_active = false;
+            for (int y = std::max(t.y0, py - reach); y < std::min(t.y1, py + reach + 1); ++y)
+                for (int x = std::max(t.x0, px - reach); x < std::min(t.x1, px + reach + 1); ++x) {
+                    PixelProgress& progress = progress_of(x, y);
+                    if (progress.done) continue;
+                    tile_active = true;
+                    sample_pass(scene, plan, batch, sampler, x, y, progress, stats,
+                                [&](Point2f p, const Color& L) {
+                                    add_sample(reach == 0 ? total : in_tile, filter, px, py, p, L);
+                                });
+                }
+            if (tile_active && reach > 0) total.add(in_tile);
+            active |= tile_active;
+        }
+    }
+    return total.value();
+}
+
+Film Integrator::render_image(const Scene& scene, const RenderOptions& options,
+                              RayStats* stats) const {
+    SampleFilm sums(scene.camera.width(), scene.camera.height());
+    render(scene, sums, options, stats);
+    Film image = sums.develop();
+    expose(scene.camera, image);
+    return image;
+}
+
+void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,
+                                    const RenderOptions& options, RayStats* stats) const {
+    RenderState state(film.width(), film.height());
+    RenderOptions all = options;
+    all.stop = nullptr;  // a render without state to return runs to the end
+    render_passes(scene, state, all, stats);
+    film = std::move(state.film);
+}
+
+bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& state,
+                                           const RenderOptions& options, RayStats* stats) const {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const FilterTable filter(plan.filter);
+    const int reach = filter_reach(filter);
+    SampleFilm& film = state.film;
+    const int width = film.width(), height = film.height();
+    const int tiles_x = (width + kTileSize - 1) / kTileSize;
+    const int tiles_y = (height + kTileSize - 1) / kTileSize;
+    const int tiles = tiles_x * tiles_y;
+    const int threads = std::max(1, options.threads);
+    const int batch = pass_samples(plan);
+    // Every pass of a fixed-count render; adaptive ones may end before their last.
+    const int passes = (plan.max_spp + batch - 1) / batch;
+
+    std::vector<RayStats> per_thread(threads);
+    ProgressBar progress(tiles * std::max(1, passes - state.passes), options.progress);
+    auto progress_of = [&](int x, int y) -> PixelProgress& {
+        return state.pixels[size_t(y) * width + x];
+    };
+    auto tile_active = [&](const TileRect& t) {
+        for (int y = t.y0; y < t.y1; ++y)
+            for (int x = t.x0; x < t.x1; ++x)
+                if (!progress_of(x, y).done) return true;
+        return false;
+    };
+    while (!state.complete()) {
+        if (options.stop && options.stop()) break;
+        if (reach == 0) {
+            // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
+            // pixel sums its own samples in their order, straight into the film, so passes
+            // change nothing in the sums.
+            parallel_for(tiles, threads, [&](int tile, int thread) {
+                RayStats& local = per_thread[thread];
+                Sampler sampler(plan.sampler, plan.spp, plan.seed);
+                TileRect t = tile_rect(tile, tiles_x, width, height);
+                for (int y = t.y0; y < t.y1; ++y)
+                    for (int x = t.x0; x < t.x1; ++x) {
+                        PixelSum& a = film.at(x, y);
+                        sample_pass(scene, plan, batch, sampler, x, y, progress_of(x, y), local,
+                                    [&](Point2f p, const Color& L) {
+                                        add_sample(a, filter, x, y, p, L);
+                                    });
+                    }
+                progress.tick();
+            });
+        } else {
+            run_filtered_pass(scene, plan, filter, reach, batch, film, state.pixels, tiles_x,
+                              threads, per_thread, tile_active, progress);
+        }
+        ++state.passes;
+    }
+    progress.finish();
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
+    return state.complete();
 }
 
 }  // namespace lucent

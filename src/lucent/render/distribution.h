@@ -4,7 +4,9 @@
 // reconstruction filter.
 #pragma once
 
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "lucent/render/estimator.h"
 #include "lucent/render/filter.h"
@@ -31,14 +33,56 @@ struct SamplingPlan {
 /// integrator.
 SamplingPlan make_sampling_plan(const RenderSettings& settings);
 
+/// How far one pixel has come: the samples it has taken and the running mean and variance of
+/// their luminance (Welford), which adaptive refinement reads; done once it needs no more.
+struct PixelProgress {
+    int32_t taken = 0;
+    int32_t n = 0;  ///< Samples in the spread (adaptive renders only).
+    double mean = 0, m2 = 0;
+    int32_t done = 0;
+
+    void add(double v) {
+        ++n;
+        double d = v - mean;
+        mean += d / n;
+        m2 += d * (v - mean);
+    }
+    /// Standard error of the mean, relative to the mean (with a floor so that dark pixels do
+    /// not ask for endless samples over noise nobody can see).
+    double relative_error() const;
+};
+
+/// A render between two passes: the film's sums, every pixel's progress and the passes run.
+/// This is what a checkpoint saves and what a resumed render continues from.
+struct RenderState {
+    RenderState(int width, int height) : film(width, height), pixels(size_t(width) * height) {}
+    SampleFilm film;
+    std::vector<PixelProgress> pixels;
+    int passes = 0;
+    /// True when every pixel is done.
+    bool complete() const;
+    /// Samples taken over all pixels.
+    uint64_t samples() const;
+};
+
+/// The samples a pass adds to each pixel that is not done: spp / 16 rounded up, so that a render
+/// can stop (and be resumed) at about every sixteenth of its samples. Passes never straddle an
+/// adaptive batch of spp samples.
+int pass_samples(const SamplingPlan& plan);
+
 /// The pixel loop of Lucent: every pixel sample is traced by the scene's estimator (Whitted's
 /// recursion, or the path tracer) and splatted through the filter into the pixels around it.
 /// With one sample per pixel, the box filter and Whitted's estimator this is Whitted's tracer
-/// through the pixel centres, exactly.
+/// through the pixel centres, exactly. The samples are taken in passes over the image; the
+/// image is the same for any thread count and however often the render is stopped and resumed.
 class DistributionIntegrator final : public Integrator {
 public:
     void render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                 RayStats* stats) const override;
+    /// Runs passes on `state` until every pixel is done or, between two passes,
+    /// options.stop() asks to stop; true if the render is complete.
+    bool render_passes(const Scene& scene, RenderState& state, const RenderOptions& options,
+                       RayStats* stats) const;
 };
 
 /// The image position (pixels) and radiance of sample `index` of pixel (x, y); the sampler is

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <functional>
 
 #include "lucent/render/film.h"
 
@@ -62,6 +63,8 @@ struct alignas(64) RayStats {  // a cache line of its own: one per thread, count
 struct RenderOptions {
     int threads = 1;
     bool progress = false;  ///< Draw a progress bar with ETA on stderr.
+    /// Asked between passes: true ends the render there (an interrupt, a time limit).
+    std::function<bool()> stop;
 };
 
 /// A rendering algorithm: fills the sums of every pixel of the film from the scene.
