@@ -73,6 +73,8 @@ add_library(lucent_core STATIC
     src/lucent/io/image_io.cpp
     src/lucent/io/exr_io.cpp
     src/lucent/io/mesh_reader.cpp
+    src/lucent/io/obj_check.cpp
+    src/lucent/io/number_words.cpp
     src/lucent/io/assimp_reader.cpp
     src/lucent/io/ply_reader.cpp
     src/lucent/render/film.cpp
@@ -143,6 +145,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/io/exr_io_test.cpp
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp
+        src/lucent/io/obj_check_test.cpp
         src/lucent/scene/texture_test.cpp
         src/lucent/scene/surface_maps_test.cpp
         src/lucent/scene/file_material_test.cpp

@@ -252,6 +252,33 @@ TEST_F(Cli, TruncatedObjIsAnError) {
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
 }
 
+TEST_F(Cli, AWordWhereAMeshNumberBelongsIsAnErrorAtItsLine) {
+    write_file(m_work / "bad.obj", "v 0 0 0\nv 0 zero 0\nv 1 0 0\nf 1 2 3\n");
+    write_file(m_work / "bad.ply",
+               "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+               "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+               "end_header\n0 0 0\n1 0 0\n0 nan 0\n3 0 1 2\n");
+    for (const char* mesh : {"bad.obj", "bad.ply"}) {
+        RunResult r = run(std::string("render ") + mesh + " -o out.png");
+        EXPECT_EQ(r.exit_code, 1) << mesh;
+        const std::string expected = std::string(mesh) == "bad.obj"
+                                         ? "bad.obj:2: error: 'zero' is not a number\n"
+                                         : "bad.ply:12: error: 'nan' is not a finite number\n";
+        EXPECT_EQ(r.err, expected);
+        EXPECT_FALSE(fs::exists(m_work / "out.png"));
+    }
+    // In a scene, the error names the scene's line that asked for the mesh, then the mesh's.
+    write_file(m_work / "scene.yaml",
+               "camera: {from: [0, 0, 9], at: [0, 0, 0]}\n"
+               "materials: [{name: m}]\n"
+               "shapes:\n"
+               "  - {type: mesh, file: bad.obj, material: m}\n");
+    RunResult r = run("render scene.yaml -o out.png");
+    EXPECT_EQ(r.exit_code, 1);
+    EXPECT_EQ(r.err, "scene.yaml:4: error: bad.obj:2: 'zero' is not a number\n");
+    EXPECT_FALSE(fs::exists(m_work / "out.png"));
+}
+
 TEST_F(Cli, SamplingFlagsAreChecked) {
     write_file(m_work / "scene.nff", kGoodScene);
     for (const char* bad : {"--spp 0", "--sampler halton", "--filter lanczos",

@@ -3,6 +3,7 @@
 #include "lucent/io/assimp_reader.h"
 
 #include <algorithm>
+#include <bit>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -28,6 +29,7 @@
 
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
+#include "lucent/io/number_words.h"
 
 namespace lucent {
 namespace fs = std::filesystem;
@@ -48,6 +50,7 @@ std::string trimmed(std::string s) {
 // bodies. So PLY files are checked here first: a header of known keywords in an order assimp
 // reads, then a body whose rows match it exactly.
 struct PlyProperty {
+    std::string type;  ///< The type of the scalar or of each list item, as the header names it.
     bool is_list = false;
     bool is_face_indices = false;  ///< A face's vertex index list, which must not be empty.
     int count_size = 0;            ///< Bytes of a list's count; 0 for scalars.
@@ -55,6 +58,7 @@ struct PlyProperty {
     bool count_is_signed = false;
     int size = 0;  ///< Bytes of the scalar or of each list item.
     bool is_float = false;
+    bool is_signed = false;
 };
 
 struct PlyElement {
@@ -95,20 +99,42 @@ bool parse_unsigned(std::string_view word, uint64_t* value) {
     return ec == std::errc() && end == word.data() + word.size();
 }
 
-// True if `word` is a number of the property's kind; nan and inf pass, to be reported later
-// with the message every reader uses for non-finite coordinates.
-bool is_ply_number(std::string_view word, bool is_float) {
-    if (!word.empty() && word[0] == '+') word.remove_prefix(1);
-    const char* end = word.data() + word.size();
-    if (is_float) {
-        double d;
-        auto r = std::from_chars(word.data(), end, d);
-        return !word.empty() && r.ptr == end &&
-               (r.ec == std::errc() || r.ec == std::errc::result_out_of_range);
+// Why a PLY value does not belong in its property, or empty: a float must be finite, an integer
+// must fit its type, and a face's vertex index must name one of the declared vertices.
+std::string ply_value_problem(double value, const PlyProperty& prop, uint64_t vertices) {
+    if (!std::isfinite(value)) return fmt::format("'{}' is not a finite number", value);
+    if (prop.is_float) return {};
+    int bits = 8 * prop.size;
+    double lo = prop.is_signed ? -std::ldexp(1.0, bits - 1) : 0;
+    double hi = std::ldexp(1.0, prop.is_signed ? bits - 1 : bits) - 1;
+    if (value < lo || value > hi)
+        return fmt::format("{} does not fit the property's type {}", value, prop.type);
+    if (prop.is_face_indices && (value < 0 || value >= double(vertices)))
+        return fmt::format("face refers to vertex {}, but the header declares {} vertices", value,
+                           vertices);
+    return {};
+}
+
+// One ASCII value of the property's type; throws at loc unless it is a number that belongs.
+void check_ascii_ply_value(std::string_view word, const PlyProperty& prop, uint64_t vertices,
+                           const SourceLoc& loc) {
+    double value = 0;
+    bool number = true;
+    if (prop.is_float) {
+        WordNumber r = read_float_word(word, &value, prop.size == 8);
+        if (r == WordNumber::NotFinite)
+            throw Error(loc, fmt::format("'{}' is not a finite number", shown_word(word)));
+        number = r == WordNumber::Ok;
+    } else {
+        int64_t i = 0;
+        number = read_integer_word(word, &i);
+        value = double(i);
     }
-    int64_t i;
-    auto r = std::from_chars(word.data(), end, i);
-    return !word.empty() && r.ec == std::errc() && r.ptr == end;
+    if (!number)
+        throw Error(loc, fmt::format("'{}' is not a number of the property's type",
+                                     shown_word(word)));
+    std::string problem = ply_value_problem(value, prop, vertices);
+    if (!problem.empty()) throw Error(loc, problem);
 }
 
 uint64_t read_binary_count(const std::string& data, size_t at, int size, bool big_endian) {
@@ -118,6 +144,17 @@ uint64_t read_binary_count(const std::string& data, size_t at, int size, bool bi
         v |= uint64_t(static_cast<unsigned char>(data[at + size_t(b)])) << shift;
     }
     return v;
+}
+
+// One binary value of the property's item type at data[at], as a double.
+double read_binary_value(const std::string& data, size_t at, const PlyProperty& prop,
+                         bool big_endian) {
+    uint64_t bits = read_binary_count(data, at, prop.size, big_endian);
+    if (prop.is_float && prop.size == 4) return double(std::bit_cast<float>(uint32_t(bits)));
+    if (prop.is_float) return std::bit_cast<double>(bits);
+    int width = 8 * prop.size;
+    if (prop.is_signed && width < 64 && (bits >> (width - 1)) != 0) bits |= ~uint64_t(0) << width;
+    return prop.is_signed ? double(int64_t(bits)) : double(bits);
 }
 
 // Checks a PLY file; returns it rewritten in the other byte order where assimp would misread it
@@ -188,11 +225,13 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
                                        (words[4] == "vertex_indices" || words[4] == "vertex_index");
                 prop.count_size =
                     ply_type_size(words[2], &prop.count_is_float, &prop.count_is_signed);
-                prop.size = ply_type_size(words[3], &prop.is_float);
+                prop.type = std::string(words[3]);
+                prop.size = ply_type_size(words[3], &prop.is_float, &prop.is_signed);
                 if (prop.count_size == 0 || prop.count_is_float || prop.size == 0)
                     throw header_error("bad PLY list property types");
             } else if (words.size() == 3) {
-                prop.size = ply_type_size(words[1], &prop.is_float);
+                prop.type = std::string(words[1]);
+                prop.size = ply_type_size(words[1], &prop.is_float, &prop.is_signed);
                 if (prop.size == 0)
                     throw header_error(fmt::format("unknown PLY property type '{}'", words[1]));
             } else {
@@ -217,6 +256,9 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
             throw Error(element_loc, "second PLY vertex element");
     }
     if (faces == elements.size()) throw Error(loc, "the file has no triangles (no PLY faces)");
+    uint64_t vertices = 0;
+    for (const PlyElement& element : elements)
+        if (element.name == "vertex") vertices = element.count;
     for (size_t i = 0; i < faces; ++i) {
         const std::string& name = elements[i].name;
         if (name != "vertex" && name != "edge" && name != "material")
@@ -254,10 +296,7 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
                         throw Error(row_loc,
                                     fmt::format("too few numbers in '{}' row", element.name));
                     for (uint64_t k = 0; k < n; ++k, ++w)
-                        if (!is_ply_number(words[w], prop.is_float))
-                            throw Error(row_loc, fmt::format("'{}' is not a number of the "
-                                                             "property's type",
-                                                             words[w]));
+                        check_ascii_ply_value(words[w], prop, vertices, row_loc);
                 }
                 if (w != words.size())
                     throw Error(row_loc, fmt::format("too many numbers in '{}' row", element.name));
@@ -266,7 +305,8 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
         return {};
     }
 
-    // Binary: walk the rows, reading list counts, and never past the end of the data.
+    // Binary: walk the rows, reading list counts, and never past the end of the data; every
+    // value is checked, and an error names the element's header line and the row.
     const bool big_endian = format == Format::BinaryBig;
     const size_t body = pos;
     for (const PlyElement& element : elements) {
@@ -276,16 +316,16 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
             fixed_size = fixed_size && !prop.is_list;
             row_size += uint64_t(prop.size);
         }
+        const SourceLoc element_loc{path, element.line, 0};
         auto truncated = [&](uint64_t row) {
-            return Error(loc, fmt::format("PLY file ends inside '{}' row {} of {}", element.name,
-                                          row + 1, element.count));
+            return Error(element_loc, fmt::format("PLY file ends inside '{}' row {} of {}",
+                                                  element.name, row + 1, element.count));
         };
-        if (fixed_size) {
-            uint64_t left = data.size() - pos;
-            if (row_size > 0 && element.count > left / row_size) throw truncated(left / row_size);
-            pos += size_t(element.count * row_size);
-            continue;
-        }
+        // A declared count is measured against the file before any row is read.
+        uint64_t left = data.size() - pos;
+        if (fixed_size && row_size > 0 && element.count > left / row_size)
+            throw truncated(left / row_size);
+        if (element.properties.empty()) continue;  // Rows of no bytes, maybe very many.
         for (uint64_t row = 0; row < element.count; ++row) {
             for (const PlyProperty& prop : element.properties) {
                 uint64_t n = 1;
@@ -293,14 +333,21 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
                     if (uint64_t(prop.count_size) > data.size() - pos) throw truncated(row);
                     n = read_binary_count(data, pos, prop.count_size, big_endian);
                     if (prop.count_is_signed && (n >> (8 * prop.count_size - 1)) != 0)
-                        throw Error(loc, fmt::format("negative list count in '{}' row {}",
-                                                     element.name, row + 1));
+                        throw Error(element_loc, fmt::format("negative list count in '{}' row {}",
+                                                             element.name, row + 1));
                     if (n == 0 && prop.is_face_indices)
-                        throw Error(loc, fmt::format("PLY face {} has no vertices", row + 1));
+                        throw Error(element_loc,
+                                    fmt::format("PLY face {} has no vertices", row + 1));
                     pos += size_t(prop.count_size);
                 }
                 if (n > (data.size() - pos) / uint64_t(prop.size)) throw truncated(row);
-                pos += size_t(n * uint64_t(prop.size));
+                for (uint64_t k = 0; k < n; ++k, pos += size_t(prop.size)) {
+                    std::string problem = ply_value_problem(
+                        read_binary_value(data, pos, prop, big_endian), prop, vertices);
+                    if (!problem.empty())
+                        throw Error(element_loc,
+                                    fmt::format("'{}' row {}: {}", element.name, row + 1, problem));
+                }
             }
         }
     }

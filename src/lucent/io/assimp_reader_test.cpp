@@ -521,11 +521,66 @@ TEST(AssimpReader, NanCoordinateIsAnError) {
     EXPECT_TRUE(contains(e.message(), "not a finite number")) << e.message();
 }
 
+// The header takes 9 lines, so the first vertex is on line 10 and the first face on line 14.
+TEST(AssimpReader, BadAsciiPlyNumbersNameTheirLine) {
+    TempDir dir("ascii-numbers");
+    const std::string faces = "3 0 1 2\n3 0 2 3\n";
+    struct Case {
+        std::string vertices, faces, message;
+        int line;
+    } cases[] = {
+        {"0 0 0\n1 0 0\n1 inf 0\n0 1 0\n", faces, "'inf' is not a finite number", 12},
+        {"0 0 0\n1 0 1e999\n1 1 0\n0 1 0\n", faces, "'1e999' is not a finite number", 11},
+        {"0 0 0\n1 0 0\n1 1 0\n0 one 0\n", faces, "'one' is not a number of the property's type",
+         13},
+        {kSquareVertices, "3 0 1 2\n3 0 2 4\n",
+         "face refers to vertex 4, but the header declares 4 vertices", 15},
+        {kSquareVertices, "3 0 1 2\n3 0 -2 3\n",
+         "face refers to vertex -2, but the header declares 4 vertices", 15},
+        {kSquareVertices, "3 0 1 2\n3 0 2.5 3\n",
+         "'2.5' is not a number of the property's type", 15},
+    };
+    for (const Case& c : cases) {
+        Error e = read_error(dir.write("bad.ply", ascii_ply(false, c.vertices, c.faces, 2)));
+        EXPECT_EQ(e.loc().line, c.line) << c.message;
+        EXPECT_EQ(e.message(), c.message);
+    }
+}
+
+TEST(AssimpReader, BadBinaryPlyValuesNameTheElementAndRow) {
+    TempDir dir("binary-values");
+    for (bool big_endian : {false, true}) {
+        Error nan = read_error(
+            dir.write("nan.ply", binary_ply(false, big_endian, std::nanf(""))));
+        EXPECT_EQ(nan.loc().line, 3);  // element vertex 4
+        EXPECT_EQ(nan.message(), "'vertex' row 1: 'nan' is not a finite number");
+        std::string ply = binary_ply(false, big_endian);
+        // The last index of the second face, the file's last four bytes, becomes 9.
+        std::string nine(4, '\0');
+        nine[big_endian ? 3 : 0] = 9;
+        ply.replace(ply.size() - 4, 4, nine);
+        Error index = read_error(dir.write("index.ply", ply));
+        EXPECT_EQ(index.loc().line, 7);  // element face 2
+        EXPECT_EQ(index.message(),
+                  "'face' row 2: face refers to vertex 9, but the header declares 4 vertices");
+    }
+}
+
+TEST(AssimpReader, ABillionDeclaredVerticesInATinyFileAreRefusedAtTheirLine) {
+    TempDir dir("billion");
+    std::string ply = binary_ply(false);
+    ply.replace(ply.find("vertex 4"), 8, "vertex 1000000000");
+    Error e = read_error(dir.write("huge.ply", ply));
+    EXPECT_EQ(e.loc().line, 3);
+    EXPECT_EQ(e.message(), "PLY file ends inside 'vertex' row 7 of 1000000000");
+}
+
 TEST(AssimpReader, IndexOutOfRangeIsAnError) {
     TempDir dir("bad-index");
     Error e = read_error(
         dir.write("bad.ply", ascii_ply(false, kSquareVertices, "3 0 1 7\n3 0 2 3\n", 2)));
-    EXPECT_TRUE(contains(e.message(), "out of range")) << e.message();
+    EXPECT_EQ(e.loc().line, 14);
+    EXPECT_EQ(e.message(), "face refers to vertex 7, but the header declares 4 vertices");
 }
 
 TEST(AssimpReader, NoTrianglesIsAnError) {

@@ -13,6 +13,7 @@
 #include "lucent/core/error.h"
 #include "lucent/io/assimp_reader.h"
 #include "lucent/io/file_io.h"
+#include "lucent/io/obj_check.h"
 #include "lucent/io/ply_reader.h"
 
 namespace lucent {
@@ -39,6 +40,8 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(loc, "no such file");
     if (!is_mesh_file(path)) throw Error(loc, "unknown mesh format (Lucent reads .obj)");
+    // tinyobjloader reads a word as 0 and 1e999 as infinity, with no line: check first.
+    check_obj(read_text_file(path), path);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

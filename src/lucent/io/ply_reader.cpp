@@ -2,15 +2,18 @@
 // PLY: the header, then each element's rows, as text or as binary in either byte order.
 #include "lucent/io/ply_reader.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <fstream>
 #include <sstream>
+#include <string_view>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/io/number_words.h"
 
 namespace lucent {
 namespace {
@@ -23,6 +26,7 @@ struct Property {
 
 struct Element {
     std::string name;
+    int line = 0;  ///< Header line, for errors in binary rows.
     size_t count = 0;
     std::vector<Property> properties;
 };
@@ -47,7 +51,12 @@ public:
         read_header();
         TriangleMesh mesh;
         mesh.name = m_path;
+        for (const Element& e : m_elements)
+            if (e.name == "vertex") m_vertex_count = e.count;
         for (const Element& e : m_elements) {
+            m_element_line = e.line;
+            check_declared_rows(e);
+            if (e.properties.empty()) continue;  // Rows of no bytes, maybe very many.
             if (e.name == "vertex") {
                 read_vertices(e, mesh);
             } else if (e.name == "face" || e.name == "tristrips") {
@@ -65,7 +74,24 @@ public:
     }
 
 private:
-    [[noreturn]] void fail(const std::string& msg) const { throw Error(m_loc, msg); }
+    // ASCII data is blamed on its line; binary data on its element's header line.
+    [[noreturn]] void fail(const std::string& msg) const {
+        throw Error(SourceLoc{m_path, m_format == Format::Ascii ? m_line : m_element_line, 0},
+                    msg);
+    }
+
+    // Each row takes a byte per value at least (ASCII) or its fixed size (binary): a header
+    // that declares more rows than the rest of the file can hold is refused before any is read.
+    void check_declared_rows(const Element& e) {
+        size_t least = 0;
+        for (const Property& p : e.properties)
+            least += m_format == Format::Ascii ? 1 : type_size(p.count_type.empty() ? p.type : p.count_type);
+        size_t left = m_data.size() - m_pos;
+        if (least > 0 && e.count > left / least)
+            fail(fmt::format("the header declares {} '{}' rows, more than the {} bytes after it "
+                             "can hold",
+                             e.count, e.name, left));
+    }
 
     void read_header() {
         size_t end = m_data.find("end_header");
@@ -74,7 +100,9 @@ private:
         std::istringstream header(m_data.substr(0, end));
         std::string line;
         bool have_format = false;
+        int line_number = 0;
         while (std::getline(header, line)) {
+            ++line_number;
             if (!line.empty() && line.back() == '\r') line.pop_back();
             std::istringstream words(line);
             std::string kw;
@@ -93,6 +121,7 @@ private:
                 words >> e.name >> count;
                 if (count < 0 || count > (1LL << 31)) fail("element '" + e.name + "' has a bad count");
                 e.count = static_cast<size_t>(count);
+                e.line = line_number;
                 m_elements.push_back(e);
             } else if (kw == "property") {
                 if (m_elements.empty()) fail("a property before any element");
@@ -115,17 +144,25 @@ private:
         // The header ends with one line break (\n or \r\n); binary data starts right after it.
         if (m_pos < m_data.size() && m_data[m_pos] == '\r') ++m_pos;
         if (m_pos < m_data.size() && m_data[m_pos] == '\n') ++m_pos;
+        m_line = 1 + static_cast<int>(std::count(m_data.begin(), m_data.begin() + std::ptrdiff_t(m_pos), '\n'));
     }
 
     double read_value(const std::string& type) {
         if (m_format == Format::Ascii) {
-            while (m_pos < m_data.size() && std::isspace(static_cast<unsigned char>(m_data[m_pos]))) ++m_pos;
+            auto space = [&](size_t i) {
+                return std::isspace(static_cast<unsigned char>(m_data[i])) != 0;
+            };
+            for (; m_pos < m_data.size() && space(m_pos); ++m_pos) m_line += m_data[m_pos] == '\n';
             if (m_pos >= m_data.size()) fail("unexpected end of file in the PLY data");
-            const char* start = m_data.c_str() + m_pos;
-            char* stop = nullptr;
-            double v = std::strtod(start, &stop);
-            if (stop == start) fail("expected a number in the PLY data");
-            m_pos += static_cast<size_t>(stop - start);
+            size_t start = m_pos;
+            while (m_pos < m_data.size() && !space(m_pos)) ++m_pos;
+            std::string_view word(m_data.data() + start, m_pos - start);
+            double v = 0;
+            WordNumber r = read_float_word(word, &v, true);
+            if (r == WordNumber::NotANumber)
+                fail(fmt::format("'{}' is not a number", shown_word(word)));
+            if (r == WordNumber::NotFinite)
+                fail(fmt::format("'{}' is not a finite number", shown_word(word)));
             return v;
         }
         size_t n = type_size(type);
@@ -207,7 +244,9 @@ private:
                     continue;
                 }
                 double n = read_value(p.count_type);
-                if (n < 0 || n > 1e8) fail("an index list in the PLY data has a bad length");
+                // Each item takes at least a byte: a longer list cannot be in the file.
+                if (n < 0 || n != std::floor(n) || n > double(m_data.size() - m_pos))
+                    fail(fmt::format("an index list in the PLY data has a bad length ({})", n));
                 std::vector<long long> list(static_cast<size_t>(n));
                 for (long long& v : list) v = static_cast<long long>(read_value(p.type));
                 if (strips) {
@@ -239,8 +278,10 @@ private:
     }
 
     void add(long long a, long long b, long long c, TriangleMesh& mesh) {
-        if (a < 0 || b < 0 || c < 0 || a > 0xFFFFFFFFLL || b > 0xFFFFFFFFLL || c > 0xFFFFFFFFLL)
-            fail("a face has a negative or huge vertex index");
+        for (long long v : {a, b, c})
+            if (v < 0 || uint64_t(v) >= m_vertex_count)
+                fail(fmt::format("face refers to vertex {}, but the header declares {} vertices",
+                                 v, m_vertex_count));
         if (a == b || b == c || a == c) return;  // degenerate: strips repeat vertices to turn
         mesh.indices.insert(mesh.indices.end(), {uint32_t(a), uint32_t(b), uint32_t(c)});
     }
@@ -249,6 +290,9 @@ private:
     SourceLoc m_loc;
     std::string m_data;
     size_t m_pos = 0;
+    int m_line = 0;          ///< Line of m_pos in ASCII data.
+    int m_element_line = 0;  ///< Header line of the element being read.
+    uint64_t m_vertex_count = 0;
     Format m_format = Format::Ascii;
     std::vector<Element> m_elements;
 };

@@ -84,5 +84,45 @@ TEST(PlyReader, TruncatedOrBadStripsAreErrors) {
     EXPECT_THROW(read_any_mesh(write("trunc.ply", binary).string()), Error);
 }
 
+Error strip_error(const std::string& name, const std::string& bytes) {
+    try {
+        read_any_mesh(write(name, bytes).string());
+    } catch (const Error& e) {
+        return e;
+    }
+    ADD_FAILURE() << "no error for " << name;
+    return Error("no error");
+}
+
+// The ASCII header takes 9 lines: the vertices are lines 10 to 14, the strip line 15.
+TEST(PlyReader, BadStripNumbersNameTheirLine) {
+    std::string head = std::string("ply\nformat ascii 1.0\n") + kStripHeader;
+    const std::string points = "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n";
+    Error word = strip_error("word.ply", head + "0 0 0\n0 one 0\n1 0 0\n1 1 0\n2 0 0\n3 0 1 2\n");
+    EXPECT_EQ(word.loc().line, 11);
+    EXPECT_EQ(word.message(), "'one' is not a number");
+    Error inf = strip_error("inf.ply", head + "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 1e999 0\n3 0 1 2\n");
+    EXPECT_EQ(inf.loc().line, 14);
+    EXPECT_EQ(inf.message(), "'1e999' is not a finite number");
+    Error index = strip_error("index.ply", head + points + "4 0 1 2 5\n");
+    EXPECT_EQ(index.loc().line, 15);
+    EXPECT_EQ(index.message(), "face refers to vertex 5, but the header declares 5 vertices");
+}
+
+TEST(PlyReader, DeclaredRowsAndListsBeyondTheFileAreRefused) {
+    std::string header = kStripHeader;
+    header.replace(header.find("vertex 5"), 8, "vertex 1000000000");
+    Error rows = strip_error("rows.ply", "ply\nformat binary_little_endian 1.0\n" + header +
+                                             std::string(60, '\0'));
+    EXPECT_EQ(rows.loc().line, 3);
+    EXPECT_EQ(rows.message(),
+              "the header declares 1000000000 'vertex' rows, more than the 60 bytes after it can "
+              "hold");
+    std::string head = std::string("ply\nformat ascii 1.0\n") + kStripHeader;
+    Error list = strip_error("list.ply", head + "0 0 0\n0 1 0\n1 0 0\n1 1 0\n2 0 0\n99999999 0 1 2\n");
+    EXPECT_EQ(list.loc().line, 15);
+    EXPECT_EQ(list.message(), "an index list in the PLY data has a bad length (99999999)");
+}
+
 }  // namespace
 }  // namespace lucent

@@ -4,6 +4,7 @@
 #include "lucent/io/yaml_reader.h"
 
 #include <algorithm>
+#include <cfloat>
 #include <cmath>
 #include <exception>
 #include <filesystem>
@@ -14,6 +15,7 @@
 
 #include "lucent/bsdf/bsdf.h"
 #include "lucent/io/file_io.h"
+#include "lucent/io/number_words.h"
 #include "lucent/render/estimator.h"
 #include "lucent/render/tonemap.h"
 
@@ -260,8 +262,14 @@ private:
 
     float number(const YAML::Node& n, float lo = -INFINITY, float hi = INFINITY) const {
         double v = 0;
-        if (!n.IsScalar() || !YAML::convert<double>::decode(n, v) || !std::isfinite(v))
+        // yaml-cpp refuses 1e999 as it refuses a word; read_float_word tells them apart.
+        double ignored;
+        bool overflow = n.IsScalar() && read_float_word(n.Scalar(), &ignored) == WordNumber::NotFinite;
+        if (!overflow && (!n.IsScalar() || !YAML::convert<double>::decode(n, v)))
             fail(n, "expected a number, got " + show(n));
+        // Scene values are floats: 1e39 is a finite double but an infinite float.
+        if (overflow || !std::isfinite(v) || std::fabs(v) > FLT_MAX)
+            fail(n, "expected a number, got " + show(n) + ", which is not a finite float");
         if (v < lo || v > hi) fail(n, fmt::format("{} is out of range [{}, {}]", v, lo, hi));
         return static_cast<float>(v);
     }

@@ -351,6 +351,15 @@ TEST(YamlReaderErrors, InfinityIsNotANumber) {
     EXPECT_TRUE(contains(e.message(), "expected a number")) << e.message();
 }
 
+TEST(YamlReaderErrors, NanAndFloatOverflowAreNotNumbers) {
+    for (const char* word : {".nan", "1e39", "-1e999"}) {
+        Error e = parse_error(kCamera + "  fov: " + word + "\n");
+        EXPECT_EQ(e.loc().line, 4) << word;
+        EXPECT_EQ(e.message(),
+                  std::string("expected a number, got '") + word + "', which is not a finite float");
+    }
+}
+
 TEST(YamlReaderErrors, PointWithTwoNumbers) {
     Error e = parse_error("camera:\n  from: [0, 0, 5]\n  at: [0, 0]\n");
     EXPECT_EQ(e.loc().line, 3);

@@ -1,0 +1,101 @@
+// SPDX-License-Identifier: MIT
+// The strict OBJ pass: each bad number or index is an error at its own line, and what valid
+// files hold is counted.
+#include "lucent/io/obj_check.h"
+
+#include <gtest/gtest.h>
+
+#include <string>
+
+#include "lucent/core/error.h"
+#include "test_helpers.h"
+
+namespace lucent {
+namespace {
+
+using testing::error_from;
+
+const std::string kTriangle = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";
+
+Error obj_error(const std::string& text) {
+    return error_from([&] { check_obj(text, "m.obj"); }, text);
+}
+
+TEST(ObjCheck, CountsWhatAValidFileHolds) {
+    ObjCounts c = check_obj("# a quad\n" + kTriangle +
+                                "v 1 1 0 1\nvt 0 0\nvt 1\nvn 0 0 1\n"
+                                "f 1/1/1 2/2/1 4//1 3/1\nf -4 -3 -2 # a comment\n",
+                            "m.obj");
+    EXPECT_EQ(c.positions, 4u);
+    EXPECT_EQ(c.uvs, 2u);
+    EXPECT_EQ(c.normals, 1u);
+    EXPECT_EQ(c.corners, 7u);
+    EXPECT_EQ(c.triangles, 3u);
+}
+
+TEST(ObjCheck, AcceptsTheNumberFormsTinyobjloaderReads) {
+    ObjCounts c = check_obj("v +1 -2.5 1e-3\r\nv .5 1. 3E+2\rv 1e-999 0 0\nf 1 2 3\n", "m.obj");
+    EXPECT_EQ(c.positions, 3u);
+    EXPECT_EQ(c.triangles, 1u);
+}
+
+TEST(ObjCheck, AWordWhereANumberBelongsNamesItsLine) {
+    Error e = obj_error(kTriangle + "v 0 zero 0\nf 1 2 3\n");
+    EXPECT_EQ(e.loc().file, "m.obj");
+    EXPECT_EQ(e.loc().line, 4);
+    EXPECT_EQ(e.message(), "'zero' is not a number");
+}
+
+TEST(ObjCheck, MissingAndExtraNumbersAreErrors) {
+    Error missing = obj_error("v 0 0 0\nvn 0 1\n");
+    EXPECT_EQ(missing.loc().line, 2);
+    EXPECT_EQ(missing.message(), "vn takes x y z: 1 number is missing");
+    Error bare = obj_error("v\n");
+    EXPECT_EQ(bare.loc().line, 1);
+    EXPECT_EQ(bare.message(), "v takes x y z (then optionally w, or r g b): 3 numbers are missing");
+    Error extra = obj_error("vt 0 0 0 7\n");
+    EXPECT_EQ(extra.message(), "vt takes u (then optionally v and w): too many numbers ('7' is "
+                               "one too many)");
+}
+
+TEST(ObjCheck, NanInfinityAndOverflowAreNotCoordinates) {
+    for (const char* word : {"nan", "inf", "-infinity", "1e999", "3.5e38"}) {
+        Error e = obj_error(kTriangle + "vn 0 " + word + " 1\n");
+        EXPECT_EQ(e.loc().line, 4) << word;
+        EXPECT_EQ(e.message(), std::string("'") + word + "' is not a finite number");
+    }
+}
+
+TEST(ObjCheck, FaceIndicesMustNameDefinedVertices) {
+    Error zero = obj_error(kTriangle + "f 0 1 2\n");
+    EXPECT_EQ(zero.loc().line, 4);
+    EXPECT_EQ(zero.message(), "face refers to vertex 0, but OBJ counts from 1");
+    // Positive indices may point forward, so they are measured against the whole file.
+    Error beyond = obj_error(kTriangle + "f 1 2 4\nf 1 2 3\nv 1 1 1\nf 1 2 5\n");
+    EXPECT_EQ(beyond.loc().line, 7);
+    EXPECT_EQ(beyond.message(), "face refers to vertex 5, but the file has 4 vertices");
+    Error relative = obj_error(kTriangle + "f -1 -2 -4\n");
+    EXPECT_EQ(relative.loc().line, 4);
+    EXPECT_EQ(relative.message(),
+              "face refers to vertex -4, but only 3 vertices come before this line");
+    Error uv = obj_error(kTriangle + "vt 0 0\nf 1/1 2/2 3/1\n");
+    EXPECT_EQ(uv.loc().line, 5);
+    EXPECT_EQ(uv.message(), "face refers to uv (vt) 2, but the file has 1 uv (vt)");
+    Error normal = obj_error(kTriangle + "f 1//1 2//1 3//1\n");
+    EXPECT_EQ(normal.message(), "face refers to normal (vn) 1, but the file has 0 normals (vn)");
+}
+
+TEST(ObjCheck, MalformedFaceCornersAreErrors) {
+    Error word = obj_error(kTriangle + "f 1 2 three\n");
+    EXPECT_EQ(word.loc().line, 4);
+    EXPECT_EQ(word.message(), "'three' in the face corner 'three' is not a vertex index");
+    Error empty = obj_error(kTriangle + "f 1 2 3/\n");
+    EXPECT_EQ(empty.message(), "'' in the face corner '3/' is not a uv (vt) index");
+    Error slashes = obj_error(kTriangle + "f 1 2 3/1/1/1\n");
+    EXPECT_EQ(slashes.message(), "'3/1/1/1' is not a face corner (v/vt/vn)");
+    Error short_face = obj_error(kTriangle + "f 1 2\n");
+    EXPECT_EQ(short_face.message(), "a face needs at least 3 vertices, got 2");
+}
+
+}  // namespace
+}  // namespace lucent
