@@ -46,6 +46,7 @@ endif()
 
 add_library(lucent_core STATIC
     src/lucent/core/error.cpp
+    src/lucent/core/memory_budget.cpp
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
     src/lucent/core/sampling.cpp
@@ -119,6 +120,7 @@ if(LUCENT_BUILD_TESTS)
     find_package(GTest REQUIRED)
     add_executable(lucent_tests
         src/lucent/core/vector_test.cpp
+        src/lucent/core/memory_budget_test.cpp
         src/lucent/core/transform_test.cpp
         src/lucent/core/sampling_test.cpp
         src/lucent/bsdf/bsdf_test.cpp
@@ -172,3 +174,4 @@ if(LUCENT_BUILD_TESTS)
     include(GoogleTest)
     gtest_discover_tests(lucent_tests DISCOVERY_TIMEOUT 60)
 endif()
+

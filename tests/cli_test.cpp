@@ -279,6 +279,41 @@ TEST_F(Cli, AWordWhereAMeshNumberBelongsIsAnErrorAtItsLine) {
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
 }
 
+TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
+    write_file(m_work / "scene.nff", kGoodScene);
+    // 4000 x 4000 pixels at 48 bytes each: 732 MiB.
+    RunResult film = run("render scene.nff -o out.png --width 4000 --height 4000 --max-memory 512M");
+    EXPECT_EQ(film.exit_code, 1);
+    EXPECT_EQ(film.err, "scene.nff:2: error: the film of 4000x4000 pixels needs 732 MiB, more "
+                        "than --max-memory 512 MiB\n");
+    EXPECT_FALSE(fs::exists(m_work / "out.png"));
+    // A 2-triangle OBJ: 3 * 48 + 2 * 160 bytes to read, 4 * 64 for the BVH.
+    write_file(m_work / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 3 2\n");
+    RunResult mesh = run("info quad.obj --max-memory 400");
+    EXPECT_EQ(mesh.exit_code, 1);
+    EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 triangles needs 464 bytes, "
+                        "more than --max-memory 400 bytes\n");
+    // Four placements with four materials make four meshes: 4 * (3 * 12 + 6 * 4) bytes held,
+    // 8 * 64 + 2 * 64 for the BVH.
+    write_file(m_work / "four.yaml",
+               "camera: {from: [0, 0, 9], at: [0, 0, 0], resolution: [1, 1]}\n"
+               "materials: [{name: a}, {name: b}, {name: c}, {name: d}]\n"
+               "shapes:\n"
+               "  - {type: mesh, file: quad.obj, material: a}\n"
+               "  - {type: mesh, file: quad.obj, material: b}\n"
+               "  - {type: mesh, file: quad.obj, material: c}\n"
+               "  - {type: mesh, file: quad.obj, material: d}\n");
+    RunResult bvh = run("render four.yaml -o out.png --max-memory 600");
+    EXPECT_EQ(bvh.exit_code, 1);
+    EXPECT_EQ(bvh.err, "four.yaml: error: building the BVH over 8 primitives needs 880 bytes, "
+                       "more than --max-memory 600 bytes\n");
+    EXPECT_FALSE(fs::exists(m_work / "out.png"));
+    EXPECT_EQ(run("info quad.obj --max-memory 4G").exit_code, 0);
+    RunResult usage = run("render scene.nff -o out.png --max-memory lots");
+    EXPECT_EQ(usage.exit_code, 2);
+    EXPECT_TRUE(contains(usage.err, "'lots' is not a size (e.g. 512M, 4G)")) << usage.err;
+}
+
 TEST_F(Cli, SamplingFlagsAreChecked) {
     write_file(m_work / "scene.nff", kGoodScene);
     for (const char* bad : {"--spp 0", "--sampler halton", "--filter lanczos",

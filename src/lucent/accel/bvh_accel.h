@@ -24,6 +24,15 @@ Bounds3f shape_bounds(const ShapeSet& shapes, PrimRef ref);
 /// whole motion.
 Bounds3f instance_bounds(const MeshInstance& instance, const Bounds3f& object_bounds);
 
+/// Bytes the BVH over `primitives` takes while it is built, the largest bottom-level tree
+/// (`largest` primitives, the biggest mesh) being built last. Kept: 64 a primitive, Triangle4
+/// and Sphere4 packets (160 bytes per 4, reserved for one in 3) and 256-byte wide nodes. While a
+/// tree is built: its BuildPrims (48) and the binary nodes it touches. Measured: four meshes of
+/// 2 million triangles built one after another add 533 MB to the peak RSS, this estimate 640.
+inline uint64_t bvh_bytes(uint64_t primitives, uint64_t largest) {
+    return 64 * primitives + 64 * largest;
+}
+
 class BvhAccel final : public Accel {
 public:
     /// Builds over the shapes, which must outlive the accelerator; threads = 0 uses all cores.

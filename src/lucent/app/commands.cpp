@@ -16,6 +16,7 @@
 
 #include "lucent/app/report.h"
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/core/parallel.h"
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/io/file_io.h"
@@ -25,6 +26,7 @@
 #include "lucent/io/yaml_reader.h"
 #include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
+#include "lucent/render/film.h"
 #include "lucent/render/tonemap.h"
 #include "lucent/scene/build_scene.h"
 
@@ -299,6 +301,10 @@ int run_render(const RenderArgs& args) {
     try {
         std::vector<std::string> warnings;
         SceneDesc desc = load_scene_as_rendered(args, &warnings);
+        check_memory(desc.camera.loc,
+                     fmt::format("the film of {}x{} pixels", desc.camera.width,
+                                 desc.camera.height),
+                     film_bytes(desc.camera.width, desc.camera.height));
         tone = desc.tonemap;
         if (args.tone.op && !is_display_path(args.output))
             warnings.push_back("lucent: warning: --tonemap develops .png and .ppm images only; " +

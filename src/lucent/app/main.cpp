@@ -8,6 +8,7 @@
 #include "lucent/app/compare.h"
 #include "lucent/app/explain.h"
 #include "lucent/app/tonemap.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/render/aov.h"
 #include "lucent/render/tonemap.h"
 
@@ -96,6 +97,21 @@ void add_tone_options(CLI::App* cmd, lucent::ToneMapArgs& args) {
         ->check(CLI::PositiveNumber);
 }
 
+// --max-memory, for the commands that allocate a scene: sizes such as 512M or 4G.
+void add_memory_option(CLI::App* cmd, std::string& max_memory) {
+    cmd->add_option("--max-memory", max_memory,
+                    "Refuse scenes whose film, meshes or BVH would take more than this (512M, "
+                    "4G; default: the memory available, MemAvailable)")
+        ->check([](const std::string& text) {
+            try {
+                lucent::parse_byte_size(text);
+            } catch (const std::invalid_argument& e) {
+                return std::string(e.what());
+            }
+            return std::string();
+        });
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -125,10 +141,13 @@ int main(int argc, char** argv) {
         ->delimiter(',')
         ->check(CLI::IsMember(aov_names));
     render->add_flag("-q,--quiet", args.quiet, "No progress bar, summary or warnings");
+    std::string max_memory;
+    add_memory_option(render, max_memory);
 
     std::string info_scene;
     CLI::App* info = app.add_subcommand("info", "Print what a scene holds, without rendering");
     info->add_option("scene", info_scene, "Scene or mesh file")->required();
+    add_memory_option(info, max_memory);
 
     ExplainArgs explain_args;
     CLI::App* explain = app.add_subcommand(
@@ -189,6 +208,7 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "lucent: error: %s\nRun 'lucent --help' for usage.\n", e.what());
         return kExitUsage;
     }
+    if (!max_memory.empty()) set_memory_limit(parse_byte_size(max_memory));
     try {
         if (render->parsed()) return run_render(args);
         if (info->parsed()) return run_info(info_scene);

@@ -28,6 +28,7 @@
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/number_words.h"
 
@@ -259,6 +260,15 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
     uint64_t vertices = 0;
     for (const PlyElement& element : elements)
         if (element.name == "vertex") vertices = element.count;
+    // Measured: assimp's peak RSS reading binary PLY grids and triangle soups fits 420 bytes a
+    // vertex and 160 a face (the file, its property tables, the aiMesh, then the TriangleMesh).
+    // Checked once the body is known to hold the rows, so that a lying header is told as such.
+    auto check_reading_memory = [&] {
+        check_memory(SourceLoc{path, elements[faces].line, 0},
+                     fmt::format("reading {} vertices and {} faces", vertices,
+                                 elements[faces].count),
+                     420 * vertices + 160 * elements[faces].count);
+    };
     for (size_t i = 0; i < faces; ++i) {
         const std::string& name = elements[i].name;
         if (name != "vertex" && name != "edge" && name != "material")
@@ -302,6 +312,7 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
                     throw Error(row_loc, fmt::format("too many numbers in '{}' row", element.name));
             }
         }
+        check_reading_memory();
         return {};
     }
 
@@ -351,6 +362,8 @@ std::string check_ply_structure(const std::string& path, const SourceLoc& loc) {
             }
         }
     }
+
+    check_reading_memory();
 
     // assimp skips newlines after end_header even in a binary file, and would then read every
     // value one byte late. The first byte is the low byte of the first value in little-endian

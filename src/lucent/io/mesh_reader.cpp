@@ -11,6 +11,7 @@
 #include <tiny_obj_loader.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/io/assimp_reader.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/obj_check.h"
@@ -41,7 +42,13 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
     if (!fs::exists(path, ec)) throw Error(loc, "no such file");
     if (!is_mesh_file(path)) throw Error(loc, "unknown mesh format (Lucent reads .obj)");
     // tinyobjloader reads a word as 0 and 1e999 as infinity, with no line: check first.
-    check_obj(read_text_file(path), path);
+    ObjCounts counts = check_obj(read_text_file(path), path);
+    // Measured: the peak RSS of reading OBJ grids and triangle soups fits 48 bytes a vertex
+    // and 160 a triangle (tinyobjloader's face lists and attributes, then the TriangleMesh).
+    check_memory(loc,
+                 fmt::format("reading {} vertices and {} triangles", counts.positions,
+                             counts.triangles),
+                 48 * counts.positions + 160 * counts.triangles);
     tinyobj::ObjReaderConfig config;
     config.triangulate = true;
     config.vertex_color = false;

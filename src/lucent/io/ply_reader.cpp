@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/io/number_words.h"
 
 namespace lucent {
@@ -58,6 +59,9 @@ public:
             check_declared_rows(e);
             if (e.properties.empty()) continue;  // Rows of no bytes, maybe very many.
             if (e.name == "vertex") {
+                // Positions and normals take 24 bytes a vertex, twice that while vectors grow.
+                check_memory(SourceLoc{m_path, e.line, 0},
+                             fmt::format("reading {} vertices", e.count), 48 * uint64_t(e.count));
                 read_vertices(e, mesh);
             } else if (e.name == "face" || e.name == "tristrips") {
                 read_indices(e, mesh, e.name == "tristrips");
@@ -227,7 +231,8 @@ private:
                     row[k] = read_value(e.properties[k].type);
                 }
             }
-            Point3f p(float(row[ix]), float(row[iy]), float(row[iz]));
+            Point3f p(static_cast<float>(row[ix]), static_cast<float>(row[iy]),
+                      static_cast<float>(row[iz]));
             if (!is_finite(p)) fail("vertex coordinate is not a finite number");
             mesh.positions.push_back(p);
             if (normals) mesh.normals.emplace_back(float(row[inx]), float(row[iny]), float(row[inz]));

@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "lucent/accel/bvh_accel.h"
+#include "lucent/core/memory_budget.h"
 #if defined(LUCENT_WITH_EMBREE)
 #include "lucent/accel/embree_accel.h"
 #endif
@@ -959,6 +960,24 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         power.push_back(4 * kPi * kPi * scene->scene_radius * scene->scene_radius *
                         luminance(scene->background));
     scene->light_choice = AliasTable(power);
+    if (accel != AccelKind::Linear) {
+        // Embree's tree is of the same order as Lucent's; both are checked by Lucent's estimate.
+        const ShapeSet& s = scene->shapes;
+        uint64_t shapes = s.spheres.size() + s.polygons.size() + s.cones.size() + s.disks.size() +
+                          s.moving_spheres.size();
+        uint64_t primitives = shapes, largest = shapes, meshes = 0;
+        for (const TriangleMesh& m : s.meshes) {
+            primitives += m.triangle_count();
+            largest = std::max<uint64_t>(largest, m.triangle_count());
+            // The meshes stay while the tree is built over them.
+            meshes += m.positions.size() * sizeof(Point3f) + m.normals.size() * sizeof(Normal3f) +
+                      m.uvs.size() * sizeof(m.uvs[0]) + m.indices.size() * sizeof(uint32_t) +
+                      m.materials.size() * sizeof(int);
+        }
+        check_memory(SourceLoc{desc.source, 0, 0},
+                     fmt::format("building the BVH over {} primitives", primitives),
+                     meshes + bvh_bytes(primitives, largest));
+    }
     scene->accel = make_accel(scene->shapes, accel);
     return scene;
 }
