@@ -13,6 +13,7 @@ endif()
 option(LUCENT_NATIVE "Tune for the host's vector instructions (-march=native)" ON)
 option(LUCENT_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(LUCENT_BUILD_TESTS "Build the test suite" ON)
+option(LUCENT_FUZZ "Build the libFuzzer targets of the readers (clang only; `make fuzz`)" OFF)
 
 set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 add_compile_options(-Wall -Wextra -Wpedantic -Wno-restrict)
@@ -24,6 +25,16 @@ if(LUCENT_NATIVE)
 endif()
 if(LUCENT_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+    add_link_options(-fsanitize=address,undefined)
+endif()
+
+if(LUCENT_FUZZ)
+    if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+        message(FATAL_ERROR "LUCENT_FUZZ needs clang (CXX=clang++): libFuzzer is part of it")
+    endif()
+    # Everything gets coverage counters and sanitizers; only the fuzz targets link libFuzzer's main.
+    add_compile_options(-fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer
+                        -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
 endif()
 
@@ -155,6 +166,7 @@ if(LUCENT_BUILD_TESTS)
         tests/spd_statistics_test.cpp
         tests/gallery_test.cpp
         tests/cli_test.cpp
+        tests/fuzz_corpus_test.cpp
         tests/aov_cli_test.cpp
         tests/path_cli_test.cpp
         src/lucent/app/compare_test.cpp
@@ -175,3 +187,10 @@ if(LUCENT_BUILD_TESTS)
     gtest_discover_tests(lucent_tests DISCOVERY_TIMEOUT 60)
 endif()
 
+if(LUCENT_FUZZ)
+    foreach(reader nff yaml obj ply)
+        add_executable(${reader}_fuzz fuzz/${reader}_fuzz.cpp)
+        target_link_libraries(${reader}_fuzz PRIVATE lucent_core)
+        target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
+    endforeach()
+endif()

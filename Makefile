@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench sanitize clean
+.PHONY: all deps configure build demo test bench sanitize fuzz clean
 
 all: build
 
@@ -31,5 +31,12 @@ sanitize: deps
 	cmake --build $(BUILD)-asan -j $(JOBS)
 	cd $(BUILD)-asan && ctest --output-on-failure -j $(JOBS)
 
+# The readers' libFuzzer targets, built by clang with AddressSanitizer and UBSan (fuzz/README.md).
+fuzz:
+	./scripts/install-deps.sh --fuzz
+	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+		-DLUCENT_FUZZ=ON -DLUCENT_BUILD_TESTS=OFF -DLUCENT_WITH_EMBREE=OFF -DLUCENT_NATIVE=OFF
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target nff_fuzz yaml_fuzz obj_fuzz ply_fuzz
+
 clean:
-	rm -rf $(BUILD) $(BUILD)-asan
+	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

@@ -9,6 +9,11 @@ packages=(
     libtinyobjloader-dev libembree-dev libtbb-dev zlib1g-dev libassimp-dev
     libopenexr-dev
 )
+# `install-deps.sh --fuzz` (make fuzz) adds clang and its libFuzzer runtime; the normal build
+# and tests never need them.
+if [ "${1:-}" = "--fuzz" ]; then
+    packages+=(clang libclang-rt-14-dev)
+fi
 
 missing=()
 for p in "${packages[@]}"; do
