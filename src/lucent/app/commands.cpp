@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // `lucent render`: load, build, render, write, report.
 #include "lucent/app/commands.h"
+#include "lucent/app/interrupt.h"
 
 #include <unistd.h>
 
@@ -27,6 +28,7 @@
 #include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
 #include "lucent/render/film.h"
+#include "lucent/render/checkpoint.h"
 #include "lucent/render/tonemap.h"
 #include "lucent/scene/build_scene.h"
 
@@ -300,6 +302,28 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.clamp) settings.clamp = *args.clamp;
 }
 
+namespace {
+
+// What a checkpoint must match: the scene file's bytes, and every setting that shapes the image
+// (not the thread count, which does not).
+CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
+    CheckpointKey key;
+    std::string text = read_text_file(args.scene);
+    key.scene_hash = fnv1a(text.data(), text.size());
+    const RenderSettings& r = scene.settings;
+    key.options = fmt::format(
+        "{}x{}, spp {}, {} sampler, seed {}, {} filter radius {}, adaptive {} up to {}, "
+        "light radius {}, integrator {}, clamp {}, max depth {}, min weight {}, roulette from {}, "
+        "strategy {}, accel {}, NFF colours {}",
+        scene.camera.width(), scene.camera.height(), r.spp, r.sampler, r.seed, r.filter,
+        r.filter_radius, r.adaptive_threshold, r.max_spp, r.light_radius,
+        r.integrator.empty() ? "whitted" : r.integrator, r.clamp, r.max_depth, r.min_weight,
+        r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
+    return key;
+}
+
+}  // namespace
+
 int run_render(const RenderArgs& args) {
     auto t_start = std::chrono::steady_clock::now();
     // Usage problems first, before any time is spent.
@@ -360,10 +384,36 @@ int run_render(const RenderArgs& args) {
     RenderOptions options;
     options.threads = args.threads > 0 ? args.threads : hardware_threads();
     options.progress = !args.quiet && ::isatty(STDERR_FILENO);
-    Film film(scene->camera.width(), scene->camera.height());
+    const int width = scene->camera.width(), height = scene->camera.height();
+    const std::string checkpoint = checkpoint_path(args.output);
+    const CheckpointKey key = checkpoint_key(args, *scene);
+    RenderState state(width, height);
+    if (args.resume) {
+        try {
+            state = read_checkpoint(checkpoint, key, width, height);
+        } catch (const Error& e) {
+            std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
+            return kExitBadInput;
+        }
+    }
+    const int passes_before = state.passes;
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
-    film = DistributionIntegrator().render_image(*scene, options, &rays);
+    bool complete = false;
+    {
+        // Ctrl-C or SIGTERM stops at the end of the pass; a second one ends at once (every
+        // output is written atomically, so no file is left half-written).
+        InterruptGuard interrupts;
+        options.stop = [&] {
+            if (interrupts.requested()) return true;
+            return args.time_limit && state.passes > passes_before &&
+                   seconds_since(t_render) >= *args.time_limit;
+        };
+        complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
+    }
+    const bool interrupted = !complete && InterruptGuard::last_requested();
+    Film film = state.film.develop();
+    expose(scene->camera, film);
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.
     AovBuffer aovs;
@@ -380,6 +430,12 @@ int run_render(const RenderArgs& args) {
             write_image_with_aovs(tone_map(film, tone), args.output, 0, aovs, aov_kinds);
         else
             write_image_with_aovs(film, args.output, tone.exposure, aovs, aov_kinds);
+        if (complete) {
+            std::error_code ec;
+            std::filesystem::remove(checkpoint, ec);  // a resumed render needs it no more
+        } else {
+            write_checkpoint(checkpoint, state, key);
+        }
         t.wall = seconds_since(t_start);
         if (!args.stats_path.empty())
             write_file_atomically(args.stats_path,
@@ -387,6 +443,16 @@ int run_render(const RenderArgs& args) {
     } catch (const Error& e) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;
+    }
+    if (!complete) {
+        const SamplingPlan plan = make_sampling_plan(scene->settings);
+        uint64_t all = uint64_t(plan.spp) * uint64_t(width) * uint64_t(height);
+        std::fprintf(stderr,
+                     "lucent: %s after %d passes, %.1f%% of the samples: %s holds the image so "
+                     "far; %s resumes it (the same command with --resume)\n",
+                     interrupted ? "interrupted" : "time limit reached", state.passes,
+                     100.0 * double(state.samples()) / double(std::max<uint64_t>(1, all)),
+                     args.output.c_str(), checkpoint.c_str());
     }
     if (!args.quiet) {
         RenderTimes times;
@@ -398,7 +464,7 @@ int run_render(const RenderArgs& args) {
         std::fputs(render_report(args, *scene, times, rays, options.threads, film.hash()).c_str(),
                    stderr);
     }
-    return 0;
+    return interrupted ? kExitInterrupted : 0;
 }
 
 std::string json_escape(const std::string& s) {

@@ -16,6 +16,8 @@ namespace lucent {
 /// Exit statuses: 1 for bad input (scene, mesh, texture), 2 for bad usage or unwritable output.
 inline constexpr int kExitBadInput = 1;
 inline constexpr int kExitUsage = 2;
+/// A render stopped by SIGINT or SIGTERM (128 + SIGINT, as shells report it).
+inline constexpr int kExitInterrupted = 130;
 
 struct RenderArgs {
     std::string scene;
@@ -33,6 +35,8 @@ struct RenderArgs {
     std::optional<float> filter_radius, adaptive, light_radius, clamp;
     std::optional<std::string> integrator;
     std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
+    bool resume = false;                ///< --resume: continue from OUTPUT.checkpoint.
+    std::optional<double> time_limit;   ///< --time-limit: seconds of rendering, then stop.
 };
 
 /// Reads a scene by its extension (.nff, .yaml, .yml), or makes one around a bare mesh file

@@ -147,6 +147,13 @@ int main(int argc, char** argv) {
                        "normal, albedo, object, material, hits, ray_depth, bvh_nodes, acne")
         ->delimiter(',')
         ->check(CLI::IsMember(aov_names));
+    render->add_flag("--resume", args.resume,
+                     "Continue the render that OUT.checkpoint holds (written when a render is "
+                     "interrupted or reaches --time-limit); the image is the uninterrupted one");
+    render->add_option("--time-limit", args.time_limit,
+                       "Stop after this many seconds of rendering, at the end of a pass, and "
+                       "write the image so far and a checkpoint")
+        ->check(CLI::PositiveNumber);
     render->add_flag("-q,--quiet", args.quiet, "No progress bar, summary or warnings");
     std::string max_memory;
     add_memory_option(render, max_memory);

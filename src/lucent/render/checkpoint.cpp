@@ -1,0 +1,147 @@
+// SPDX-License-Identifier: MIT
+// A small binary format, little-endian as the machines that write it: magic and version, the
+// key, the size and passes, then per pixel its sums and progress, then an FNV-1a checksum.
+#include "lucent/render/checkpoint.h"
+
+#include <cstring>
+#include <fstream>
+#include <iterator>
+#include <type_traits>
+
+#include <fmt/format.h>
+
+#include "lucent/core/error.h"
+#include "lucent/io/file_io.h"
+
+namespace lucent {
+namespace {
+
+constexpr char kMagic[8] = {'L', 'U', 'C', 'E', 'N', 'T', 'C', 'K'};
+constexpr uint32_t kVersion = 1;
+
+class Writer {
+public:
+    template <typename T>
+    void put(const T& v) {
+        static_assert(std::is_trivially_copyable_v<T>);
+        const char* p = reinterpret_cast<const char*>(&v);
+        bytes.append(p, sizeof v);
+    }
+    void put_string(const std::string& s) {
+        put(uint64_t(s.size()));
+        bytes += s;
+    }
+    std::string bytes;
+};
+
+class Reader {
+public:
+    Reader(const std::string& bytes, const std::string& path) : m_bytes(bytes), m_path(path) {}
+    template <typename T>
+    T get() {
+        T v;
+        need(sizeof v);
+        std::memcpy(&v, m_bytes.data() + m_at, sizeof v);
+        m_at += sizeof v;
+        return v;
+    }
+    std::string get_string() {
+        uint64_t n = get<uint64_t>();
+        need(n);
+        std::string s = m_bytes.substr(m_at, n);
+        m_at += n;
+        return s;
+    }
+
+private:
+    void need(uint64_t n) const {
+        if (n > m_bytes.size() - m_at)
+            throw Error(SourceLoc{m_path, 0, 0}, "the checkpoint is truncated");
+    }
+    const std::string& m_bytes;
+    std::string m_path;
+    size_t m_at = 0;
+};
+
+}  // namespace
+
+uint64_t fnv1a(const void* data, size_t size, uint64_t h) {
+    const auto* p = static_cast<const unsigned char*>(data);
+    for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+std::string checkpoint_path(const std::string& output) { return output + ".checkpoint"; }
+
+void write_checkpoint(const std::string& path, const RenderState& state, const CheckpointKey& key) {
+    Writer w;
+    w.bytes.append(kMagic, sizeof kMagic);
+    w.put(kVersion);
+    w.put(key.scene_hash);
+    w.put_string(key.options);
+    w.put(int32_t(state.film.width()));
+    w.put(int32_t(state.film.height()));
+    w.put(int32_t(state.passes));
+    for (size_t i = 0; i < state.pixels.size(); ++i) {
+        const PixelSum& s = state.film.pixels()[i];
+        const PixelProgress& p = state.pixels[i];
+        w.put(s.sum.r);
+        w.put(s.sum.g);
+        w.put(s.sum.b);
+        w.put(s.weight);
+        w.put(p.taken);
+        w.put(p.n);
+        w.put(p.mean);
+        w.put(p.m2);
+        w.put(p.done);
+    }
+    w.put(fnv1a(w.bytes.data(), w.bytes.size()));
+    write_file_atomically(path, w.bytes);
+}
+
+RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, int width,
+                            int height) {
+    const SourceLoc loc{path, 0, 0};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(loc, "no checkpoint to resume from (a stopped render writes one here)");
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (bytes.size() < sizeof kMagic + sizeof(uint64_t) ||
+        std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
+        throw Error(loc, "not a Lucent checkpoint");
+    uint64_t stored;
+    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+    if (stored != fnv1a(bytes.data(), bytes.size() - sizeof stored))
+        throw Error(loc, "the checkpoint is corrupt (its checksum does not match)");
+    Reader r(bytes, path);
+    r.get<uint64_t>();  // the magic
+    if (uint32_t version = r.get<uint32_t>(); version != kVersion)
+        throw Error(loc, fmt::format("checkpoint version {} (this Lucent reads {})", version, kVersion));
+    if (r.get<uint64_t>() != key.scene_hash)
+        throw Error(loc, "the checkpoint was made for another scene (the scene file changed)");
+    std::string options = r.get_string();
+    if (options != key.options)
+        throw Error(loc, "the checkpoint was made with other options: " + options +
+                             "; now: " + key.options);
+    int32_t w = r.get<int32_t>(), h = r.get<int32_t>();
+    if (w != width || h != height)
+        throw Error(loc, fmt::format("the checkpoint is of a {} x {} image, not {} x {}", w, h,
+                                     width, height));
+    RenderState state(width, height);
+    state.passes = r.get<int32_t>();
+    for (size_t i = 0; i < state.pixels.size(); ++i) {
+        PixelSum& s = state.film.at(int(i % width), int(i / width));
+        PixelProgress& p = state.pixels[i];
+        s.sum.r = r.get<float>();
+        s.sum.g = r.get<float>();
+        s.sum.b = r.get<float>();
+        s.weight = r.get<float>();
+        p.taken = r.get<int32_t>();
+        p.n = r.get<int32_t>();
+        p.mean = r.get<double>();
+        p.m2 = r.get<double>();
+        p.done = r.get<int32_t>();
+    }
+    return state;
+}
+
+}  // namespace lucent
