@@ -281,10 +281,10 @@ TEST_F(Cli, AWordWhereAMeshNumberBelongsIsAnErrorAtItsLine) {
 
 TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     write_file(m_work / "scene.nff", kGoodScene);
-    // 4000 x 4000 pixels at 48 bytes each: 732 MiB.
+    // 4000 x 4000 pixels at 120 bytes each: 1.8 GiB.
     RunResult film = run("render scene.nff -o out.png --width 4000 --height 4000 --max-memory 512M");
     EXPECT_EQ(film.exit_code, 1);
-    EXPECT_EQ(film.err, "scene.nff:2: error: the film of 4000x4000 pixels needs 732 MiB, more "
+    EXPECT_EQ(film.err, "scene.nff:2: error: the film of 4000x4000 pixels needs 1.8 GiB, more "
                         "than --max-memory 512 MiB\n");
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
     // A 2-triangle OBJ: 3 * 48 + 2 * 160 bytes to read, 4 * 64 for the BVH.

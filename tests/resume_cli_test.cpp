@@ -139,7 +139,9 @@ TEST_F(ResumeCli, SecondCtrlCEndsAtOnceAndLeavesEarlierFilesWhole) {
     EXPECT_TRUE(contains(read_file(m_root / "err.txt"), "stopped at once"));
     // Either the earlier image, untouched, or a whole new one: never a torn file.
     std::string after = read_file(m_work / "out.png");
-    if (after != before) EXPECT_NO_THROW(read_image((m_work / "out.png").string()));
+    if (after != before) {
+        EXPECT_NO_THROW(read_image((m_work / "out.png").string()));
+    }
 }
 
 TEST_F(ResumeCli, ACheckpointThatDoesNotFitIsRefused) {

@@ -17,7 +17,7 @@ namespace lucent {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'U', 'C', 'E', 'N', 'T', 'C', 'K'};
-constexpr uint32_t kVersion = 1;
+constexpr uint32_t kVersion = 2;  // 2: fixed-point sums
 
 class Writer {
 public:
@@ -85,9 +85,7 @@ void write_checkpoint(const std::string& path, const RenderState& state, const C
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         const PixelSum& s = state.film.pixels()[i];
         const PixelProgress& p = state.pixels[i];
-        w.put(s.sum.r);
-        w.put(s.sum.g);
-        w.put(s.sum.b);
+        for (int c = 0; c < 3; ++c) w.put(s.sum[c]);
         w.put(s.weight);
         w.put(p.taken);
         w.put(p.n);
@@ -131,10 +129,8 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         PixelSum& s = state.film.at(int(i % width), int(i / width));
         PixelProgress& p = state.pixels[i];
-        s.sum.r = r.get<float>();
-        s.sum.g = r.get<float>();
-        s.sum.b = r.get<float>();
-        s.weight = r.get<float>();
+        for (int c = 0; c < 3; ++c) s.sum[c] = r.get<Fixed128>();
+        s.weight = r.get<Fixed128>();
         p.taken = r.get<int32_t>();
         p.n = r.get<int32_t>();
         p.mean = r.get<double>();

@@ -1,41 +1,79 @@
 // SPDX-License-Identifier: MIT
-// The image being rendered: linear RGB floats, one per pixel, row 0 at the top; and the sums it
-// is developed from, which merge in a fixed order.
+// The image being rendered: linear RGB floats, one per pixel, row 0 at the top; and the exact
+// sums it is developed from, which merge in any order.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <vector>
 
 #include "lucent/core/color.h"
 
 namespace lucent {
 
-/// A filter-weighted sum of radiance samples for one pixel, and the sum of their weights.
+/// A signed 128-bit integer (a GCC and Clang extension).
+__extension__ typedef __int128 Fixed128;
+
+/// Fixed point in units of 2^-64 of a float: exact for magnitudes from 2^-41 up (a float's
+/// lowest mantissa bit is then at least 2^-64); smaller ones are truncated towards zero to a
+/// multiple of 2^-64, and magnitudes of 2^40 (1.1e12) or more saturate there, so that 2^23 such
+/// values still sum without overflow. Each value is converted on its own, so the sums of the
+/// converted values are exact and do not depend on their order.
+inline Fixed128 to_fixed(float x) {
+    uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    const int exponent = int((bits >> 23) & 0xff);
+    if (exponent == 0) return 0;  // zero and subnormals: below 2^-126
+    // x = mantissa * 2^(exponent - 150); in units of 2^-64 the mantissa shifts by exponent - 86.
+    constexpr int kSaturated = 127 + 40;
+    const int shift = std::min(exponent, kSaturated) - 86;
+    const uint64_t mantissa =
+        exponent >= kSaturated ? uint64_t(1) << 23 : uint64_t((bits & 0x7fffff) | 0x800000);
+    Fixed128 v = shift >= 0 ? Fixed128(mantissa) << shift
+                            : (shift > -64 ? Fixed128(mantissa >> -shift) : 0);
+    return (bits >> 31) ? -v : v;
+}
+
+/// A filter-weighted sum of radiance samples for one pixel, and the sum of their weights, in
+/// exact fixed point (to_fixed). Adding sums is therefore associative: the image does not depend
+/// on the order in which samples, tiles, passes, threads, processes or parts are added up.
 struct PixelSum {
-    Color sum;
-    float weight = 0;
+    Fixed128 sum[3] = {0, 0, 0};
+    Fixed128 weight = 0;
 
     void add(const Color& L, float w) {
-        sum += L * w;
-        weight += w;
+        const Color c = L * w;
+        sum[0] += to_fixed(c.r);
+        sum[1] += to_fixed(c.g);
+        sum[2] += to_fixed(c.b);
+        weight += to_fixed(w);
     }
     void add(const PixelSum& o) {
-        sum += o.sum;
+        for (int i = 0; i < 3; ++i) sum[i] += o.sum[i];
         weight += o.weight;
     }
     /// The pixel's value. Mitchell's negative lobes can cancel a weight: such a pixel stays black.
-    Color value() const { return std::fabs(weight) > 1e-12f ? sum / weight : Color(0); }
+    Color value() const {
+        double w = double(weight);
+        if (!(std::fabs(w) > 1e-12 * 0x1p64)) return Color(0);
+        return Color(float(double(sum[0]) / w), float(double(sum[1]) / w),
+                     float(double(sum[2]) / w));
+    }
+    bool operator==(const PixelSum& o) const {
+        return sum[0] == o.sum[0] && sum[1] == o.sum[1] && sum[2] == o.sum[2] &&
+               weight == o.weight;
+    }
 };
 
 class Film;
 
 /// Bytes a render of width x height pixels holds at its peak, for the memory check.
-/// Measured: the peak RSS of a 4096 x 4096 render less that of an 8 x 8 one is 40 bytes a pixel
-/// to PNG and 48 to EXR. It is the sums (PixelSum, 16), twice while a wide filter starts them
-/// afresh, the developed Film (Color, 12), run_render's Film (12), and the tone-mapped or
-/// half-float copy written out.
-inline constexpr uint64_t kFilmBytesPerPixel = 48;
+/// Counted from the structures (and measured, before the sums became 64-byte fixed point, at 40
+/// to 48 bytes a pixel with 16-byte sums): the sums (PixelSum, 64), each pixel's progress
+/// (PixelProgress, 32), the developed Film (Color, 12), and the tone-mapped or output copy (12).
+inline constexpr uint64_t kFilmBytesPerPixel = 120;
 
 inline uint64_t film_bytes(int width, int height) {
     return kFilmBytesPerPixel * uint64_t(width) * uint64_t(height);
@@ -43,8 +81,7 @@ inline uint64_t film_bytes(int width, int height) {
 
 /// Per-pixel sums of weighted radiance and weights (pbrt-v4's RGBFilm, Nori's ImageBlock): what
 /// renders of parts of an image (tiles, sample batches, threads, processes) produce and merge.
-/// Sums added in the same order give the same bits, so merging in a fixed order makes the image
-/// independent of who computed which part.
+/// The sums are exact, so films merge in any order to the same bits.
 class SampleFilm {
 public:
     SampleFilm(int width, int height)

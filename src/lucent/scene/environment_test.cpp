@@ -110,7 +110,9 @@ void check_sampling(const Environment& env, const Film& map, int n) {
         // edge that rounding on the way to a direction and back puts them in the neighbour.
         float fx = c.x * w, fy = c.y * h;
         bool near_edge = std::fabs(fx - std::round(fx)) < 1e-3f || std::fabs(fy - std::round(fy)) < 1e-3f;
-        if (!near_edge) ASSERT_NEAR(env.pdf(wi), pdf, 2e-3f * pdf);
+        if (!near_edge) {
+            ASSERT_NEAR(env.pdf(wi), pdf, 2e-3f * pdf);
+        }
         observed[size_t(std::min(int(c.y * h), h - 1)) * w + std::min(int(c.x * w), w - 1)] += 1;
         estimate += luminance(L) / pdf;
     }
