@@ -118,7 +118,7 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 
 add_executable(lucent src/lucent/app/main.cpp)
@@ -184,6 +184,7 @@ if(LUCENT_BUILD_TESTS)
         tests/photography_images_test.cpp
         tests/photography_cli_test.cpp
         tests/resume_cli_test.cpp
+        tests/farm_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

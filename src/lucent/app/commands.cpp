@@ -19,6 +19,7 @@
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
 #include "lucent/core/parallel.h"
+#include "lucent/farm/parts.h"
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/image_io.h"
@@ -304,21 +305,32 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
 
 namespace {
 
-// What a checkpoint must match: the scene file's bytes, and every setting that shapes the image
-// (not the thread count, which does not).
-CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
-    CheckpointKey key;
-    std::string text = read_text_file(args.scene);
-    key.scene_hash = fnv1a(text.data(), text.size());
+// Every setting that shapes the image but the sample count and the thread count (which does
+// not): what the parts of one render share.
+std::string image_options(const RenderArgs& args, const Scene& scene) {
     const RenderSettings& r = scene.settings;
-    key.options = fmt::format(
-        "{}x{}, spp {}, {} sampler, seed {}, {} filter radius {}, adaptive {} up to {}, "
+    return fmt::format(
+        "{}x{}, {} sampler, seed {}, {} filter radius {}, adaptive {} up to {}, "
         "light radius {}, integrator {}, clamp {}, max depth {}, min weight {}, roulette from {}, "
         "strategy {}, accel {}, NFF colours {}",
-        scene.camera.width(), scene.camera.height(), r.spp, r.sampler, r.seed, r.filter,
-        r.filter_radius, r.adaptive_threshold, r.max_spp, r.light_radius,
+        scene.camera.width(), scene.camera.height(), r.sampler, r.seed, r.filter, r.filter_radius,
+        r.adaptive_threshold, r.max_spp, r.light_radius,
         r.integrator.empty() ? "whitted" : r.integrator, r.clamp, r.max_depth, r.min_weight,
         r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
+}
+
+uint64_t scene_file_hash(const std::string& path) {
+    std::string text = read_text_file(path);
+    return fnv1a(text.data(), text.size());
+}
+
+// What a checkpoint must match: the scene file's bytes, the options, the spp and the part.
+CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
+    CheckpointKey key;
+    key.scene_hash = scene_file_hash(args.scene);
+    key.options = fmt::format("{}, spp {}, part {} by {}", image_options(args, scene),
+                              scene.settings.spp, args.part.empty() ? "1/1" : args.part,
+                              args.split);
     return key;
 }
 
@@ -387,7 +399,31 @@ int run_render(const RenderArgs& args) {
     const int width = scene->camera.width(), height = scene->camera.height();
     const std::string checkpoint = checkpoint_path(args.output);
     const CheckpointKey key = checkpoint_key(args, *scene);
-    RenderState state(width, height);
+    PartSpec part;
+    if (!args.part.empty()) {
+        // CLI11 has checked the form; what depends on the scene is checked here.
+        parse_part(args.part, &part);
+        part.split = args.split == "samples" ? PartSpec::Split::Samples : PartSpec::Split::Tiles;
+        if (image_format_for(args.output) != ImageFormat::Exr) {
+            std::fprintf(stderr, "lucent: error: a part is written as EXR, with its sums as exact "
+                                 "integers: give -o NAME.exr, not %s\n", args.output.c_str());
+            return kExitUsage;
+        }
+        if (part.split == PartSpec::Split::Samples && part.count > scene->settings.spp) {
+            std::fprintf(stderr, "lucent: error: --split samples into %d parts needs at least %d "
+                                 "samples a pixel, not %d\n", part.count, part.count,
+                         scene->settings.spp);
+            return kExitUsage;
+        }
+        if (part.split == PartSpec::Split::Samples && scene->settings.adaptive_threshold > 0) {
+            std::fprintf(stderr, "lucent: error: --split samples cannot split an adaptive render: "
+                                 "a pixel's later samples depend on its earlier ones (split by "
+                                 "tiles)\n");
+            return kExitUsage;
+        }
+    }
+    RenderState state = args.part.empty() ? RenderState(width, height)
+                                          : part_state(part, width, height, scene->settings.spp);
     if (args.resume) {
         try {
             state = read_checkpoint(checkpoint, key, width, height);
@@ -424,7 +460,26 @@ int run_render(const RenderArgs& args) {
 
     auto t_write = std::chrono::steady_clock::now();
     try {
-        if (aov_kinds.empty())
+        if (!args.part.empty()) {
+            // A part is its sums; an unfinished one is only its checkpoint, so that a merge
+            // can never take it for done.
+            if (complete) {
+                PartHeader h;
+                h.part = part;
+                h.scene = args.scene;
+                h.scene_hash = scene_file_hash(args.scene);
+                h.options = image_options(args, *scene);
+                h.spp = scene->settings.spp;
+                h.sampler = scene->settings.sampler;
+                if (part.split == PartSpec::Split::Samples)
+                    part_samples(part, h.spp, &h.sample_begin, &h.sample_end);
+                else
+                    h.sample_end = h.spp;
+                h.sensor = scene->camera.sensor();
+                h.tone = tone;
+                write_part(args.output, state.film, h);
+            }
+        } else if (aov_kinds.empty())
             write_developed_image(film, args.output, tone, args.tone.encoding);
         else if (is_display_path(args.output))
             write_image_with_aovs(tone_map(film, tone), args.output, 0, aovs, aov_kinds);

@@ -36,6 +36,8 @@ struct RenderArgs {
     std::optional<std::string> integrator;
     std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
     bool resume = false;                ///< --resume: continue from OUTPUT.checkpoint.
+    std::string part;                   ///< --part K/N: render the K-th of N pieces (farm/parts.h).
+    std::string split = "tiles";        ///< --split tiles|samples: how parts divide the render.
     std::optional<double> time_limit;   ///< --time-limit: seconds of rendering, then stop.
 };
 

@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lucent/app/commands.h"
+#include "lucent/farm/parts.h"
 #include "lucent/app/compare.h"
 #include "lucent/app/explain.h"
 #include "lucent/app/tonemap.h"
@@ -147,6 +148,18 @@ int main(int argc, char** argv) {
                        "normal, albedo, object, material, hits, ray_depth, bvh_nodes, acne")
         ->delimiter(',')
         ->check(CLI::IsMember(aov_names));
+    render->add_option("--part", args.part,
+                       "Render the K-th of N pieces, K/N, as an EXR of exact sums for "
+                       "'lucent merge' (docs/farm.md)")
+        ->check([](const std::string& text) {
+            lucent::PartSpec spec;
+            return lucent::parse_part(text, &spec) ? std::string()
+                                                   : "expected K/N with 1 <= K <= N, got " + text;
+        });
+    render->add_option("--split", args.split,
+                       "How --part divides the render: tiles (default) or samples (a range of "
+                       "every pixel's samples)")
+        ->check(CLI::IsMember({"tiles", "samples"}));
     render->add_flag("--resume", args.resume,
                      "Continue the render that OUT.checkpoint holds (written when a render is "
                      "interrupted or reaches --time-limit); the image is the uninterrupted one");
@@ -210,6 +223,17 @@ int main(int argc, char** argv) {
         ->required();
     add_tone_options(tonemap, tonemap_args.tone);
 
+    MergeArgs merge_args;
+    CLI::App* merge = app.add_subcommand(
+        "merge", "Merge the parts of a render (--part K/N) into its image, bit for bit");
+    merge->add_option("parts", merge_args.parts, "Part files (.exr) written by render --part")
+        ->required();
+    merge->add_option("-o,--output", merge_args.output, "Output image")->required();
+    merge->add_flag("--preview", merge_args.preview,
+                    "Merge the parts there are, even if some are missing (a preview)");
+    merge->add_flag("-q,--quiet", merge_args.quiet, "No summary");
+    add_tone_options(merge, merge_args.tone);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -226,6 +250,7 @@ int main(int argc, char** argv) {
     try {
         if (render->parsed()) return run_render(args);
         if (info->parsed()) return run_info(info_scene);
+        if (merge->parsed()) return run_merge(merge_args);
         if (explain->parsed()) {
             explain_args.x = pixel[0];
             explain_args.y = pixel[1];

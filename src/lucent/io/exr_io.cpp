@@ -11,6 +11,7 @@
 #include <OpenEXR/ImfInputFile.h>
 #include <OpenEXR/ImfOutputFile.h>
 #include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
 
 #include <cstring>
 #include <exception>
@@ -74,8 +75,9 @@ constexpr int64_t kMaxPixels = int64_t(1) << 28;
 
 }  // namespace
 
-void write_exr(const std::string& path, int width, int height,
-               const std::vector<ExrLayer>& layers) {
+void write_exr(const std::string& path, int width, int height, const std::vector<ExrLayer>& layers,
+               const std::vector<ExrUintChannel>& uints,
+               const std::map<std::string, std::string>& attributes) {
     SourceLoc loc{path, 0, 0};
     if (width <= 0 || height <= 0 || int64_t(width) * height > kMaxPixels)
         throw Error(loc, "cannot write an EXR image of " + std::to_string(width) + " x " +
@@ -109,6 +111,18 @@ void write_exr(const std::string& path, int width, int height,
             frame.insert(names[c], Imf::Slice(Imf::FLOAT, base, x_stride, x_stride * width));
         }
     }
+    for (const ExrUintChannel& channel : uints) {
+        if (channel.values.size() != pixel_count)
+            throw Error(loc, "channel '" + channel.name + "' has " +
+                                 std::to_string(channel.values.size()) + " values, not " +
+                                 std::to_string(pixel_count));
+        header.channels().insert(channel.name, Imf::Channel(Imf::UINT));
+        char* base = reinterpret_cast<char*>(const_cast<uint32_t*>(channel.values.data()));
+        frame.insert(channel.name, Imf::Slice(Imf::UINT, base, sizeof(uint32_t),
+                                              sizeof(uint32_t) * width));
+    }
+    for (const auto& [name, value] : attributes)
+        header.insert(name, Imf::StringAttribute(value));
     MemoryOStream out(path);
     try {
         Imf::OutputFile file(out, header);
@@ -168,6 +182,48 @@ Film read_exr(const std::string& path) {
             for (int x = 0; x < film.width(); ++x, v += stride)
                 film.at(x, y) = stride == 1 ? Color(v[0]) : Color(v[0], v[1], v[2]);
         return film;
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(loc, std::string("not a valid EXR image: ") + e.what());
+    }
+}
+
+ExrData read_exr_data(const std::string& path, const std::vector<std::string>& uint_channels) {
+    SourceLoc loc{path, 0, 0};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(loc, "cannot open the file");
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    try {
+        MemoryIStream stream(path, bytes);
+        Imf::InputFile file(stream);
+        const Imath::Box2i window = file.header().dataWindow();
+        const int64_t w = int64_t(window.max.x) - window.min.x + 1;
+        const int64_t h = int64_t(window.max.y) - window.min.y + 1;
+        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
+            throw Error(loc, "EXR image is empty or too large");
+        ExrData data;
+        data.width = int(w);
+        data.height = int(h);
+        for (auto it = file.header().begin(); it != file.header().end(); ++it)
+            if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
+                data.attributes[it.name()] = a->value();
+        if (!file.isComplete()) throw Error(loc, "EXR image is truncated (pixels are missing)");
+        Imf::FrameBuffer frame;
+        for (const std::string& name : uint_channels) {
+            const Imf::Channel* c = file.header().channels().findChannel(name);
+            if (!c || c->type != Imf::UINT)
+                throw Error(loc, "EXR file has no UINT channel '" + name + "'");
+            auto& values = data.uints[name];
+            values.resize(size_t(w) * h);
+            frame.insert(name, Imf::Slice::Make(Imf::UINT, values.data(), window, sizeof(uint32_t)));
+        }
+        if (uint_channels.empty()) return data;  // the header only
+        file.setFrameBuffer(frame);
+        file.readPixels(window.min.y, window.max.y);
+        return data;
     } catch (const Error&) {
         throw;
     } catch (const std::bad_alloc&) {

@@ -3,6 +3,8 @@
 // RGB (or grey) image read back.
 #pragma once
 
+#include <cstdint>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,10 +22,30 @@ struct ExrLayer {
     std::vector<float> pixels;  ///< width * height * channels, interleaved, row 0 at the top.
 };
 
+/// A channel of 32-bit unsigned integers (EXR's UINT): data that must come back bit for bit.
+struct ExrUintChannel {
+    std::string name;
+    std::vector<uint32_t> values;  ///< width * height, row 0 at the top.
+};
+
 /// Writes one scanline EXR of 32-bit FLOAT channels with ZIP compression, first to a temporary
-/// file beside path and then renamed over it. Throws Error naming the path on bad layers (wrong
-/// channel count or pixel count, repeated names) or when the file cannot be written.
-void write_exr(const std::string& path, int width, int height, const std::vector<ExrLayer>& layers);
+/// file beside path and then renamed over it; `uints` and the string `attributes` go into the
+/// same file. Throws Error naming the path on bad layers (wrong channel count or pixel count,
+/// repeated names) or when the file cannot be written.
+void write_exr(const std::string& path, int width, int height, const std::vector<ExrLayer>& layers,
+               const std::vector<ExrUintChannel>& uints = {},
+               const std::map<std::string, std::string>& attributes = {});
+
+/// An EXR's string attributes and the UINT channels asked for.
+struct ExrData {
+    int width = 0, height = 0;
+    std::map<std::string, std::string> attributes;
+    std::map<std::string, std::vector<uint32_t>> uints;
+};
+
+/// Reads the string attributes and the named UINT channels; throws Error naming the path if the
+/// file is missing, not a valid EXR, truncated, or lacks one of the channels.
+ExrData read_exr_data(const std::string& path, const std::vector<std::string>& uint_channels);
 
 /// Reads the main image of an EXR file as linear RGB: channels R, G, B, else Y as grey (any pixel
 /// type; half is widened). Throws Error naming the path if the file is missing, is not a valid

@@ -82,6 +82,7 @@ void write_checkpoint(const std::string& path, const RenderState& state, const C
     w.put(int32_t(state.film.width()));
     w.put(int32_t(state.film.height()));
     w.put(int32_t(state.passes));
+    w.put(state.sample_end);
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         const PixelSum& s = state.film.pixels()[i];
         const PixelProgress& p = state.pixels[i];
@@ -126,6 +127,7 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
                                      width, height));
     RenderState state(width, height);
     state.passes = r.get<int32_t>();
+    state.sample_end = r.get<int32_t>();
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         PixelSum& s = state.film.at(int(i % width), int(i / width));
         PixelProgress& p = state.pixels[i];

@@ -17,7 +17,6 @@
 namespace lucent {
 namespace {
 
-constexpr int kTileSize = 16;
 
 // Adds the sample at image position p with the filter's weight for pixel (x, y).
 inline void add_sample(PixelSum& pixel, const FilterTable& filter, int x, int y, Point2f p,
@@ -117,10 +116,12 @@ namespace {
 // threshold and max_spp leaves room for another batch. Broken samples (NaN, infinite) are
 // counted in stats with their pixel and dropped; negative ones are counted and kept.
 template <typename Splat>
-void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, Sampler& sampler, int x,
-                 int y, PixelProgress& pixel, RayStats& stats, Splat&& splat) {
+void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_t sample_end,
+                 Sampler& sampler, int x, int y, PixelProgress& pixel, RayStats& stats,
+                 Splat&& splat) {
     if (pixel.done) return;
-    const int n = std::min(batch, plan.spp - pixel.taken % plan.spp);
+    int n = std::min(batch, plan.spp - pixel.taken % plan.spp);
+    if (sample_end > 0) n = std::min(n, sample_end - pixel.taken);
     for (int i = 0; i < n; ++i) {
         Point2f p;
         Color L = trace_pixel_sample(scene, plan, sampler, x, y, pixel.taken + i, &p, stats);
@@ -134,7 +135,9 @@ void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, Sample
         if (plan.adaptive_threshold > 0) pixel.add(luminance(L));
     }
     pixel.taken += n;
-    if (pixel.taken % plan.spp == 0)
+    if (sample_end > 0 && pixel.taken >= sample_end)
+        pixel.done = 1;
+    else if (pixel.taken % plan.spp == 0)
         pixel.done = !(plan.adaptive_threshold > 0 && pixel.taken + plan.spp <= plan.max_spp &&
                        pixel.relative_error() > plan.adaptive_threshold);
 }
@@ -150,7 +153,8 @@ int filter_reach(const FilterTable& filter) {
 // contributions in one order. Tiles whose pixels are all done are skipped.
 template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
-                       int reach, int batch, SampleFilm& film, std::vector<PixelProgress>& pixels,
+                       int reach, int batch, int32_t sample_end, SampleFilm& film,
+                       std::vector<PixelProgress>& pixels,
                        int tiles_x, int threads, std::vector<RayStats>& per_thread,
                        TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();
@@ -205,8 +209,8 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
             };
             for (int y = t.y0; y < t.y1; ++y)
                 for (int x = t.x0; x < t.x1; ++x)
-                    sample_pass(scene, plan, batch, sampler, x, y, pixels[size_t(y) * width + x],
-                                local, splat);
+                    sample_pass(scene, plan, batch, sample_end, sampler, x, y,
+                                pixels[size_t(y) * width + x], local, splat);
         }
         std::lock_guard lock(merge_mutex);
         finished[tile] = std::move(buffer);
@@ -274,7 +278,7 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
                     PixelProgress& progress = progress_of(x, y);
                     if (progress.done) continue;
                     tile_active = true;
-                    sample_pass(scene, plan, batch, sampler, x, y, progress, stats,
+                    sample_pass(scene, plan, batch, 0, sampler, x, y, progress, stats,
                                 [&](Point2f p, const Color& L) {
                                     add_sample(reach == 0 ? total : in_tile, filter, px, py, p, L);
                                 });
@@ -343,7 +347,8 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
                 for (int y = t.y0; y < t.y1; ++y)
                     for (int x = t.x0; x < t.x1; ++x) {
                         PixelSum& a = film.at(x, y);
-                        sample_pass(scene, plan, batch, sampler, x, y, progress_of(x, y), local,
+                        sample_pass(scene, plan, batch, state.sample_end, sampler, x, y,
+                                    progress_of(x, y), local,
                                     [&](Point2f p, const Color& L) {
                                         add_sample(a, filter, x, y, p, L);
                                     });
@@ -351,8 +356,8 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
                 progress.tick();
             });
         } else {
-            run_filtered_pass(scene, plan, filter, reach, batch, film, state.pixels, tiles_x,
-                              threads, per_thread, tile_active, progress);
+            run_filtered_pass(scene, plan, filter, reach, batch, state.sample_end, film,
+                              state.pixels, tiles_x, threads, per_thread, tile_active, progress);
         }
         ++state.passes;
     }

@@ -59,11 +59,17 @@ struct RenderState {
     SampleFilm film;
     std::vector<PixelProgress> pixels;
     int passes = 0;
+    /// > 0: no pixel takes samples from this index on (a sample range of a farm part, which
+    /// starts its pixels' `taken` at the range's first index).
+    int32_t sample_end = 0;
     /// True when every pixel is done.
     bool complete() const;
     /// Samples taken over all pixels.
     uint64_t samples() const;
 };
+
+/// The edge of the square tiles the image is rendered in, numbered row by row.
+inline constexpr int kTileSize = 16;
 
 /// The samples a pass adds to each pixel that is not done: spp / 16 rounded up, so that a render
 /// can stop (and be resumed) at about every sixteenth of its samples. Passes never straddle an

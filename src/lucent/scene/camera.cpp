@@ -41,21 +41,23 @@ float Camera::half_fov() const {
     return std::atan(std::min(m_half_w, m_half_h));
 }
 
-float Camera::response(float x, float y) const {
-    if (!m_vignetting) return m_exposure_scale;
-    float sx = (2.0f * x / m_width - 1.0f) * m_half_w;
-    float sy = (1.0f - 2.0f * y / m_height) * m_half_h;
+float SensorResponse::at(float x, float y) const {
+    if (!vignetting) return scale;
+    float sx = (2.0f * x / width - 1.0f) * half_w;
+    float sy = (1.0f - 2.0f * y / height) * half_h;
     // cos of the angle off the axis is 1 / |(1, sx, sy)|.
     float inv = 1 / (1 + sx * sx + sy * sy);
-    return m_exposure_scale * inv * inv;
+    return scale * inv * inv;
 }
 
-void expose(const Camera& camera, Film& image) {
-    if (!camera.is_physical() && !camera.vignetting()) return;
+void expose(const SensorResponse& response, Film& image) {
+    if (response.is_identity()) return;
     for (int y = 0; y < image.height(); ++y)
         for (int x = 0; x < image.width(); ++x)
-            image.at(x, y) = image.at(x, y) * camera.response(x + 0.5f, y + 0.5f);
+            image.at(x, y) = image.at(x, y) * response.at(x + 0.5f, y + 0.5f);
 }
+
+void expose(const Camera& camera, Film& image) { expose(camera.sensor(), image); }
 
 Ray Camera::generate_ray(float x, float y) const {
     float sx = (2.0f * x / m_width - 1.0f) * m_half_w;

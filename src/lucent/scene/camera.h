@@ -7,6 +7,23 @@
 
 namespace lucent {
 
+/// What a sensor does to radiance on the way to the image: the exposure scale and, with
+/// vignetting, cos^4 of the angle off the axis for a view plane of half extents (half_w, half_h)
+/// at distance 1. Apart from the camera, so that `lucent merge` can apply it from a part's header.
+struct SensorResponse {
+    float scale = 1;
+    bool vignetting = false;
+    float half_w = 1, half_h = 1;
+    int width = 1, height = 1;
+
+    bool is_identity() const { return scale == 1 && !vignetting; }
+    /// The factor at image position (x, y), pixels.
+    float at(float x, float y) const;
+};
+
+/// Applies the response to a developed image, pixel centre by pixel centre.
+void expose(const SensorResponse& response, Film& image);
+
 /// A pinhole or thin-lens camera. The field of view spans the image's shorter side (pbrt's
 /// convention), so square images see the same angle both ways and pixels stay square for any
 /// aspect ratio.
@@ -59,7 +76,10 @@ public:
     bool vignetting() const { return m_vignetting; }
     /// What the sensor makes of radiance at image position (x, y), pixels: the exposure scale,
     /// times cos^4 off the axis when vignetting.
-    float response(float x, float y) const;
+    float response(float x, float y) const { return sensor().at(x, y); }
+    SensorResponse sensor() const {
+        return {m_exposure_scale, m_vignetting, m_half_w, m_half_h, m_width, m_height};
+    }
 
 private:
     Point3f m_eye;
