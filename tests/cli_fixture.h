@@ -31,6 +31,20 @@ inline const char* const kOneSphereNff =
     "f 1 0.5 0.25 0.8 0.2 20 0 1\n"
     "s 0 0 0 1\n";
 
+/// A small path-traced YAML scene (a glass sphere on a diffuse disk under a sky-blue
+/// background) with the given `render:` map, e.g. "{integrator: path, spp: 64}".
+inline std::string path_traced_scene(const std::string& render) {
+    return "camera: {from: [0, 1, 4], at: [0, 0.5, 0], resolution: [40, 30]}\n"
+           "background: [0.6, 0.7, 0.9]\n"
+           "render: " + render + "\n"
+           "materials:\n"
+           "  - {name: m, type: diffuse, color: 0.5}\n"
+           "  - {name: g, type: dielectric, ior: 1.5}\n"
+           "shapes:\n"
+           "  - {type: disk, center: [0, 0, 0], normal: [0, 1, 0], radius: 3, material: m}\n"
+           "  - {type: sphere, center: [0, 0.5, 0], radius: 0.5, material: g}\n";
+}
+
 /// How a run of the binary ended.
 struct RunResult {
     int exit_code = -1;

@@ -22,15 +22,7 @@ using testing::RunResult;
 using testing::write_file;
 
 const std::string kPathScene =
-    "camera: {from: [0, 1, 4], at: [0, 0.5, 0], resolution: [40, 30]}\n"
-    "background: [0.6, 0.7, 0.9]\n"
-    "render: {integrator: path, spp: 64, filter: gaussian}\n"
-    "materials:\n"
-    "  - {name: m, type: diffuse, color: 0.5}\n"
-    "  - {name: g, type: dielectric, ior: 1.5}\n"
-    "shapes:\n"
-    "  - {type: disk, center: [0, 0, 0], normal: [0, 1, 0], radius: 3, material: m}\n"
-    "  - {type: sphere, center: [0, 0.5, 0], radius: 0.5, material: g}\n";
+    testing::path_traced_scene("{integrator: path, spp: 64, filter: gaussian}");
 
 class FarmCli : public testing::CliTest {
 protected:

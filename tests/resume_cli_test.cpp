@@ -28,16 +28,7 @@ using testing::RunResult;
 using testing::write_file;
 
 // A path-traced scene of 512 samples a pixel (16 passes of 32): long enough to stop in between.
-const std::string kScene =
-    "camera: {from: [0, 1, 4], at: [0, 0.5, 0], resolution: [40, 30]}\n"
-    "background: [0.6, 0.7, 0.9]\n"
-    "render: {integrator: path, spp: 512}\n"
-    "materials:\n"
-    "  - {name: m, type: diffuse, color: 0.5}\n"
-    "  - {name: g, type: dielectric, ior: 1.5}\n"
-    "shapes:\n"
-    "  - {type: disk, center: [0, 0, 0], normal: [0, 1, 0], radius: 3, material: m}\n"
-    "  - {type: sphere, center: [0, 0.5, 0], radius: 0.5, material: g}\n";
+const std::string kScene = testing::path_traced_scene("{integrator: path, spp: 512}");
 
 class ResumeCli : public testing::CliTest {
 protected:
