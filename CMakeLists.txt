@@ -51,6 +51,15 @@ find_package(assimp CONFIG REQUIRED)
 # ship; CMake prints a note about it, which is harmless: Lucent uses only the C++ libraries.
 find_package(OpenEXR CONFIG REQUIRED)
 option(LUCENT_WITH_EMBREE "Build the Embree 3 reference backend (--accel embree)" ON)
+# MPI (Debian's OpenMPI): `mpirun -n N lucent render ...` (docs/farm.md). Without it Lucent still
+# builds, renders parts for any scheduler, and says that mpirun needs it.
+option(LUCENT_WITH_MPI "Render over MPI ranks when started by mpirun" ON)
+if(LUCENT_WITH_MPI)
+    find_package(MPI COMPONENTS CXX)
+    if(NOT MPI_CXX_FOUND)
+        message(STATUS "MPI not found: building without mpirun support (apt install libopenmpi-dev)")
+    endif()
+endif()
 if(LUCENT_WITH_EMBREE)
     find_package(embree 3 CONFIG REQUIRED)
 endif()
@@ -118,8 +127,12 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
+if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
+    target_link_libraries(lucent_app PUBLIC MPI::MPI_CXX)
+    target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1)
+endif()
 
 add_executable(lucent src/lucent/app/main.cpp)
 target_link_libraries(lucent PRIVATE lucent_app CLI11::CLI11)
@@ -185,6 +198,7 @@ if(LUCENT_BUILD_TESTS)
         tests/photography_cli_test.cpp
         tests/resume_cli_test.cpp
         tests/farm_cli_test.cpp
+        tests/mpi_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

@@ -7,7 +7,7 @@ packages=(
     build-essential cmake ninja-build pkg-config
     libgtest-dev libyaml-cpp-dev libcli11-dev libfmt-dev libstb-dev
     libtinyobjloader-dev libembree-dev libtbb-dev zlib1g-dev libassimp-dev
-    libopenexr-dev
+    libopenexr-dev libopenmpi-dev openmpi-bin
 )
 # `install-deps.sh --fuzz` (make fuzz) adds clang and its libFuzzer runtime; the normal build
 # and tests never need them.

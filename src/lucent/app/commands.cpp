@@ -19,6 +19,7 @@
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
 #include "lucent/core/parallel.h"
+#include "lucent/farm/mpi.h"
 #include "lucent/farm/parts.h"
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/io/file_io.h"
@@ -336,8 +337,18 @@ CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
 
 }  // namespace
 
-int run_render(const RenderArgs& args) {
+int run_render(const RenderArgs& args_in) {
     auto t_start = std::chrono::steady_clock::now();
+    // Under mpirun every rank loads the scene; only rank 0 speaks and writes.
+    const bool mpi = launched_by_mpirun();
+    RenderArgs quiet_worker = args_in;
+    if (mpi && mpirun_rank() != 0) quiet_worker.quiet = true;
+    const RenderArgs& args = quiet_worker;
+    if (mpi && (args.resume || args.time_limit || !args.part.empty())) {
+        std::fprintf(stderr, "lucent: error: under mpirun, --resume, --time-limit and --part do "
+                             "not apply: the ranks render the whole image together\n");
+        return kExitUsage;
+    }
     // Usage problems first, before any time is spent.
     try {
         check_writable(args.output);
@@ -436,7 +447,20 @@ int run_render(const RenderArgs& args) {
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
     bool complete = false;
-    {
+    std::string rank_lines;
+    if (mpi) {
+        options.progress = false;
+        MpiRender run;
+        try {
+            run = render_with_mpi(*scene, state, options, &rays);
+        } catch (const Error& e) {
+            std::fprintf(stderr, "lucent: error: %s\n", e.what());
+            return kExitUsage;
+        }
+        if (!run.root) return 0;  // a worker: rank 0 writes the image
+        complete = true;
+        rank_lines = mpi_report(run);
+    } else {
         // Ctrl-C or SIGTERM stops at the end of the pass; a second one ends at once (every
         // output is written atomically, so no file is left half-written).
         InterruptGuard interrupts;
@@ -518,6 +542,7 @@ int run_render(const RenderArgs& args) {
         times.wall = seconds_since(t_start);
         std::fputs(render_report(args, *scene, times, rays, options.threads, film.hash()).c_str(),
                    stderr);
+        std::fputs(rank_lines.c_str(), stderr);
     }
     return interrupted ? kExitInterrupted : 0;
 }

@@ -125,7 +125,11 @@ void add_memory_option(CLI::App* cmd, std::string& max_memory) {
 int main(int argc, char** argv) {
     using namespace lucent;
     CLI::App app{"Lucent: a recursive (Whitted) and distribution ray tracer for NFF and YAML scenes"};
-    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION);
+#if defined(LUCENT_WITH_MPI)
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (with MPI)");
+#else
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (without MPI)");
+#endif
     app.require_subcommand(1);
 
     RenderArgs args;

@@ -103,7 +103,7 @@ ReadPart read_part(const std::string& path) {
         const std::vector<uint32_t>* words[4];
         for (int w = 0; w < 4; ++w) words[w] = &data.uints.at(channels[size_t(c) * 4 + w]);
         for (size_t i = 0; i < part.film.pixels().size(); ++i) {
-            unsigned __int128 v = 0;
+            UFixed128 v = 0;
             for (int w = 3; w >= 0; --w) v = (v << 32) | (*words[w])[i];
             component(part.film.at(int(i % data.width), int(i / data.width)), c) = Fixed128(v);
         }
@@ -160,7 +160,7 @@ void write_part(const std::string& path, const SampleFilm& film, const PartHeade
     for (const std::string& n : names) sums.push_back({n, std::vector<uint32_t>(film.pixels().size())});
     for (size_t i = 0; i < film.pixels().size(); ++i)
         for (int c = 0; c < 4; ++c) {
-            auto v = static_cast<unsigned __int128>(component(film.pixels()[i], c));
+            auto v = static_cast<UFixed128>(component(film.pixels()[i], c));
             for (int w = 0; w < 4; ++w) sums[size_t(c) * 4 + w].values[i] = uint32_t(v >> (32 * w));
         }
     std::map<std::string, std::string> attributes = {

@@ -154,11 +154,11 @@ int filter_reach(const FilterTable& filter) {
 template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
                        int reach, int batch, int32_t sample_end, SampleFilm& film,
-                       std::vector<PixelProgress>& pixels,
+                       std::vector<PixelProgress>& pixels, const std::vector<int>& list,
                        int tiles_x, int threads, std::vector<RayStats>& per_thread,
                        TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();
-    const int tiles = tiles_x * ((height + kTileSize - 1) / kTileSize);
+    const int tiles = int(list.size());
     std::vector<std::unique_ptr<TileBuffer>> finished(tiles);
     std::vector<char> ready(tiles, 0);
     int next_to_merge = 0;
@@ -177,7 +177,7 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
 
     parallel_for(tiles, threads, [&](int tile, int thread) {
         RayStats& local = per_thread[thread];
-        TileRect t = tile_rect(tile, tiles_x, width, height);
+        TileRect t = tile_rect(list[tile], tiles_x, width, height);
         std::unique_ptr<TileBuffer> buffer;
         if (tile_active(t)) {
             Sampler sampler(plan.sampler, plan.spp, plan.seed);
@@ -323,8 +323,14 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
     // Every pass of a fixed-count render; adaptive ones may end before their last.
     const int passes = (plan.max_spp + batch - 1) / batch;
 
+    // The tiles to render: all, or those the caller (a farm's worker) was given.
+    std::vector<int> list = options.tiles;
+    if (list.empty())
+        for (int t = 0; t < tiles; ++t) list.push_back(t);
+    const int listed = int(list.size());
+
     std::vector<RayStats> per_thread(threads);
-    ProgressBar progress(tiles * std::max(1, passes - state.passes), options.progress);
+    ProgressBar progress(listed * std::max(1, passes - state.passes), options.progress);
     auto progress_of = [&](int x, int y) -> PixelProgress& {
         return state.pixels[size_t(y) * width + x];
     };
@@ -334,16 +340,21 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
                 if (!progress_of(x, y).done) return true;
         return false;
     };
-    while (!state.complete()) {
+    auto complete = [&] {
+        for (int tile : list)
+            if (tile_active(tile_rect(tile, tiles_x, width, height))) return false;
+        return true;
+    };
+    while (!complete()) {
         if (options.stop && options.stop()) break;
         if (reach == 0) {
             // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
             // pixel sums its own samples in their order, straight into the film, so passes
             // change nothing in the sums.
-            parallel_for(tiles, threads, [&](int tile, int thread) {
+            parallel_for(listed, threads, [&](int item, int thread) {
                 RayStats& local = per_thread[thread];
                 Sampler sampler(plan.sampler, plan.spp, plan.seed);
-                TileRect t = tile_rect(tile, tiles_x, width, height);
+                TileRect t = tile_rect(list[item], tiles_x, width, height);
                 for (int y = t.y0; y < t.y1; ++y)
                     for (int x = t.x0; x < t.x1; ++x) {
                         PixelSum& a = film.at(x, y);
@@ -357,14 +368,15 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
             });
         } else {
             run_filtered_pass(scene, plan, filter, reach, batch, state.sample_end, film,
-                              state.pixels, tiles_x, threads, per_thread, tile_active, progress);
+                              state.pixels, list, tiles_x, threads, per_thread, tile_active,
+                              progress);
         }
         ++state.passes;
     }
     progress.finish();
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
-    return state.complete();
+    return complete();
 }
 
 }  // namespace lucent

@@ -85,8 +85,8 @@ class DistributionIntegrator final : public Integrator {
 public:
     void render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                 RayStats* stats) const override;
-    /// Runs passes on `state` until every pixel is done or, between two passes,
-    /// options.stop() asks to stop; true if the render is complete.
+    /// Runs passes on `state` until every pixel of options.tiles (all tiles by default) is done
+    /// or, between two passes, options.stop() asks to stop; true if those tiles are complete.
     bool render_passes(const Scene& scene, RenderState& state, const RenderOptions& options,
                        RayStats* stats) const;
 };

@@ -13,8 +13,9 @@
 
 namespace lucent {
 
-/// A signed 128-bit integer (a GCC and Clang extension).
+/// A signed 128-bit integer (a GCC and Clang extension), and its unsigned twin.
 __extension__ typedef __int128 Fixed128;
+__extension__ typedef unsigned __int128 UFixed128;
 
 /// Fixed point in units of 2^-64 of a float: exact for magnitudes from 2^-41 up (a float's
 /// lowest mantissa bit is then at least 2^-64); smaller ones are truncated towards zero to a

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <functional>
+#include <vector>
 
 #include "lucent/render/film.h"
 
@@ -65,6 +66,8 @@ struct RenderOptions {
     bool progress = false;  ///< Draw a progress bar with ETA on stderr.
     /// Asked between passes: true ends the render there (an interrupt, a time limit).
     std::function<bool()> stop;
+    /// Render only these tiles (render/distribution.h's numbering); empty: all of them.
+    std::vector<int> tiles;
 };
 
 /// A rendering algorithm: fills the sums of every pixel of the film from the scene.
