@@ -308,8 +308,7 @@ namespace {
 // (not the thread count, which does not).
 CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
     CheckpointKey key;
-    std::string text = read_text_file(args.scene);
-    key.scene_hash = fnv1a(text.data(), text.size());
+    key.scene_hash = fnv1a_file(args.scene);
     const RenderSettings& r = scene.settings;
     key.options = fmt::format(
         "{}x{}, spp {}, {} sampler, seed {}, {} filter radius {}, adaptive {} up to {}, "

@@ -24,10 +24,22 @@ std::string read_text_file(const std::string& path) {
         throw Error(SourceLoc{path, 0, 0}, "is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));
-    std::ostringstream ss;
-    ss << in.rdbuf();
+    // Sized from the file: a string stream grows by doubling and is then copied, three times
+    // the file at the peak (most of the memory of a big NFF scene). Pipes have no size.
+    std::string text;
+    auto size = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+    if (!ec && size > 0) {
+        text.resize(size);
+        in.read(text.data(), static_cast<std::streamsize>(size));
+        text.resize(static_cast<size_t>(in.gcount()));
+    }
+    if (in) {
+        std::ostringstream rest;  // what a file that grew meanwhile, or a pipe, holds beyond
+        rest << in.rdbuf();
+        text += rest.str();
+    }
     if (in.bad()) throw Error(SourceLoc{path, 0, 0}, "read error");
-    return ss.str();
+    return text;
 }
 
 std::string lower_extension(const std::string& path) {

@@ -7,6 +7,7 @@
 #include <fstream>
 #include <iterator>
 #include <type_traits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -68,6 +69,17 @@ private:
 uint64_t fnv1a(const void* data, size_t size, uint64_t h) {
     const auto* p = static_cast<const unsigned char*>(data);
     for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
+    return h;
+}
+
+uint64_t fnv1a_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(SourceLoc{path, 0, 0}, "cannot open");
+    uint64_t h = fnv1a(nullptr, 0);
+    std::vector<char> piece(1 << 16);
+    while (in.read(piece.data(), static_cast<std::streamsize>(piece.size())) || in.gcount() > 0)
+        h = fnv1a(piece.data(), static_cast<size_t>(in.gcount()), h);
+    if (in.bad()) throw Error(SourceLoc{path, 0, 0}, "read error");
     return h;
 }
 
