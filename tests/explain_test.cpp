@@ -147,7 +147,7 @@ TEST(Explain, RayThroughAGlassSlabHasTheHandWorkedTree) {
     EXPECT_TRUE(eye.hit.front_face);
     EXPECT_TRUE(eye.entering);
     EXPECT_EQ(scene->material_names[eye.hit.material], "glass");
-    EXPECT_EQ(scene->shape_info[scene->shape_of(eye.hit)].kind, "polygon");
+    EXPECT_EQ(scene->shape_info[scene->shape_of(eye.hit)].kind, ShapeDesc::Kind::Polygon);
     EXPECT_EQ(scene->shape_of(eye.hit), 0);
     ASSERT_EQ(eye.children.size(), 1u);
 

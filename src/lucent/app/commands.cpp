@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -172,9 +173,11 @@ int run_info(const std::string& path) {
                                             [](const MeshInstance& i) { return i.moving; });
     // Materials nothing refers to are worth a warning: usually a misspelt name.
     std::vector<int> uses(desc.materials.size(), 0);
+    std::unordered_map<std::string, size_t> by_name;
+    for (size_t m = 0; m < desc.materials.size(); ++m) by_name.emplace(desc.materials[m].name, m);
     for (const ShapeDesc& d : desc.shapes)
-        for (size_t m = 0; m < desc.materials.size(); ++m)
-            if (desc.materials[m].name == d.material) ++uses[m];
+        if (auto it = by_name.find(d.material); it != by_name.end()) ++uses[it->second];
+    for (const PolygonListDesc::Entry& e : desc.polygons.entries) ++uses[e.material];
     for (size_t m = 0; m < desc.materials.size(); ++m)
         if (uses[m] == 0)
             warnings.push_back(desc.materials[m].loc.to_string() + ": warning: material '" +
@@ -369,7 +372,7 @@ int run_render(const RenderArgs& args) {
         if (!args.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         auto t_build = std::chrono::steady_clock::now();
-        scene = build_scene(desc, accel_kind(args.accel));
+        scene = build_scene(std::move(desc), accel_kind(args.accel));
         build_seconds = seconds_since(t_build);
         if (!args.quiet)
             for (const std::string& w : scene->warnings) std::fprintf(stderr, "%s\n", w.c_str());

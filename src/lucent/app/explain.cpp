@@ -40,10 +40,7 @@ std::string jnum(float v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) :
 std::string shape_name(const Scene& scene, const SurfaceHit& hit) {
     int shape = scene.shape_of(hit);
     if (shape < 0 || shape >= int(scene.shape_info.size())) return "a shape";
-    const ShapeInfo& info = scene.shape_info[shape];
-    std::string name = info.kind + " at " + info.loc.to_string();
-    if (!info.file.empty()) name += " (" + info.file + ")";
-    return name;
+    return scene.shape_name(shape);
 }
 
 std::string material_name(const Scene& scene, int material) {
@@ -413,7 +410,7 @@ int run_explain(const ExplainArgs& args) {
     try {
         std::vector<std::string> warnings;
         SceneDesc desc = load_scene_as_rendered(args.render, &warnings);
-        scene = build_scene(desc, accel_kind(args.render.accel));
+        scene = build_scene(std::move(desc), accel_kind(args.render.accel));
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return kExitBadInput;

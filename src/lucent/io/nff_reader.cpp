@@ -5,6 +5,8 @@
 #include "lucent/io/nff_reader.h"
 
 #include <cerrno>
+#include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstdlib>
 #include <string_view>
@@ -77,6 +79,14 @@ bool is_command(std::string_view w) {
 
 bool parse_float(std::string_view w, float* out) {
     if (w.empty() || w.size() > 64) return false;
+    // from_chars rounds as strtof does; what it refuses ('+2', hex, underflow) strtof decides.
+    float fast;
+    auto [ptr, ec] = std::from_chars(w.data(), w.data() + w.size(), fast);
+    if (ec == std::errc() && ptr == w.data() + w.size()) {
+        if (!std::isfinite(fast)) return false;
+        *out = fast;
+        return true;
+    }
     char buf[65];
     w.copy(buf, w.size());
     buf[w.size()] = '\0';
@@ -97,6 +107,13 @@ public:
         m_desc.settings.max_depth = 5;     // SPD: five levels, counting the eye ray
         m_desc.settings.min_weight = 0;    // SPD forbids ray-tree pruning
         m_desc.settings.spd_rules = true;
+        // As many polygons as the text could hold ("p 3" and three points of "0 0 0" take 22
+        // bytes): doubling would hold up to three times the list while it is copied, and the
+        // pages reserved beyond what is read are never touched, so they take no memory.
+        if (text.size() > (1 << 20)) {
+            m_desc.polygons.points.reserve(text.size() / 7);
+            m_desc.polygons.entries.reserve(text.size() / 22);
+        }
     }
 
     SceneDesc parse() {
@@ -258,22 +275,26 @@ private:
         if (t > 0 && m.ior == 0)
             fail(m_cmd, "transmitting material (T > 0) with index of refraction 0");
         m_desc.materials.push_back(m);
-        m_material = m.name;
+        m_material = static_cast<int>(m_desc.materials.size()) - 1;
     }
 
-    ShapeDesc begin_shape(ShapeDesc::Kind kind) {
-        if (m_material.empty()) {
-            // Shapes before any 'f' get readnff's default: white, diffuse.
+    // The current material's index; shapes before any 'f' get readnff's default: white, diffuse.
+    int current_material() {
+        if (m_material < 0) {
             MaterialDesc m;
             m.name = "f@default";
             m.loc = m_lex.loc(m_cmd.line);
             m.two_sided = false;
             m_desc.materials.push_back(m);
-            m_material = m.name;
+            m_material = static_cast<int>(m_desc.materials.size()) - 1;
         }
+        return m_material;
+    }
+
+    ShapeDesc begin_shape(ShapeDesc::Kind kind) {
         ShapeDesc s;
         s.kind = kind;
-        s.material = m_material;
+        s.material = m_desc.materials[current_material()].name;
         s.loc = m_lex.loc(m_cmd.line);
         return s;
     }
@@ -295,8 +316,9 @@ private:
         m_desc.shapes.push_back(std::move(s));
     }
 
+    // Polygons go to the compact list, not a ShapeDesc each: SPD's big scenes are all polygons.
     void parse_polygon(bool patch) {
-        ShapeDesc s = begin_shape(patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon);
+        int material = current_material();
         Token count_token = m_lex.peek();
         float n = read_float("vertex count");
         if (n != std::floor(n) || n < 0 || n > 1e7f)
@@ -305,20 +327,37 @@ private:
         if (n < 3)
             fail(count_token, fmt::format("{} needs at least 3 vertices, got {}",
                                           patch ? "patch" : "polygon", static_cast<int>(n)));
-        for (int i = 0; i < static_cast<int>(n); ++i) {
-            s.points.push_back(read_point("vertex"));
+        PolygonListDesc& list = m_desc.polygons;
+        auto count = static_cast<uint32_t>(n);
+        if (list.points.size() + count > UINT32_MAX)
+            fail(m_cmd, "more than 2^32 polygon vertices in one file");
+        PolygonListDesc::Entry e;
+        e.first = static_cast<uint32_t>(list.points.size());
+        e.count = count;
+        e.patch = patch;
+        e.material = material;
+        e.line = m_cmd.line;
+        e.shapes_before = static_cast<uint32_t>(m_desc.shapes.size());
+        if (patch && list.normals.empty()) {
+            list.normals.reserve(list.points.capacity());
+            list.normals.resize(list.points.size());
+        }
+        for (uint32_t i = 0; i < count; ++i) {
+            list.points.push_back(read_point("vertex"));
             if (patch) {
                 Point3f nn = read_point("vertex normal");
-                s.normals.emplace_back(nn.x, nn.y, nn.z);
+                list.normals.emplace_back(nn.x, nn.y, nn.z);
+            } else if (!list.normals.empty()) {
+                list.normals.emplace_back(0, 0, 0);
             }
         }
-        m_desc.shapes.push_back(std::move(s));
+        list.entries.push_back(e);
     }
 
     Lexer m_lex;
     SceneDesc m_desc;
     Token m_cmd;
-    std::string m_material;
+    int m_material = -1;  ///< Index into m_desc.materials of the last 'f'; -1 before any.
     std::vector<bool> m_light_coloured;
     NffColors m_colors;
     bool m_have_view = false;

@@ -257,13 +257,15 @@ TEST(NffReader, CommandSpreadOverLines) {
 
 TEST(NffReader, PolygonOfThreeVerticesBecomesATriangle) {
     SceneDesc d = parse_nff(kView + "p 3\n0 0 0\n1 0 0\n0 1 0\n", "t.nff");
-    ASSERT_EQ(d.shapes.size(), 1u);
-    const ShapeDesc& s = d.shapes[0];
-    EXPECT_EQ(s.kind, ShapeDesc::Kind::Polygon);
-    ASSERT_EQ(s.points.size(), 3u);
-    expect_point(s.points[1], 1, 0, 0);
-    expect_point(s.points[2], 0, 1, 0);
-    EXPECT_TRUE(s.normals.empty());
+    EXPECT_TRUE(d.shapes.empty());
+    ASSERT_EQ(d.polygons.size(), 1u);
+    const PolygonListDesc::Entry& e = d.polygons.entries[0];
+    EXPECT_FALSE(e.patch);
+    ASSERT_EQ(e.count, 3u);
+    EXPECT_EQ(e.line, 8);
+    expect_point(d.polygons.points[e.first + 1], 1, 0, 0);
+    expect_point(d.polygons.points[e.first + 2], 0, 1, 0);
+    EXPECT_TRUE(d.polygons.normals.empty());
     auto scene = build_scene(d);
     EXPECT_EQ(scene->shapes.triangle_count(), 1u);
     EXPECT_EQ(scene->shapes.polygons.size(), 0u);
@@ -274,12 +276,13 @@ TEST(NffReader, PolygonOfFourOrMoreVertices) {
                                 "p 4\n12 12 -0.5\n-12 12 -0.5\n-12 -12 -0.5\n12 -12 -0.5\n"
                                 "p 5 0 0 0 2 0 0 2 1 0 1 2 0 0 1 0\n",
                             "t.nff");
-    ASSERT_EQ(d.shapes.size(), 2u);
-    ASSERT_EQ(d.shapes[0].points.size(), 4u);
-    expect_point(d.shapes[0].points[3], 12, -12, -0.5f);
-    ASSERT_EQ(d.shapes[1].points.size(), 5u);
-    expect_point(d.shapes[1].points[3], 1, 2, 0);
-    EXPECT_EQ(d.shapes[1].loc.line, 13);
+    ASSERT_EQ(d.polygons.size(), 2u);
+    const auto& e = d.polygons.entries;
+    ASSERT_EQ(e[0].count, 4u);
+    expect_point(d.polygons.points[e[0].first + 3], 12, -12, -0.5f);
+    ASSERT_EQ(e[1].count, 5u);
+    expect_point(d.polygons.points[e[1].first + 3], 1, 2, 0);
+    EXPECT_EQ(e[1].line, 13);
     auto scene = build_scene(d);
     EXPECT_EQ(scene->shapes.polygons.size(), 2u);
 }
@@ -287,17 +290,102 @@ TEST(NffReader, PolygonOfFourOrMoreVertices) {
 TEST(NffReader, PatchHasANormalPerVertex) {
     SceneDesc d =
         parse_nff(kView + "pp 3\n0 0 0 0 0 1\n1 0 0 0 0.6 0.8\n0 1 0 0.6 0 0.8\n", "t.nff");
-    ASSERT_EQ(d.shapes.size(), 1u);
-    const ShapeDesc& s = d.shapes[0];
-    EXPECT_EQ(s.kind, ShapeDesc::Kind::Patch);
-    ASSERT_EQ(s.points.size(), 3u);
-    ASSERT_EQ(s.normals.size(), 3u);
-    expect_point(s.points[1], 1, 0, 0);
-    EXPECT_FLOAT_EQ(s.normals[1].y, 0.6f);
-    EXPECT_FLOAT_EQ(s.normals[2].x, 0.6f);
-    EXPECT_FLOAT_EQ(s.normals[2].z, 0.8f);
+    ASSERT_EQ(d.polygons.size(), 1u);
+    const PolygonListDesc::Entry& e = d.polygons.entries[0];
+    EXPECT_TRUE(e.patch);
+    ASSERT_EQ(e.count, 3u);
+    ASSERT_EQ(d.polygons.normals.size(), d.polygons.points.size());
+    expect_point(d.polygons.points[e.first + 1], 1, 0, 0);
+    EXPECT_FLOAT_EQ(d.polygons.normals[e.first + 1].y, 0.6f);
+    EXPECT_FLOAT_EQ(d.polygons.normals[e.first + 2].x, 0.6f);
+    EXPECT_FLOAT_EQ(d.polygons.normals[e.first + 2].z, 0.8f);
     auto scene = build_scene(d);
     EXPECT_EQ(scene->shapes.triangle_count(), 1u);
+}
+
+// The compact list against the ShapeDescs it replaces: the same triangles, normals, materials
+// and shape order (which explain and the object-id image number by), and the same lines.
+TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
+    const std::string text = kView +
+                             "f 1 0 0 1 0 1 0 0\n"
+                             "p 3 0 0 -5 1 0 -5 0 1 -5\n"                  // line 9
+                             "s 0 0 -9 1\n"                                 // line 10
+                             "pp 4 0 0 -6 0 0 1 2 0 -6 0 0.6 0.8 2 2 -6 0 0 1 0 2 -6 0.6 0 0.8\n"
+                             "f 0 1 0 1 0 1 0 0\n"
+                             "p 4 -3 -3 -7 3 -3 -7 3 3 -7 -3 3 -7\n"        // line 13
+                             "p 3 0 0 -4 -1 0 -4 0 -1 -4\n";                // line 14
+    SceneDesc compact = parse_nff(text, "t.nff");
+    ASSERT_EQ(compact.polygons.size(), 4u);
+    ASSERT_EQ(compact.shapes.size(), 1u);
+    // The same scene written as one ShapeDesc per polygon, in the file's order.
+    SceneDesc loose = compact;
+    loose.polygons = {};
+    loose.shapes.clear();
+    const PolygonListDesc& list = compact.polygons;
+    size_t shapes = 0;
+    for (const PolygonListDesc::Entry& e : list.entries) {
+        while (shapes < e.shapes_before) loose.shapes.push_back(compact.shapes[shapes++]);
+        ShapeDesc s;
+        s.kind = e.patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon;
+        s.material = compact.materials[e.material].name;
+        s.loc = SourceLoc{"t.nff", e.line, 0};
+        s.points.assign(list.points.begin() + e.first, list.points.begin() + e.first + e.count);
+        if (e.patch)
+            s.normals.assign(list.normals.begin() + e.first,
+                             list.normals.begin() + e.first + e.count);
+        loose.shapes.push_back(s);
+    }
+    while (shapes < compact.shapes.size()) loose.shapes.push_back(compact.shapes[shapes++]);
+    EXPECT_EQ(list.entries[0].line, 9);
+    EXPECT_EQ(list.entries[2].line, 13);
+    EXPECT_EQ(list.entries[3].material, 1);
+    auto a = build_scene(compact), b = build_scene(loose);
+    const ShapeSet &sa = a->shapes, &sb = b->shapes;
+    ASSERT_EQ(sa.meshes.size(), sb.meshes.size());
+    for (size_t m = 0; m < sa.meshes.size(); ++m) {
+        const TriangleMesh &ma = sa.meshes[m], &mb = sb.meshes[m];
+        ASSERT_EQ(ma.triangle_count(), mb.triangle_count());
+        EXPECT_EQ(ma.normals.size(), mb.normals.size());
+        for (size_t t = 0; t < ma.triangle_count(); ++t) {
+            EXPECT_EQ(ma.material_of(t), mb.material_of(t));
+            for (int k = 0; k < 3; ++k) {
+                EXPECT_EQ(ma.vertex(t, k), mb.vertex(t, k));
+                if (ma.normals.empty()) continue;
+                const Normal3f &na = ma.normals[ma.indices[3 * t + k]],
+                               &nb = mb.normals[mb.indices[3 * t + k]];
+                EXPECT_TRUE(na.x == nb.x && na.y == nb.y && na.z == nb.z);
+            }
+            EXPECT_EQ(a->origins.mesh_triangles[m][t], b->origins.mesh_triangles[m][t]);
+        }
+    }
+    ASSERT_EQ(sa.polygons.size(), 1u);
+    EXPECT_EQ(sa.polygons[0].material, sb.polygons[0].material);
+    EXPECT_EQ(sa.polygon_vertices, sb.polygon_vertices);
+    EXPECT_EQ(a->origins.spheres, b->origins.spheres);
+    EXPECT_EQ(a->origins.polygons, b->origins.polygons);
+    ASSERT_EQ(a->shape_info.size(), 5u);
+    ASSERT_EQ(b->shape_info.size(), 5u);
+    for (int i = 0; i < 5; ++i) EXPECT_EQ(a->shape_name(i), b->shape_name(i));
+    EXPECT_EQ(a->shape_name(1), "sphere at t.nff:10");
+    EXPECT_EQ(a->shape_name(2), "patch at t.nff:11");
+    EXPECT_EQ(a->shape_name(4), "polygon at t.nff:14");
+}
+
+TEST(NffReaderErrors, PolygonErrorsNameTheirLine) {
+    auto build_error = [](const std::string& text) {
+        try {
+            build_scene(parse_nff(text, "t.nff"));
+        } catch (const Error& e) {
+            return e;
+        }
+        return Error("no error");
+    };
+    Error flat = build_error(kView + "p 3 0 0 0 1 0 0 0 1 0\np 3 0 0 0 1 1 1 2 2 2\n");
+    EXPECT_EQ(flat.loc().to_string(), "t.nff:9");
+    EXPECT_TRUE(contains(flat.message(), "polygon has zero area")) << flat.message();
+    Error normal = build_error(kView + "s 0 0 0 1\npp 3 0 0 0 0 0 1 1 0 0 0 0 0 0 1 0 0 0 1\n");
+    EXPECT_EQ(normal.loc().to_string(), "t.nff:9");
+    EXPECT_TRUE(contains(normal.message(), "patch vertex normal is zero")) << normal.message();
 }
 
 TEST(NffReader, CommentsAreIgnored) {
@@ -339,14 +427,11 @@ TEST(NffReader, WindowsLineEndingsKeepLineNumbers) {
 TEST(NffReader, ReadsBallsS2) {
     std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/balls-s2.nff";
     SceneDesc d = read_nff(path, NffColors::Linear);
-    size_t spheres = 0, polygons = 0;
-    for (const ShapeDesc& s : d.shapes) {
-        spheres += s.kind == ShapeDesc::Kind::Sphere;
-        polygons += s.kind == ShapeDesc::Kind::Polygon;
-    }
+    size_t spheres = 0;
+    for (const ShapeDesc& s : d.shapes) spheres += s.kind == ShapeDesc::Kind::Sphere;
     EXPECT_EQ(spheres, 91u);
-    EXPECT_EQ(polygons, 1u);
-    EXPECT_EQ(d.shapes.size(), 92u);
+    EXPECT_EQ(d.polygons.size(), 1u);
+    EXPECT_EQ(d.shapes.size(), 91u);
     EXPECT_EQ(d.lights.size(), 3u);
     EXPECT_EQ(d.camera.width, 512);
     EXPECT_FLOAT_EQ(d.camera.fov, 45);

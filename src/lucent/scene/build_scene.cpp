@@ -2,6 +2,7 @@
 // Turns a validated SceneDesc into per-kind shape arrays, material and light tables.
 #include "lucent/scene/build_scene.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <set>
@@ -211,7 +212,8 @@ void add_emitter_lights(Scene& scene) {
         int shape = i < origins.size() ? origins[i] : -1;
         if (shape < 0) return std::string("emitting triangles");
         const ShapeInfo& info = scene.shape_info[shape];
-        return "emitting " + info.kind + " at " + info.loc.to_string();
+        return "emitting " + std::string(shape_kind_name(info.kind, info.light)) + " at " +
+               scene.shape_loc(shape).to_string();
     };
     for (size_t i = 0; i < s.spheres.size(); ++i) {
         const Sphere& sphere = s.spheres[i];
@@ -609,6 +611,25 @@ struct LooseTriangles {
     TriangleMesh flat, smooth;
     std::vector<int> flat_origins, smooth_origins;  // Scene::shape_info index per triangle
 
+    /// Room for the list's triangles, so that the arrays do not grow by doubling (up to twice
+    /// the memory, and three times while they are copied).
+    void reserve(const PolygonListDesc& list) {
+        size_t flat_triangles = 0, smooth_triangles = 0;
+        for (const PolygonListDesc::Entry& e : list.entries) {
+            if (e.patch) smooth_triangles += e.count - 2;
+            else if (e.count == 3) ++flat_triangles;
+        }
+        auto room = [](TriangleMesh& m, std::vector<int>& origins, size_t n, bool smooth) {
+            m.positions.reserve(3 * n);
+            if (smooth) m.normals.reserve(3 * n);
+            m.indices.reserve(3 * n);
+            m.materials.reserve(n);
+            origins.reserve(n);
+        };
+        room(flat, flat_origins, flat_triangles, false);
+        room(smooth, smooth_origins, smooth_triangles, true);
+    }
+
     void add(const Point3f& a, const Point3f& b, const Point3f& c, const Normal3f* normals,
              int material) {
         TriangleMesh& m = normals ? smooth : flat;
@@ -723,18 +744,51 @@ void build_moving_sphere(const ShapeDesc& d, int material, ShapeSet& s) {
     s.moving_spheres.push_back(sphere);
 }
 
-const char* shape_kind_name(ShapeDesc::Kind kind) {
-    switch (kind) {
-        case ShapeDesc::Kind::Sphere: return "sphere";
-        case ShapeDesc::Kind::Plane: return "plane";
-        case ShapeDesc::Kind::Polygon: return "polygon";
-        case ShapeDesc::Kind::Patch: return "patch";
-        case ShapeDesc::Kind::Triangle: return "triangle";
-        case ShapeDesc::Kind::Cone: return "cone";
-        case ShapeDesc::Kind::Mesh: return "mesh";
-        case ShapeDesc::Kind::Disk: return "disk";
+// A polygon of points[first, first + count) (count >= 3): a triangle goes to the loose triangles
+// (the faster watertight test, keeping NFF's counter-clockwise front), others to s.polygons.
+void build_polygon(const std::vector<Point3f>& points, uint32_t first, uint32_t count,
+                   int material, const SourceLoc& loc, ShapeSet& s, LooseTriangles& loose) {
+    const Point3f* p = &points[first];
+    for (uint32_t i = 0; i < count; ++i) check(finite(p[i]), loc, "vertex is not a finite number");
+    Polygon poly;
+    check(make_polygon(points, first, count, material, &poly), loc,
+          "polygon has zero area (its vertices are collinear or repeated)");
+    if (count == 3) {
+        loose.add(p[0], p[1], p[2], nullptr, material);
+        return;
     }
-    return "shape";
+    poly.first = static_cast<uint32_t>(s.polygon_vertices.size());
+    s.polygon_vertices.insert(s.polygon_vertices.end(), p, p + count);
+    s.polygons.push_back(poly);
+}
+
+// A patch: the polygon points[first, first + count) with a normal per point, split into smooth
+// triangles.
+void build_patch(const std::vector<Point3f>& points, const std::vector<Normal3f>& normals,
+                 uint32_t first, uint32_t count, int material, const SourceLoc& loc,
+                 LooseTriangles& loose) {
+    const Point3f* p = &points[first];
+    for (uint32_t i = 0; i < count; ++i) check(finite(p[i]), loc, "vertex is not a finite number");
+    Normal3f unit[3];
+    std::vector<Normal3f> many;
+    Normal3f* n = count <= 3 ? unit : (many.resize(count), many.data());
+    for (uint32_t i = 0; i < count; ++i) {
+        const Normal3f& given = normals[first + i];
+        check(finite(given) && length(given) > 0, loc, "patch vertex normal is zero or not finite");
+        n[i] = normalize(given);
+    }
+    Polygon poly;
+    check(make_polygon(points, first, count, material, &poly), loc,
+          "patch has zero area (its vertices are collinear or repeated)");
+    if (count == 3) {
+        loose.add(p[0], p[1], p[2], n, material);  // what triangulate gives three points
+        return;
+    }
+    std::vector<Point3f> outline(p, p + count);
+    for (const auto& tri : triangulate(outline, poly.normal)) {
+        Normal3f corner[3] = {n[tri[0]], n[tri[1]], n[tri[2]]};
+        loose.add(p[tri[0]], p[tri[1]], p[tri[2]], corner, material);
+    }
 }
 
 void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangles& loose,
@@ -775,44 +829,20 @@ void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangl
             break;
         }
         case Kind::Triangle:
-        case Kind::Polygon: {
+        case Kind::Polygon:
             check(d.points.size() >= 3, d.loc,
                   fmt::format("polygon needs at least 3 vertices, got {}", d.points.size()));
-            auto first = static_cast<uint32_t>(s.polygon_vertices.size());
-            s.polygon_vertices.insert(s.polygon_vertices.end(), d.points.begin(), d.points.end());
-            Polygon poly;
-            bool ok = make_polygon(s.polygon_vertices, first,
-                                   static_cast<uint32_t>(d.points.size()), material, &poly);
-            if (!ok) s.polygon_vertices.resize(first);
-            check(ok, d.loc, "polygon has zero area (its vertices are collinear or repeated)");
-            if (d.points.size() == 3) {
-                // Triangles take the faster watertight test; keep NFF's counter-clockwise front.
-                s.polygon_vertices.resize(first);
-                loose.add(d.points[0], d.points[1], d.points[2], nullptr, material);
-            } else {
-                s.polygons.push_back(poly);
-            }
+            build_polygon(d.points, 0, static_cast<uint32_t>(d.points.size()), material, d.loc, s,
+                          loose);
             break;
-        }
-        case Kind::Patch: {
+        case Kind::Patch:
             check(d.points.size() >= 3, d.loc,
                   fmt::format("patch needs at least 3 vertices, got {}", d.points.size()));
             check(d.normals.size() == d.points.size(), d.loc,
                   "patch needs one normal per vertex");
-            std::vector<Normal3f> normals;
-            for (const Normal3f& n : d.normals) {
-                check(finite(n) && length(n) > 0, d.loc, "patch vertex normal is zero or not finite");
-                normals.push_back(normalize(n));
-            }
-            Polygon poly;
-            check(make_polygon(d.points, 0, static_cast<uint32_t>(d.points.size()), material, &poly),
-                  d.loc, "patch has zero area (its vertices are collinear or repeated)");
-            for (const auto& tri : triangulate(d.points, poly.normal)) {
-                Normal3f n[3] = {normals[tri[0]], normals[tri[1]], normals[tri[2]]};
-                loose.add(d.points[tri[0]], d.points[tri[1]], d.points[tri[2]], n, material);
-            }
+            build_patch(d.points, d.normals, 0, static_cast<uint32_t>(d.points.size()), material,
+                        d.loc, loose);
             break;
-        }
         case Kind::Disk: {
             check(finite(d.center) && finite(d.normal) && std::isfinite(d.radius) &&
                       std::isfinite(d.inner_radius),
@@ -940,7 +970,10 @@ Environment build_environment(const SceneDesc& desc, std::vector<Light>& lights,
     return Environment();
 }
 
-std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
+namespace {
+
+// Everything but the accelerator, whose memory is checked here; build_scene adds it.
+std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel) {
     auto scene = std::make_unique<Scene>();
     scene->camera = build_camera(desc.camera);
     scene->background = desc.background;
@@ -998,12 +1031,19 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
                      scene->warnings);
     ShapeOrigins& origins = scene->origins;
     const ShapeSet& set = scene->shapes;
+    // Files named by shape_info, each once (almost always one: the scene's).
+    auto file_index = [&](const std::string& file) {
+        std::vector<std::string>& files = scene->files;
+        for (size_t i = files.size(); i-- > 0;)
+            if (files[i] == file) return static_cast<uint32_t>(i);
+        files.push_back(file);
+        return static_cast<uint32_t>(files.size() - 1);
+    };
     // Which described shape each new primitive came from: the arrays only grow, so what a
     // shape added is what lies past the last recorded origin.
-    auto build_and_record = [&](const ShapeDesc& d, int material, const std::string& kind) {
-        build_shape(d, material, scene->shapes, loose, meshes);
+    auto record = [&](ShapeDesc::Kind kind, bool light, uint32_t file, int line, int mesh_file) {
         int index = static_cast<int>(scene->shape_info.size());
-        scene->shape_info.push_back(ShapeInfo{kind, d.loc, d.file});
+        scene->shape_info.push_back(ShapeInfo{kind, light, line, file, mesh_file});
         origins.spheres.resize(set.spheres.size(), index);
         origins.moving_spheres.resize(set.moving_spheres.size(), index);
         origins.planes.resize(set.planes.size(), index);
@@ -1014,17 +1054,50 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
         loose.flat_origins.resize(loose.flat.triangle_count(), index);
         loose.smooth_origins.resize(loose.smooth.triangle_count(), index);
     };
-    for (const ShapeDesc& d : desc.shapes) {
+    auto build_and_record = [&](const ShapeDesc& d, int material, bool light) {
+        build_shape(d, material, scene->shapes, loose, meshes);
+        record(d.kind, light, file_index(d.loc.file), d.loc.line,
+               d.file.empty() ? -1 : static_cast<int>(file_index(d.file)));
+    };
+    // The compact polygon list, interleaved with the shapes in the order they were read.
+    const PolygonListDesc& list = desc.polygons;
+    loose.reserve(list);
+    SourceLoc list_loc{desc.source, 0, 0};
+    const uint32_t list_file = list.empty() ? 0 : file_index(desc.source);
+    scene->shape_info.reserve(desc.shapes.size() + list.size() + light_shapes.size());
+    size_t next = 0;
+    auto build_list_until = [&](size_t shapes_before) {
+        for (; next < list.size() && list.entries[next].shapes_before <= shapes_before; ++next) {
+            const PolygonListDesc::Entry& e = list.entries[next];
+            list_loc.line = e.line;
+            check(e.material >= 0 && size_t(e.material) < desc.materials.size(), list_loc,
+                  fmt::format("unknown material #{}", e.material));
+            check(e.count >= 3 && size_t(e.first) + e.count <= list.points.size() &&
+                      (!e.patch || list.normals.size() == list.points.size()),
+                  list_loc, "polygon's vertices are missing");
+            if (e.patch)
+                build_patch(list.points, list.normals, e.first, e.count, e.material, list_loc,
+                            loose);
+            else
+                build_polygon(list.points, e.first, e.count, e.material, list_loc,
+                              scene->shapes, loose);
+            record(e.patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon, false, list_file,
+                   e.line, -1);
+        }
+    };
+    for (size_t i = 0; i < desc.shapes.size(); ++i) {
+        build_list_until(i);
+        const ShapeDesc& d = desc.shapes[i];
         int material = -1;  // a mesh without one keeps its file's materials
         if (!(d.kind == ShapeDesc::Kind::Mesh && d.material.empty())) {
             auto it = material_index.find(d.material);
             check(it != material_index.end(), d.loc, "unknown material '" + d.material + "'");
             material = it->second;
         }
-        build_and_record(d, material, shape_kind_name(d.kind));
+        build_and_record(d, material, false);
     }
-    for (const auto& [d, material] : light_shapes)
-        build_and_record(d, material, shape_kind_name(d.kind) + std::string(" light"));
+    build_list_until(desc.shapes.size());
+    for (const auto& [d, material] : light_shapes) build_and_record(d, material, true);
     // After the meshes: their MTL materials are appended to the scene's.
     for (const Material& m : scene->materials) {
         scene->has_transmissive |= m.is_transmissive();
@@ -1033,6 +1106,12 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
     for (TriangleMesh* m : {&loose.flat, &loose.smooth}) {
         if (m->indices.empty()) continue;
         m->name = m == &loose.flat ? "triangles" : "patches";
+        // One material for all (SPD's mountain): no table of them.
+        if (std::all_of(m->materials.begin(), m->materials.end(),
+                        [&](int id) { return id == m->materials[0]; })) {
+            m->material = m->materials[0];
+            m->materials = {};
+        }
         uint32_t mesh = scene->shapes.add_mesh(std::move(*m));
         origins.instances.push_back(-1);  // the triangles are told apart one by one
         origins.mesh_triangles.resize(scene->shapes.meshes.size());
@@ -1071,6 +1150,20 @@ std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
                      fmt::format("building the BVH over {} primitives", primitives),
                      meshes + bvh_bytes(primitives, largest));
     }
+    return scene;
+}
+
+}  // namespace
+
+std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel) {
+    auto scene = build_scene_shapes(desc, accel);
+    scene->accel = make_accel(scene->shapes, accel);
+    return scene;
+}
+
+std::unique_ptr<Scene> build_scene(SceneDesc&& desc, AccelKind accel) {
+    auto scene = build_scene_shapes(desc, accel);
+    desc.polygons = {};  // in the scene's meshes now: freed before the tree is built
     scene->accel = make_accel(scene->shapes, accel);
     return scene;
 }

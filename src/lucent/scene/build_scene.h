@@ -21,4 +21,7 @@ Bounds3f shape_set_bounds(const ShapeSet& shapes);
 /// Checks every entity (throwing Error at its SourceLoc) and builds the runtime scene.
 std::unique_ptr<Scene> build_scene(const SceneDesc& desc, AccelKind accel = AccelKind::Bvh);
 
+/// build_scene, freeing desc's polygon list before the accelerator is built (a lower peak).
+std::unique_ptr<Scene> build_scene(SceneDesc&& desc, AccelKind accel = AccelKind::Bvh);
+
 }  // namespace lucent

@@ -76,6 +76,33 @@ int Scene::shape_of(const SurfaceHit& hit) const {
     }
 }
 
+const char* shape_kind_name(ShapeDesc::Kind kind, bool light) {
+    switch (kind) {
+        case ShapeDesc::Kind::Sphere: return light ? "sphere light" : "sphere";
+        case ShapeDesc::Kind::Plane: return light ? "plane light" : "plane";
+        case ShapeDesc::Kind::Polygon: return light ? "polygon light" : "polygon";
+        case ShapeDesc::Kind::Patch: return light ? "patch light" : "patch";
+        case ShapeDesc::Kind::Triangle: return light ? "triangle light" : "triangle";
+        case ShapeDesc::Kind::Cone: return light ? "cone light" : "cone";
+        case ShapeDesc::Kind::Mesh: return light ? "mesh light" : "mesh";
+        case ShapeDesc::Kind::Disk: return light ? "disk light" : "disk";
+    }
+    return "shape";
+}
+
+SourceLoc Scene::shape_loc(int shape) const {
+    const ShapeInfo& info = shape_info[shape];
+    return SourceLoc{files[info.file], info.line, 0};
+}
+
+std::string Scene::shape_name(int shape) const {
+    const ShapeInfo& info = shape_info[shape];
+    std::string name =
+        std::string(shape_kind_name(info.kind, info.light)) + " at " + shape_loc(shape).to_string();
+    if (info.mesh_file >= 0) name += " (" + files[info.mesh_file] + ")";
+    return name;
+}
+
 Color Scene::escaped(const Vector3f& d) const {
     Color L = environment.radiance(d);
     for (int i : distant_disks) {

@@ -18,12 +18,18 @@
 
 namespace lucent {
 
-/// Where a shape of the runtime scene was described: its kind and file:line (and mesh file).
+/// Where a shape of the runtime scene was described, in 16 bytes (a big NFF file has one per
+/// polygon): its kind, and its file:line (and mesh file) as indices into Scene::files.
 struct ShapeInfo {
-    std::string kind;
-    SourceLoc loc;
-    std::string file;
+    ShapeDesc::Kind kind = ShapeDesc::Kind::Sphere;
+    bool light = false;  ///< A visible area light's shape.
+    int line = 0;
+    uint32_t file = 0;   ///< The scene file it was written in.
+    int mesh_file = -1;  ///< The mesh file it places, or -1.
 };
+
+/// "polygon", "sphere light", ...: a shape's kind as reports name it.
+const char* shape_kind_name(ShapeDesc::Kind kind, bool light);
 
 /// For each runtime primitive, the index into Scene::shape_info of the shape it came from.
 struct ShapeOrigins {
@@ -59,6 +65,7 @@ struct Scene {
     std::vector<std::string> warnings;  ///< Found while building (unsupported mesh-file fields).
     std::unique_ptr<Accel> accel;
     std::vector<ShapeInfo> shape_info;        ///< The described shapes, then visible lights'.
+    std::vector<std::string> files;           ///< The files shape_info names.
     ShapeOrigins origins;
     std::vector<std::string> material_names;  ///< One per material (files' as FILE:NAME).
     std::vector<std::string> light_names;     ///< One per light: its kind and file:line.
@@ -82,6 +89,10 @@ struct Scene {
 
     /// The index into shape_info of the shape the hit is on; -1 if unknown.
     int shape_of(const SurfaceHit& hit) const;
+    /// Where shape_info[shape] was described.
+    SourceLoc shape_loc(int shape) const;
+    /// "KIND at FILE:LINE", then " (MESH FILE)" for a mesh.
+    std::string shape_name(int shape) const;
 
     /// Where textures are looked up at a hit: the point, normal and the shape's uv.
     TexCoord tex_coord(const SurfaceHit& hit) const;

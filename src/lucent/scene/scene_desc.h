@@ -3,6 +3,7 @@
 // into the runtime Scene. Every entity remembers where in which file it was written.
 #pragma once
 
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -130,7 +131,7 @@ struct EnvironmentDesc {
 };
 
 struct ShapeDesc {
-    enum class Kind { Sphere, Plane, Polygon, Patch, Triangle, Cone, Mesh, Disk };
+    enum class Kind : uint8_t { Sphere, Plane, Polygon, Patch, Triangle, Cone, Mesh, Disk };
     Kind kind = Kind::Sphere;
     std::string material;
     Transform world_from_object;  ///< Placement (composed through groups); at time 0 if moving.
@@ -148,6 +149,27 @@ struct ShapeDesc {
     Point3f base, apex;              ///< Cone.
     float base_radius = 1, apex_radius = 1;  ///< Cone (both negative: visible from inside).
     SourceLoc loc;
+};
+
+/// Polygons and patches read one by one (NFF's p and pp), kept as compactly as a mesh: a
+/// ShapeDesc each would cost a kilobyte. build_scene checks and places them in the file's
+/// order: each one before desc.shapes[shapes_before].
+struct PolygonListDesc {
+    struct Entry {
+        uint32_t first = 0;          ///< Its first point in `points`.
+        uint32_t count : 31 = 0;     ///< Its points.
+        uint32_t patch : 1 = 0;      ///< Smooth: normals[first, first + count) are its normals.
+        int material = 0;            ///< Index into SceneDesc::materials.
+        int line = 0;                ///< Its command's line in SceneDesc::source.
+        uint32_t shapes_before = 0;  ///< How many ShapeDescs were read before it.
+    };
+    std::vector<Entry> entries;
+    std::vector<Point3f> points;
+    /// Empty while there are no patches, then one per point (zero for flat polygons' points).
+    std::vector<Normal3f> normals;
+
+    size_t size() const { return entries.size(); }
+    bool empty() const { return entries.empty(); }
 };
 
 /// How the path tracer finds light: both strategies weighed by MIS (the default), or one alone
@@ -199,6 +221,7 @@ struct SceneDesc {
     std::vector<TextureDesc> textures;
     std::vector<MaterialDesc> materials;
     std::vector<ShapeDesc> shapes;
+    PolygonListDesc polygons;  ///< NFF's polygons and patches (other readers use shapes).
     RenderSettings settings;
     ToneMapSettings tonemap;  ///< The `tonemap:` map of a YAML scene.
 };
