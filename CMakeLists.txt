@@ -163,6 +163,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp
+        src/lucent/geometry/index_table_test.cpp
         src/lucent/io/exr_io_test.cpp
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp

@@ -371,6 +371,32 @@ TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
     EXPECT_EQ(a->shape_name(4), "polygon at t.nff:14");
 }
 
+TEST(NffReader, SharedCornersAreStoredOnce) {
+    // Two triangles sharing an edge, a third with a corner at -0 instead of 0 (kept apart), and
+    // two patches sharing a position but with different normals there (kept apart too).
+    SceneDesc d = parse_nff(kView +
+                                "p 3 0 0 0 1 0 0 1 1 0\n"
+                                "p 3 1 1 0 0 1 0 0 0 0\n"
+                                "p 3 -0 0 0 1 0 0 0 -1 0\n"
+                                "pp 3 0 0 1 0 0 1 1 0 1 0 0 1 0 1 1 0 0 1\n"
+                                "pp 3 0 0 1 0 0.6 0.8 0 1 1 0 0 1 -1 0 1 0 0 1\n",
+                            "t.nff");
+    auto scene = build_scene(d);
+    ASSERT_EQ(scene->shapes.meshes.size(), 2u);
+    const TriangleMesh &flat = scene->shapes.meshes[0], &smooth = scene->shapes.meshes[1];
+    ASSERT_EQ(flat.triangle_count(), 3u);
+    EXPECT_EQ(flat.positions.size(), 6u);  // 4 shared by the first two, then -0 0 0 and 0 -1 0
+    EXPECT_EQ(flat.vertex(1, 0), Point3f(1, 1, 0));
+    EXPECT_EQ(flat.vertex(1, 2), Point3f(0, 0, 0));
+    EXPECT_TRUE(std::signbit(flat.vertex(2, 0).x));
+    EXPECT_FALSE(std::signbit(flat.vertex(0, 0).x));
+    ASSERT_EQ(smooth.triangle_count(), 2u);
+    EXPECT_EQ(smooth.positions.size(), 5u);  // (0 1 1) is shared with the same normal
+    EXPECT_EQ(smooth.normals.size(), smooth.positions.size());
+    EXPECT_EQ(smooth.indices[2], smooth.indices[4]);
+    EXPECT_NE(smooth.indices[0], smooth.indices[3]);
+}
+
 TEST(NffReaderErrors, PolygonErrorsNameTheirLine) {
     auto build_error = [](const std::string& text) {
         try {

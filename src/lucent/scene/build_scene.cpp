@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <map>
 #include <set>
 #include <unordered_map>
@@ -15,6 +16,7 @@
 #if defined(LUCENT_WITH_EMBREE)
 #include "lucent/accel/embree_accel.h"
 #endif
+#include "lucent/geometry/index_table.h"
 #include "lucent/geometry/polygon.h"
 #include "lucent/io/image_io.h"
 #include "lucent/io/mesh_reader.h"
@@ -633,11 +635,43 @@ struct LooseTriangles {
     void add(const Point3f& a, const Point3f& b, const Point3f& c, const Normal3f* normals,
              int material) {
         TriangleMesh& m = normals ? smooth : flat;
-        auto base = static_cast<uint32_t>(m.positions.size());
-        m.positions.insert(m.positions.end(), {a, b, c});
-        if (normals) m.normals.insert(m.normals.end(), {normals[0], normals[1], normals[2]});
-        m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+        IndexTable& table = normals ? smooth_corners : flat_corners;
+        m.indices.push_back(corner(m, table, a, normals ? &normals[0] : nullptr));
+        m.indices.push_back(corner(m, table, b, normals ? &normals[1] : nullptr));
+        m.indices.push_back(corner(m, table, c, normals ? &normals[2] : nullptr));
         m.materials.push_back(material);
+    }
+
+private:
+    // Corners written again (each of the mountain's is in six triangles) are stored once: the
+    // same bits of position (and normal), so every triangle keeps exactly its vertices.
+    IndexTable flat_corners, smooth_corners;
+
+    static uint32_t corner(TriangleMesh& m, IndexTable& table, const Point3f& p,
+                           const Normal3f* n) {
+        auto index = static_cast<uint32_t>(m.positions.size());
+        m.positions.push_back(p);
+        if (n) m.normals.push_back(*n);
+        auto hash_of = [&](uint32_t i) {
+            const Point3f& q = m.positions[i];
+            if (!n) {
+                const float v[3] = {q.x, q.y, q.z};
+                return hash_float_bits(v, 3);
+            }
+            const Normal3f& k = m.normals[i];
+            const float v[6] = {q.x, q.y, q.z, k.x, k.y, k.z};
+            return hash_float_bits(v, 6);
+        };
+        auto same = [&](uint32_t i, uint32_t j) {
+            return std::memcmp(&m.positions[i], &m.positions[j], sizeof(Point3f)) == 0 &&
+                   (!n || std::memcmp(&m.normals[i], &m.normals[j], sizeof(Normal3f)) == 0);
+        };
+        uint32_t found = table.find_or_insert(index, hash_of, same);
+        if (found != index) {
+            m.positions.pop_back();
+            if (n) m.normals.pop_back();
+        }
+        return found;
     }
 };
 
