@@ -18,17 +18,24 @@
 namespace lucent {
 namespace fs = std::filesystem;
 
-std::string read_text_file(const std::string& path) {
+std::ifstream open_input_file(const std::string& path, size_t* size) {
     std::error_code ec;
     if (fs::is_directory(path, ec))
         throw Error(SourceLoc{path, 0, 0}, "is a directory, not a scene file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));
+    auto bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
+    *size = ec ? 0 : static_cast<size_t>(bytes);
+    return in;
+}
+
+std::string read_text_file(const std::string& path) {
+    size_t size = 0;
+    std::ifstream in = open_input_file(path, &size);
     // Sized from the file: a string stream grows by doubling and is then copied, three times
     // the file at the peak (most of the memory of a big NFF scene). Pipes have no size.
     std::string text;
-    auto size = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
-    if (!ec && size > 0) {
+    if (size > 0) {
         text.resize(size);
         in.read(text.data(), static_cast<std::streamsize>(size));
         text.resize(static_cast<size_t>(in.gcount()));

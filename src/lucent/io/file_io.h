@@ -2,6 +2,7 @@
 // Whole-file reads and atomic writes, with errors that name the file.
 #pragma once
 
+#include <fstream>
 #include <string>
 #include <string_view>
 
@@ -9,6 +10,10 @@ namespace lucent {
 
 /// The file's contents; throws Error naming the path if it cannot be read.
 std::string read_text_file(const std::string& path);
+
+/// The file opened for reading in binary, and its size in *size (0 if it has none, as a pipe);
+/// throws Error naming the path as read_text_file does.
+std::ifstream open_input_file(const std::string& path, size_t* size);
 
 /// The path's extension in lower case, with its dot (".obj"), or empty.
 std::string lower_extension(const std::string& path);

@@ -4,11 +4,14 @@
 // surfaces with T > 0 are two-sided and all others one-sided.
 #include "lucent/io/nff_reader.h"
 
+#include <algorithm>
 #include <cerrno>
 #include <charconv>
 #include <cstdint>
 #include <cmath>
 #include <cstdlib>
+#include <fstream>
+#include <iterator>
 #include <string_view>
 
 #include <fmt/format.h>
@@ -24,14 +27,23 @@ struct Token {
     int line = 0;
 };
 
+// Tokens with their lines, from text in memory or from a stream read in pieces of 1 MiB (a big
+// scene's text then never sits in memory whole). A token's text stays valid until the next
+// call; a peeked one until the next peek.
 class Lexer {
 public:
     Lexer(std::string_view text, std::string file) : m_text(text), m_file(std::move(file)) {}
+    Lexer(std::istream& in, std::string file) : m_in(&in), m_file(std::move(file)) {}
 
     /// The next token, or an empty one at the end of the input. Comments run from '#' to the end
     /// of the line.
     Token next() {
-        while (m_pos < m_text.size()) {
+        if (m_peeked) {
+            m_peeked = false;
+            return m_peek;
+        }
+        for (;;) {
+            if (m_pos == m_text.size() && !refill(m_pos)) return Token{{}, m_line};
             char c = m_text[m_pos];
             if (c == '\n') {
                 ++m_line;
@@ -39,24 +51,34 @@ public:
             } else if (c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v') {
                 ++m_pos;
             } else if (c == '#') {
-                while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;
+                do {
+                    while (m_pos < m_text.size() && m_text[m_pos] != '\n') ++m_pos;
+                } while (m_pos == m_text.size() && refill(m_pos));  // a comment across pieces
             } else {
                 size_t start = m_pos;
-                while (m_pos < m_text.size() && !is_space(m_text[m_pos]) && m_text[m_pos] != '#')
-                    ++m_pos;
+                for (;;) {
+                    while (m_pos < m_text.size() && !is_space(m_text[m_pos]) &&
+                           m_text[m_pos] != '#')
+                        ++m_pos;
+                    if (m_pos < m_text.size()) break;
+                    size_t kept = m_pos - start;  // a word across pieces: keep its start
+                    bool more = refill(start);
+                    start = m_pos - kept;
+                    if (!more) break;  // the word ends with the input
+                }
                 return Token{m_text.substr(start, m_pos - start), m_line};
             }
         }
-        return Token{{}, m_line};
     }
 
     Token peek() {
-        size_t pos = m_pos;
-        int line = m_line;
-        Token t = next();
-        m_pos = pos;
-        m_line = line;
-        return t;
+        if (!m_peeked) {
+            Token t = next();
+            m_peek_text.assign(t.text);
+            m_peek = Token{m_peek_text, t.line};
+            m_peeked = true;
+        }
+        return m_peek;
     }
 
     SourceLoc loc(int line) const { return SourceLoc{m_file, line, 0}; }
@@ -66,15 +88,43 @@ private:
     static bool is_space(char c) {
         return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\f' || c == '\v';
     }
+
+    // Drops the text before `keep`, reads the next piece after the rest; false at the end.
+    bool refill(size_t keep) {
+        if (!m_in || !*m_in) return false;
+        m_buffer.erase(0, keep);
+        size_t kept = m_buffer.size();
+        m_buffer.resize(kept + kPiece);
+        m_in->read(m_buffer.data() + kept, kPiece);
+        m_buffer.resize(kept + static_cast<size_t>(m_in->gcount()));
+        if (m_in->bad()) throw Error(SourceLoc{m_file, m_line, 0}, "read error");
+        m_text = m_buffer;
+        m_pos = kept;
+        return m_buffer.size() > kept;
+    }
+
+    static constexpr size_t kPiece = size_t(1) << 20;
+    std::istream* m_in = nullptr;
+    std::string m_buffer;  // the piece m_text views when reading a stream
     std::string_view m_text;
     std::string m_file;
     size_t m_pos = 0;
     int m_line = 1;
+    bool m_peeked = false;
+    Token m_peek;
+    std::string m_peek_text;
 };
 
+constexpr std::string_view kCommands[] = {"v", "b", "l", "f", "c", "s", "p", "pp"};
+
 bool is_command(std::string_view w) {
-    return w == "v" || w == "b" || w == "l" || w == "f" || w == "c" || w == "s" || w == "p" ||
-           w == "pp";
+    return std::find(std::begin(kCommands), std::end(kCommands), w) != std::end(kCommands);
+}
+
+// The command's name as a view that outlives the text it was read from (empty if unknown).
+std::string_view command_name(std::string_view w) {
+    auto it = std::find(std::begin(kCommands), std::end(kCommands), w);
+    return it == std::end(kCommands) ? std::string_view() : *it;
 }
 
 bool parse_float(std::string_view w, float* out) {
@@ -103,22 +153,17 @@ class NffParser {
 public:
     NffParser(std::string_view text, const std::string& file, NffColors colors)
         : m_lex(text, file), m_colors(colors) {
-        m_desc.source = file;
-        m_desc.settings.max_depth = 5;     // SPD: five levels, counting the eye ray
-        m_desc.settings.min_weight = 0;    // SPD forbids ray-tree pruning
-        m_desc.settings.spd_rules = true;
-        // As many polygons as the text could hold ("p 3" and three points of "0 0 0" take 22
-        // bytes): doubling would hold up to three times the list while it is copied, and the
-        // pages reserved beyond what is read are never touched, so they take no memory.
-        if (text.size() > (1 << 20)) {
-            m_desc.polygons.points.reserve(text.size() / 7);
-            m_desc.polygons.entries.reserve(text.size() / 22);
-        }
+        init(file, text.size());
+    }
+    NffParser(std::istream& in, size_t size, const std::string& file, NffColors colors)
+        : m_lex(in, file), m_colors(colors) {
+        init(file, size);
     }
 
     SceneDesc parse() {
         for (Token t = m_lex.next(); !t.text.empty(); t = m_lex.next()) {
-            m_cmd = t;
+            // The command's text as a literal: errors name it after more text was read.
+            m_cmd = Token{command_name(t.text), t.line};
             if (t.text == "v") {
                 parse_view();
             } else if (t.text == "b") {
@@ -148,8 +193,8 @@ public:
                                     "and # comments)",
                                     printable(t.text)));
             }
-            m_last_cmd_name = std::string(t.text);
-            m_last_cmd_line = t.line;
+            m_last_cmd_name = std::string(m_cmd.text);
+            m_last_cmd_line = m_cmd.line;
         }
         if (!m_have_view) fail_at(m_lex.loc(1), "no view ('v') block: the file sets no camera");
         // SPD's POV-Ray exporter gives each uncoloured light 1/sqrt(N), keeping the total constant.
@@ -160,6 +205,21 @@ public:
     }
 
 private:
+    // `size`: the text's length, for the room reserved for polygons.
+    void init(const std::string& file, size_t size) {
+        m_desc.source = file;
+        m_desc.settings.max_depth = 5;     // SPD: five levels, counting the eye ray
+        m_desc.settings.min_weight = 0;    // SPD forbids ray-tree pruning
+        m_desc.settings.spd_rules = true;
+        // As many polygons as the text could hold ("p 3" and three points of "0 0 0" take 22
+        // bytes): doubling would hold up to three times the list while it is copied, and the
+        // pages reserved beyond what is read are never touched, so they take no memory.
+        if (size > (1 << 20)) {
+            m_desc.polygons.points.reserve(size / 7);
+            m_desc.polygons.entries.reserve(size / 22);
+        }
+    }
+
     [[noreturn]] void fail(const Token& t, const std::string& msg) { fail_at(m_lex.loc(t.line), msg); }
     [[noreturn]] void fail_at(const SourceLoc& loc, const std::string& msg) { throw Error(loc, msg); }
 
@@ -372,7 +432,9 @@ SceneDesc parse_nff(const std::string& text, const std::string& filename, NffCol
 }
 
 SceneDesc read_nff(const std::string& path, NffColors colors) {
-    return parse_nff(read_text_file(path), path, colors);
+    size_t size = 0;
+    std::ifstream in = open_input_file(path, &size);
+    return NffParser(in, size, path, colors).parse();
 }
 
 }  // namespace lucent

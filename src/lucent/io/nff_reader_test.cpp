@@ -7,6 +7,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <string>
 
 #include "lucent/io/image_io.h"
@@ -467,6 +468,40 @@ TEST(NffReader, ReadsBallsS2) {
     EXPECT_EQ(scene->shapes.polygons.size(), 1u);
     EXPECT_EQ(scene->shapes.size(), 92u);
     EXPECT_EQ(scene->lights.size(), 3u);
+}
+
+// read_nff reads the file in pieces of 1 MiB: wherever a piece ends (in a comment, between
+// words, inside a number or a command), the scene and its lines are what the whole text gives.
+TEST(NffReader, FileReadInPiecesGivesTheSceneOfTheWholeText) {
+    const std::string tail =
+        "\np 3 0.123456 0 -5 1 0 -5 0 1 -5 # a comment\npp 3 0 0 -6 0 0 1 2 0 -6 0 0 1 "
+        "2 2 -6 0 0 1\ns 1 2 3 4\n";
+    std::string path = (std::filesystem::temp_directory_path() / "lucent-nff-pieces.nff").string();
+    // The piece ends 100 - pad bytes into the tail: in each of its words, or in the comment.
+    for (size_t pad : {0, 3, 9, 14, 22, 31, 40, 47, 55, 62, 71, 78, 86, 91, 95, 98, 99, 100, 101,
+                       110}) {
+        size_t comment = (size_t(1) << 20) - kView.size() - 100 + pad;
+        std::string text = kView + "#" + std::string(comment, 'x') + tail + "s 0 0 0 zz\n";
+        std::string good = text.substr(0, text.size() - 11);
+        std::ofstream(path, std::ios::binary) << good;
+        SceneDesc whole = parse_nff(good, path), pieces = read_nff(path);
+        ASSERT_EQ(pieces.polygons.size(), 2u) << pad;
+        EXPECT_EQ(pieces.polygons.points, whole.polygons.points) << pad;
+        EXPECT_EQ(pieces.polygons.entries[0].line, whole.polygons.entries[0].line) << pad;
+        EXPECT_EQ(pieces.polygons.entries[1].line, 10) << pad;
+        ASSERT_EQ(pieces.shapes.size(), 1u) << pad;
+        EXPECT_EQ(pieces.shapes[0].loc.line, 11) << pad;
+        EXPECT_FLOAT_EQ(pieces.shapes[0].radius, 4) << pad;
+        std::ofstream(path, std::ios::binary) << text;
+        try {
+            read_nff(path);
+            ADD_FAILURE() << "no error at " << pad;
+        } catch (const Error& e) {
+            EXPECT_EQ(e.loc().line, 12) << pad;
+            EXPECT_TRUE(contains(e.message(), "'zz'")) << e.message();
+        }
+    }
+    std::filesystem::remove(path);
 }
 
 TEST(NffReader, ReadOfAMissingFileNamesIt) {
