@@ -176,10 +176,12 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp
+        src/lucent/geometry/index_table_test.cpp
         src/lucent/io/exr_io_test.cpp
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp
         src/lucent/io/obj_check_test.cpp
+        src/lucent/io/file_io_test.cpp
         src/lucent/scene/texture_test.cpp
         src/lucent/scene/surface_maps_test.cpp
         src/lucent/scene/file_material_test.cpp

@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <fstream>
 #include <stdexcept>
+#include <unordered_map>
 
 #include <fmt/format.h>
 
@@ -174,9 +175,11 @@ int run_info(const std::string& path) {
                                             [](const MeshInstance& i) { return i.moving; });
     // Materials nothing refers to are worth a warning: usually a misspelt name.
     std::vector<int> uses(desc.materials.size(), 0);
+    std::unordered_map<std::string, size_t> by_name;
+    for (size_t m = 0; m < desc.materials.size(); ++m) by_name.emplace(desc.materials[m].name, m);
     for (const ShapeDesc& d : desc.shapes)
-        for (size_t m = 0; m < desc.materials.size(); ++m)
-            if (desc.materials[m].name == d.material) ++uses[m];
+        if (auto it = by_name.find(d.material); it != by_name.end()) ++uses[it->second];
+    for (const PolygonListDesc::Entry& e : desc.polygons.entries) ++uses[e.material];
     for (size_t m = 0; m < desc.materials.size(); ++m)
         if (uses[m] == 0)
             warnings.push_back(desc.materials[m].loc.to_string() + ": warning: material '" +
@@ -320,10 +323,7 @@ std::string image_options(const RenderArgs& args, const Scene& scene) {
         r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
 }
 
-uint64_t scene_file_hash(const std::string& path) {
-    std::string text = read_text_file(path);
-    return fnv1a(text.data(), text.size());
-}
+uint64_t scene_file_hash(const std::string& path) { return fnv1a_file(path); }
 
 // What a checkpoint must match: the scene file's bytes, the options, the spp and the part.
 CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
@@ -393,7 +393,7 @@ int run_render(const RenderArgs& args_in) {
         if (!args.quiet)
             for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
         auto t_build = std::chrono::steady_clock::now();
-        scene = build_scene(desc, accel_kind(args.accel));
+        scene = build_scene(std::move(desc), accel_kind(args.accel));
         build_seconds = seconds_since(t_build);
         if (!args.quiet)
             for (const std::string& w : scene->warnings) std::fprintf(stderr, "%s\n", w.c_str());
