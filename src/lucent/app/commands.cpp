@@ -323,12 +323,10 @@ std::string image_options(const RenderArgs& args, const Scene& scene) {
         r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
 }
 
-uint64_t scene_file_hash(const std::string& path) { return fnv1a_file(path); }
-
 // What a checkpoint must match: the scene file's bytes, the options, the spp and the part.
 CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
     CheckpointKey key;
-    key.scene_hash = scene_file_hash(args.scene);
+    key.scene_hash = fnv1a_file(args.scene);
     key.options = fmt::format("{}, spp {}, part {} by {}", image_options(args, scene),
                               scene.settings.spp, args.part.empty() ? "1/1" : args.part,
                               args.split);
@@ -472,8 +470,7 @@ int run_render(const RenderArgs& args_in) {
         complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
     }
     const bool interrupted = !complete && InterruptGuard::last_requested();
-    Film film = state.film.develop();
-    expose(scene->camera, film);
+    Film film = develop(state.film, scene->camera.sensor());
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.
     AovBuffer aovs;
@@ -491,7 +488,7 @@ int run_render(const RenderArgs& args_in) {
                 PartHeader h;
                 h.part = part;
                 h.scene = args.scene;
-                h.scene_hash = scene_file_hash(args.scene);
+                h.scene_hash = fnv1a_file(args.scene);
                 h.options = image_options(args, *scene);
                 h.spp = scene->settings.spp;
                 h.sampler = scene->settings.sampler;

@@ -67,7 +67,6 @@ ReadPart read_part(const std::string& path) {
     ReadPart part;
     part.path = path;
     PartHeader& h = part.header;
-    attr("lucent.part");
     if (!parse_part(attr("lucent.part"), &h.part))
         throw Error(loc, "its part '" + attr("lucent.part") + "' is not K/N");
     const std::string& split = attr("lucent.split");
@@ -150,8 +149,7 @@ RenderState part_state(const PartSpec& part, int width, int height, int spp) {
 }
 
 void write_part(const std::string& path, const SampleFilm& film, const PartHeader& h) {
-    Film preview = film.develop();
-    expose(h.sensor, preview);
+    Film preview = develop(film, h.sensor);
     ExrLayer rgb{"", 3, {}};
     rgb.pixels.reserve(preview.pixels().size() * 3);
     for (const Color& c : preview.pixels()) rgb.pixels.insert(rgb.pixels.end(), {c.r, c.g, c.b});
@@ -272,8 +270,7 @@ int run_merge(const MergeArgs& args) {
         }
         SampleFilm film(first.film.width(), first.film.height());
         for (const ReadPart& p : parts) film.merge(p.film);
-        Film image = film.develop();
-        expose(first.header.sensor, image);
+        Film image = develop(film, first.header.sensor);
         ToneMapSettings tone = first.header.tone;
         apply_tonemap_args(args.tone, tone);
         write_developed_image(image, args.output, tone, args.tone.encoding);

@@ -73,6 +73,34 @@ std::vector<std::string> channel_names(const ExrLayer& layer) {
 // Same limit as the renderer's: 2^28 pixels of three floats are 3 GiB.
 constexpr int64_t kMaxPixels = int64_t(1) << 28;
 
+// Reads the EXR file at path whole, opens it and calls body(file, window, width, height),
+// with the size checked; the library's exceptions become Errors naming the path.
+template <typename Body>
+auto with_exr_file(const std::string& path, Body&& body) {
+    SourceLoc loc{path, 0, 0};
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw Error(loc, "cannot open image");
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    if (in.bad()) throw Error(loc, "read error");
+    try {
+        MemoryIStream stream(path, bytes);
+        Imf::InputFile file(stream);
+        const Imath::Box2i window = file.header().dataWindow();
+        const int64_t w = int64_t(window.max.x) - window.min.x + 1;
+        const int64_t h = int64_t(window.max.y) - window.min.y + 1;
+        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
+            throw Error(loc, "EXR image of " + std::to_string(w) + " x " + std::to_string(h) +
+                                 " pixels is empty or too large (at most 2^28 pixels)");
+        return body(file, window, int(w), int(h));
+    } catch (const Error&) {
+        throw;
+    } catch (const std::bad_alloc&) {
+        throw;
+    } catch (const std::exception& e) {
+        throw Error(loc, std::string("not a valid EXR image: ") + e.what());
+    }
+}
+
 }  // namespace
 
 void write_exr(const std::string& path, int width, int height, const std::vector<ExrLayer>& layers,
@@ -136,19 +164,7 @@ void write_exr(const std::string& path, int width, int height, const std::vector
 
 Film read_exr(const std::string& path) {
     SourceLoc loc{path, 0, 0};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(loc, "cannot open image");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    if (in.bad()) throw Error(loc, "read error");
-    try {
-        MemoryIStream stream(path, bytes);
-        Imf::InputFile file(stream);
-        const Imath::Box2i window = file.header().dataWindow();
-        const int64_t w = int64_t(window.max.x) - window.min.x + 1;
-        const int64_t h = int64_t(window.max.y) - window.min.y + 1;
-        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
-            throw Error(loc, "EXR image of " + std::to_string(w) + " x " + std::to_string(h) +
-                                 " pixels is empty or too large (at most 2^28 pixels)");
+    return with_exr_file(path, [&](Imf::InputFile& file, const Imath::Box2i& window, int w, int h) {
         const Imf::ChannelList& channels = file.header().channels();
         std::vector<std::string> wanted;
         if (channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B")) {
@@ -176,41 +192,26 @@ Film read_exr(const std::string& path) {
                                                      sizeof(float) * stride));
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
-        Film film(static_cast<int>(w), static_cast<int>(h));
+        Film film(w, h);
         const float* v = values.data();
         for (int y = 0; y < film.height(); ++y)
             for (int x = 0; x < film.width(); ++x, v += stride)
                 film.at(x, y) = stride == 1 ? Color(v[0]) : Color(v[0], v[1], v[2]);
         return film;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw Error(loc, std::string("not a valid EXR image: ") + e.what());
-    }
+    });
 }
 
 ExrData read_exr_data(const std::string& path, const std::vector<std::string>& uint_channels) {
     SourceLoc loc{path, 0, 0};
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw Error(loc, "cannot open the file");
-    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    try {
-        MemoryIStream stream(path, bytes);
-        Imf::InputFile file(stream);
-        const Imath::Box2i window = file.header().dataWindow();
-        const int64_t w = int64_t(window.max.x) - window.min.x + 1;
-        const int64_t h = int64_t(window.max.y) - window.min.y + 1;
-        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
-            throw Error(loc, "EXR image is empty or too large");
+    return with_exr_file(path, [&](Imf::InputFile& file, const Imath::Box2i& window, int w, int h) {
         ExrData data;
-        data.width = int(w);
-        data.height = int(h);
+        data.width = w;
+        data.height = h;
         for (auto it = file.header().begin(); it != file.header().end(); ++it)
             if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
                 data.attributes[it.name()] = a->value();
         if (!file.isComplete()) throw Error(loc, "EXR image is truncated (pixels are missing)");
+        if (uint_channels.empty()) return data;  // the header only
         Imf::FrameBuffer frame;
         for (const std::string& name : uint_channels) {
             const Imf::Channel* c = file.header().channels().findChannel(name);
@@ -220,17 +221,10 @@ ExrData read_exr_data(const std::string& path, const std::vector<std::string>& u
             values.resize(size_t(w) * h);
             frame.insert(name, Imf::Slice::Make(Imf::UINT, values.data(), window, sizeof(uint32_t)));
         }
-        if (uint_channels.empty()) return data;  // the header only
         file.setFrameBuffer(frame);
         file.readPixels(window.min.y, window.max.y);
         return data;
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw Error(loc, std::string("not a valid EXR image: ") + e.what());
-    }
+    });
 }
 
 }  // namespace lucent

@@ -5,7 +5,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <memory>
 #include <mutex>
 #include <stdexcept>
 #include <vector>
@@ -148,9 +147,9 @@ int filter_reach(const FilterTable& filter) {
 }
 
 // One pass of a filter that reaches past the pixel: each tile's samples are splatted into a
-// buffer of the tile grown by the reach, and the buffers are merged into the film strictly in
-// tile order, whichever thread finishes first, so that every pixel adds its overlapping
-// contributions in one order. Tiles whose pixels are all done are skipped.
+// buffer of the tile grown by the reach, which is then added into the film. The sums are exact,
+// so the order in which the threads add their tiles does not show. Tiles whose pixels are all
+// done are skipped.
 template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
                        int reach, int batch, int32_t sample_end, SampleFilm& film,
@@ -159,11 +158,9 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
                        TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();
     const int tiles = int(list.size());
-    std::vector<std::unique_ptr<TileBuffer>> finished(tiles);
-    std::vector<char> ready(tiles, 0);
-    int next_to_merge = 0;
     std::mutex merge_mutex;
     auto merge = [&](const TileBuffer& b) {
+        std::lock_guard lock(merge_mutex);
         for (int by = 0; by < b.size; ++by) {
             int y = b.y0 + by;
             if (y < 0 || y >= height) continue;
@@ -178,15 +175,13 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
     parallel_for(tiles, threads, [&](int tile, int thread) {
         RayStats& local = per_thread[thread];
         TileRect t = tile_rect(list[tile], tiles_x, width, height);
-        std::unique_ptr<TileBuffer> buffer;
         if (tile_active(t)) {
             Sampler sampler(plan.sampler, plan.spp, plan.seed);
-            buffer = std::make_unique<TileBuffer>();
-            buffer->x0 = t.x0 - reach;
-            buffer->y0 = t.y0 - reach;
-            buffer->size = kTileSize + 2 * reach;
-            buffer->pixels.resize(size_t(buffer->size) * buffer->size);
-            TileBuffer& b = *buffer;
+            TileBuffer b;
+            b.x0 = t.x0 - reach;
+            b.y0 = t.y0 - reach;
+            b.size = kTileSize + 2 * reach;
+            b.pixels.resize(size_t(b.size) * b.size);
             auto splat = [&](Point2f p, const Color& L) {
                 // Pixels whose centres lie within the radius: x + 0.5 - p.x in (-radius, radius].
                 int px0 = static_cast<int>(std::floor(p.x - 0.5f - filter.radius()));
@@ -211,14 +206,7 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
                 for (int x = t.x0; x < t.x1; ++x)
                     sample_pass(scene, plan, batch, sample_end, sampler, x, y,
                                 pixels[size_t(y) * width + x], local, splat);
-        }
-        std::lock_guard lock(merge_mutex);
-        finished[tile] = std::move(buffer);
-        ready[tile] = 1;
-        while (next_to_merge < tiles && ready[next_to_merge]) {
-            if (finished[next_to_merge]) merge(*finished[next_to_merge]);
-            finished[next_to_merge].reset();
-            ++next_to_merge;
+            merge(b);
         }
         progress.tick();
     });
@@ -249,44 +237,18 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
     const FilterTable filter(plan.filter);
     const int reach = filter_reach(filter);
     const int width = scene.camera.width(), height = scene.camera.height();
-    const int tiles_x = (width + kTileSize - 1) / kTileSize;
-    const int tiles_y = (height + kTileSize - 1) / kTileSize;
     Sampler sampler(plan.sampler, plan.spp, plan.seed);
     const int batch = pass_samples(plan);
-    // The progress of the pixels within reach, which are all that add to this one.
-    const int side = 2 * reach + 1;
-    std::vector<PixelProgress> near(size_t(side) * side);
-    auto progress_of = [&](int x, int y) -> PixelProgress& {
-        return near[size_t(y - (py - reach)) * side + (x - (px - reach))];
-    };
-    for (int y = py - reach; y <= py + reach; ++y)
-        for (int x = px - reach; x <= px + reach; ++x)
-            if (x < 0 || y < 0 || x >= width || y >= height) progress_of(x, y).done = 1;
-    // The render's order exactly: pass by pass; within a pass, without a filter reach, the
-    // samples straight into the pixel, and with one, tiles in order, each summed on its own.
+    // Every sample of every pixel within reach, splatted into this one: the sums are exact, so
+    // neither the render's tiles nor its passes need to be followed.
     PixelSum total;
-    for (bool active = true; active;) {
-        active = false;
-        for (int tile = 0; tile < tiles_x * tiles_y; ++tile) {
-            TileRect t = tile_rect(tile, tiles_x, width, height);
-            if (t.x1 + reach <= px || t.x0 - reach > px || t.y1 + reach <= py || t.y0 - reach > py)
-                continue;
-            PixelSum in_tile;
-            bool tile_active = false;
-            for (int y = std::max(t.y0, py - reach); y < std::min(t.y1, py + reach + 1); ++y)
-                for (int x = std::max(t.x0, px - reach); x < std::min(t.x1, px + reach + 1); ++x) {
-                    PixelProgress& progress = progress_of(x, y);
-                    if (progress.done) continue;
-                    tile_active = true;
-                    sample_pass(scene, plan, batch, 0, sampler, x, y, progress, stats,
-                                [&](Point2f p, const Color& L) {
-                                    add_sample(reach == 0 ? total : in_tile, filter, px, py, p, L);
-                                });
-                }
-            if (tile_active && reach > 0) total.add(in_tile);
-            active |= tile_active;
-        }
-    }
+    for (int y = std::max(0, py - reach); y <= std::min(height - 1, py + reach); ++y)
+        for (int x = std::max(0, px - reach); x <= std::min(width - 1, px + reach); ++x)
+            for (PixelProgress progress; !progress.done;)
+                sample_pass(scene, plan, batch, 0, sampler, x, y, progress, stats,
+                            [&](Point2f p, const Color& L) {
+                                add_sample(total, filter, px, py, p, L);
+                            });
     return total.value();
 }
 
@@ -294,9 +256,7 @@ Film Integrator::render_image(const Scene& scene, const RenderOptions& options,
                               RayStats* stats) const {
     SampleFilm sums(scene.camera.width(), scene.camera.height());
     render(scene, sums, options, stats);
-    Film image = sums.develop();
-    expose(scene.camera, image);
-    return image;
+    return develop(sums, scene.camera.sensor());
 }
 
 void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,

@@ -98,7 +98,8 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
                          RayObserver* observer = nullptr);
 
 /// The value DistributionIntegrator::render gives pixel (x, y), bit for bit: the samples of
-/// every pixel within the filter's reach, accumulated in the render's order. For `lucent explain`.
+/// every pixel within the filter's reach (the sums are exact, so their order does not matter).
+/// For `lucent explain`.
 Color render_one_pixel(const Scene& scene, int x, int y, RayStats& stats);
 
 }  // namespace lucent

@@ -57,7 +57,11 @@ void expose(const SensorResponse& response, Film& image) {
             image.at(x, y) = image.at(x, y) * response.at(x + 0.5f, y + 0.5f);
 }
 
-void expose(const Camera& camera, Film& image) { expose(camera.sensor(), image); }
+Film develop(const SampleFilm& sums, const SensorResponse& response) {
+    Film image = sums.develop();
+    expose(response, image);
+    return image;
+}
 
 Ray Camera::generate_ray(float x, float y) const {
     float sx = (2.0f * x / m_width - 1.0f) * m_half_w;

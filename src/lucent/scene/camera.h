@@ -24,6 +24,9 @@ struct SensorResponse {
 /// Applies the response to a developed image, pixel centre by pixel centre.
 void expose(const SensorResponse& response, Film& image);
 
+/// The image the sums develop into, as the sensor responds: what every output is made from.
+Film develop(const SampleFilm& sums, const SensorResponse& response);
+
 /// A pinhole or thin-lens camera. The field of view spans the image's shorter side (pbrt's
 /// convention), so square images see the same angle both ways and pixels stay square for any
 /// aspect ratio.
@@ -93,8 +96,5 @@ private:
     float m_ev100 = 0, m_exposure_scale = 1;
 };
 
-/// Applies the camera's response (exposure and vignetting) to a developed image, pixel centre
-/// by pixel centre; nothing for a camera that has neither.
-void expose(const Camera& camera, Film& image);
 
 }  // namespace lucent
