@@ -86,6 +86,7 @@ add_library(lucent_core STATIC
     src/lucent/scene/light.cpp
     src/lucent/scene/environment.cpp
     src/lucent/scene/sky.cpp
+    src/lucent/scene/animation.cpp
     src/lucent/scene/material.cpp
     src/lucent/scene/texture.cpp
     src/lucent/scene/surface_maps.cpp
@@ -127,7 +128,7 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/frames.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
     target_link_libraries(lucent_app PUBLIC MPI::MPI_CXX)
@@ -169,6 +170,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/scene/environment_test.cpp
         src/lucent/scene/sky_test.cpp
         src/lucent/scene/camera_test.cpp
+        src/lucent/scene/animation_test.cpp
         tests/distribution_images_test.cpp
         tests/path_images_test.cpp
         tests/explain_test.cpp
@@ -201,6 +203,7 @@ if(LUCENT_BUILD_TESTS)
         tests/resume_cli_test.cpp
         tests/farm_cli_test.cpp
         tests/mpi_cli_test.cpp
+        tests/animation_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

@@ -62,6 +62,24 @@ TEST_F(MpiCli, ThreeRanksGiveTheOneProcessImage) {
     }
 }
 
+TEST_F(MpiCli, EveryFrameOfAnAnimationIsTheOneProcessImage) {
+    // A ball that rolls from x = 1 to x = -1 over frames 1 and 2.
+    write_file(m_work / "anim.yaml",
+               "animation: {frames: [1, 2]}\n" +
+                   testing::path_traced_scene("{integrator: path, spp: 16}") +
+                   "  - {type: sphere, center: [1, 0.3, 0], radius: 0.3, material: m,\n"
+                   "     transform_keys: [{frame: 1, transform: {translate: [0, 0, 0]}},\n"
+                   "                      {frame: 2, transform: {translate: [-2, 0, 0]}}]}\n");
+    ASSERT_EQ(run("render anim.yaml -q -o one#.pfm").exit_code, 0);
+    RunResult r = mpirun(2, "render anim.yaml -o mpi#.pfm --threads 1");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "2 frames rendered")) << r.err;
+    for (const char* f : {"1", "2"})
+        EXPECT_EQ(hash_of(std::string("mpi") + f + ".pfm"), hash_of(std::string("one") + f + ".pfm"))
+            << "frame " << f;
+    EXPECT_NE(hash_of("one1.pfm"), hash_of("one2.pfm"));
+}
+
 TEST_F(MpiCli, PartsAndResumeDoNotApplyUnderMpirun) {
     RunResult r = mpirun(2, "render whitted.yaml -o x.exr --part 1/2");
     EXPECT_NE(r.exit_code, 0);

@@ -16,6 +16,7 @@
 
 #include <fmt/format.h>
 
+#include "lucent/app/frames.h"
 #include "lucent/app/report.h"
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
@@ -146,12 +147,14 @@ SceneDesc quick_look_scene(const std::string& path) {
 }
 
 SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
-                     NffColors nff_colors) {
+                     NffColors nff_colors, std::optional<int> frame) {
     std::string ext = lower_extension(path);
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(SourceLoc{path, 0, 0}, "no such file");
     if (ext == ".nff") return read_nff(path, nff_colors);
-    if (ext == ".yaml" || ext == ".yml") return read_yaml_scene(path, warnings);
+    if (ext == ".yaml" || ext == ".yml")
+        return read_yaml_scene(path, warnings,
+                               frame ? std::optional<double>(*frame) : std::nullopt);
     if (is_any_mesh_file(path)) return quick_look_scene(path);
     throw Error(SourceLoc{path, 0, 0},
                 "unknown scene format '" + ext +
@@ -196,6 +199,12 @@ int run_info(const std::string& path) {
         std::printf("motion     %zu moving spheres, %zu moving mesh placements\n",
                     s.moving_spheres.size(), moving_instances);
     std::printf("meshes     %zu (placed %zu times)\n", s.meshes.size(), s.instances.size());
+    if (desc.animation.present)
+        std::printf("animation  frames %d to %d, %d keyed (camera keys, transform_keys), %s; "
+                    "shown at frame %g\n",
+                    desc.animation.first, desc.animation.last, desc.animation.tracks,
+                    desc.animation.interpolation == Interpolation::Smooth ? "smooth" : "linear",
+                    desc.animation.frame);
     size_t area = std::count_if(scene->lights.begin(), scene->lights.end(),
                                 [](const Light& l) { return is_area_light(l); });
     std::printf("lights     %zu (%zu with area: soft shadows)\n", scene->lights.size(), area);
@@ -277,7 +286,8 @@ AccelKind accel_kind(const std::string& name) {
 
 SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings) {
     SceneDesc desc = load_scene(args.scene, warnings,
-                                args.nff_colors == "linear" ? NffColors::Linear : NffColors::Srgb);
+                                args.nff_colors == "linear" ? NffColors::Linear : NffColors::Srgb,
+                                args.frame);
     apply_resolution(desc.camera, args.width, args.height);
     // 2^28 pixels (16384 x 16384) take 3 GiB of floats; beyond that, refuse rather than die.
     if (int64_t(desc.camera.width) * desc.camera.height > (int64_t(1) << 28))
@@ -320,7 +330,8 @@ std::string image_options(const RenderArgs& args, const Scene& scene) {
         scene.camera.width(), scene.camera.height(), r.sampler, r.seed, r.filter, r.filter_radius,
         r.adaptive_threshold, r.max_spp, r.light_radius,
         r.integrator.empty() ? "whitted" : r.integrator, r.clamp, r.max_depth, r.min_weight,
-        r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
+        r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors) +
+           (args.frame ? fmt::format(", frame {}", *args.frame) : std::string());
 }
 
 // What a checkpoint must match: the scene file's bytes, the options, the spp and the part.
@@ -335,7 +346,8 @@ CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
 
 }  // namespace
 
-int run_render(const RenderArgs& args_in) {
+// One image: a still, or one frame of an animation.
+static int render_one(const RenderArgs& args_in) {
     auto t_start = std::chrono::steady_clock::now();
     // Under mpirun every rank loads the scene; only rank 0 speaks and writes.
     const bool mpi = launched_by_mpirun();
@@ -542,6 +554,89 @@ int run_render(const RenderArgs& args_in) {
         std::fputs(rank_lines.c_str(), stderr);
     }
     return interrupted ? kExitInterrupted : 0;
+}
+
+int run_render(const RenderArgs& args_in) {
+    RenderArgs args = args_in;
+    if (launched_by_mpirun() && mpirun_rank() != 0) args.quiet = true;  // rank 0 speaks
+    // The frames: --frames, else an animated YAML scene's own range, else a still. Reading the
+    // YAML here is cheap (meshes load later); a scene that fails to read is reported by
+    // render_one.
+    FrameRange range;
+    bool animated = !args.frames.empty();
+    if (animated && !parse_frames(args.frames, &range)) {
+        std::fprintf(stderr, "lucent: error: --frames expects A:B or A, got %s\n",
+                     args.frames.c_str());
+        return kExitUsage;
+    }
+    std::string ext = lower_extension(args.scene);
+    int tracks = 0;  // keyed things in the scene; -1: unreadable
+    if (ext == ".yaml" || ext == ".yml") {
+        tracks = -1;
+        try {
+            AnimationDesc a = read_yaml_scene(args.scene).animation;
+            tracks = a.tracks;
+            if (!animated && a.present) {
+                range = FrameRange{a.first, a.last};
+                animated = true;
+            }
+        } catch (const Error&) {
+        }
+    }
+    if (!animated) return render_one(args);
+    for (const std::string* path : {&args.output, &args.stats_path}) {
+        if (range.count() > 1 && !path->empty() && !has_frame_pattern(*path)) {
+            std::fprintf(stderr, "lucent: error: %d frames (%d to %d) need a run of '#' in %s, "
+                                 "where each frame's number goes (for example frame.####.png)\n",
+                         range.count(), range.first, range.last, path->c_str());
+            return kExitUsage;
+        }
+    }
+    if (!args.frames.empty() && tracks == 0 && !args.quiet)
+        std::fprintf(stderr, "lucent: warning: nothing in %s is keyed (no camera keys or "
+                             "transform_keys of a YAML scene): every frame is the same image\n",
+                     args.scene.c_str());
+    auto t0 = std::chrono::steady_clock::now();
+    int rendered = 0;
+    for (int f = range.first; f <= range.last; ++f) {
+        RenderArgs a = args;
+        a.frame = f;
+        a.output = frame_path(args.output, f);
+        a.stats_path = frame_path(args.stats_path, f);
+        const std::string checkpoint = checkpoint_path(a.output);
+        std::error_code ec;
+        if (args.resume) {
+            // A job run again goes on where it stopped: finished frames stay, a checkpoint
+            // resumes, the rest start.
+            a.resume = fs::exists(checkpoint, ec);
+            if (!a.resume && fs::exists(a.output, ec)) {
+                if (!args.quiet)
+                    std::fprintf(stderr, "lucent: frame %d: %s is there, skipped\n", f,
+                                 a.output.c_str());
+                continue;
+            }
+        }
+        if (args.time_limit) {
+            a.time_limit = *args.time_limit - seconds_since(t0);
+            if (*a.time_limit <= 0) {
+                std::fprintf(stderr, "lucent: time limit reached before frame %d; the same "
+                                     "command with --resume renders the rest\n", f);
+                return 0;
+            }
+        }
+        if (!args.quiet)
+            std::fprintf(stderr, "lucent: frame %d (%d to %d) -> %s\n", f, range.first,
+                         range.last, a.output.c_str());
+        int rc = render_one(a);
+        if (rc != 0) return rc;
+        // A frame cut short by the time limit leaves its checkpoint: stop there.
+        if (args.time_limit && fs::exists(checkpoint, ec)) return 0;
+        ++rendered;
+    }
+    if (!args.quiet)
+        std::fprintf(stderr, "lucent: %d frames rendered in %.2f s\n", rendered,
+                     seconds_since(t0));
+    return 0;
 }
 
 std::string json_escape(const std::string& s) {

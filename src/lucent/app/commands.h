@@ -39,12 +39,16 @@ struct RenderArgs {
     std::string part;                   ///< --part K/N: render the K-th of N pieces (farm/parts.h).
     std::string split = "tiles";        ///< --split tiles|samples: how parts divide the render.
     std::optional<double> time_limit;   ///< --time-limit: seconds of rendering, then stop.
+    std::string frames;                 ///< --frames A:B: these frames of an animation.
+    std::optional<int> frame;           ///< The frame being rendered (run_render sets it).
 };
 
 /// Reads a scene by its extension (.nff, .yaml, .yml), or makes one around a bare mesh file
-/// (camera framing its bounds, two lights, a neutral material); throws Error on bad input.
+/// (camera framing its bounds, two lights, a neutral material); throws Error on bad input. An
+/// animated scene is read at `frame` (by default its first).
 SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
-                     NffColors nff_colors = NffColors::Srgb);
+                     NffColors nff_colors = NffColors::Srgb,
+                     std::optional<int> frame = std::nullopt);
 
 /// Applies --width/--height: one alone keeps the aspect ratio; the field of view is kept.
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);
@@ -65,7 +69,8 @@ std::string json_escape(const std::string& s);
 /// `lucent info`: prints what the scene holds and its warnings; returns the exit status.
 int run_info(const std::string& path);
 
-/// Renders and writes the image; returns the process exit status and prints errors to stderr.
+/// Renders and writes the image, or each frame's image of an animation (--frames, or the
+/// scene's `animation:` range); returns the process exit status and prints errors to stderr.
 int run_render(const RenderArgs& args);
 
 }  // namespace lucent

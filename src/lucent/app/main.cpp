@@ -5,6 +5,7 @@
 #include <CLI/CLI.hpp>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/frames.h"
 #include "lucent/farm/parts.h"
 #include "lucent/app/compare.h"
 #include "lucent/app/explain.h"
@@ -171,6 +172,15 @@ int main(int argc, char** argv) {
                        "Stop after this many seconds of rendering, at the end of a pass, and "
                        "write the image so far and a checkpoint")
         ->check(CLI::PositiveNumber);
+    render->add_option("--frames", args.frames,
+                       "Render frames A to B (A:B, or one frame A) of an animated scene, each to "
+                       "OUT with its '####' replaced by the frame's number (docs/animation.md)")
+        ->check([](const std::string& text) {
+            lucent::FrameRange r;
+            return lucent::parse_frames(text, &r)
+                       ? std::string()
+                       : "expected A:B or A, whole numbers with A <= B, got " + text;
+        });
     render->add_flag("-q,--quiet", args.quiet, "No progress bar, summary or warnings");
     std::string max_memory;
     add_memory_option(render, max_memory);

@@ -73,11 +73,21 @@ void receive_bytes(void* data, size_t size, int from) {
     }
 }
 
+// MPI lives as long as the process: an animation renders frame after frame over it, and MPI
+// may be initialised only once.
+void start_mpi() {
+    int started = 0;
+    MPI_Initialized(&started);
+    if (started) return;
+    MPI_Init(nullptr, nullptr);
+    std::atexit([] { MPI_Finalize(); });
+}
+
 }  // namespace
 
 MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOptions& options,
                           RayStats* stats) {
-    MPI_Init(nullptr, nullptr);
+    start_mpi();
     int rank = 0, size = 1;
     MPI_Comm_rank(MPI_COMM_WORLD, &rank);
     MPI_Comm_size(MPI_COMM_WORLD, &size);
@@ -89,7 +99,6 @@ MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOp
 
     if (size == 1) {
         DistributionIntegrator().render_passes(scene, state, options, stats);
-        MPI_Finalize();
         return run;
     }
     if (rank == 0) {
@@ -164,7 +173,6 @@ MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOp
         send_bytes(state.film.pixels().data(), film_bytes, 0);
         if (stats) stats->add(rays);
     }
-    MPI_Finalize();
     return run;
 }
 

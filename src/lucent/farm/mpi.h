@@ -30,7 +30,7 @@ struct MpiRender {
 };
 
 /// Renders the scene over the MPI world into `state` (complete on rank 0); `options.threads`
-/// threads on each rank. Initialises and finalises MPI. Throws Error when built without MPI.
+/// threads on each rank. Initialises MPI on the first call; it is finalised at exit. Throws Error when built without MPI.
 MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOptions& options,
                           RayStats* stats);
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <exception>
 #include <filesystem>
+#include <map>
+#include <optional>
 #include <set>
 
 #include <fmt/format.h>
@@ -38,14 +40,17 @@ public:
         parse_entities(keys, desc);
     }
 
-    SceneDesc parse(const std::string& text) {
+    SceneDesc parse(const std::string& text, std::optional<double> frame) {
         YAML::Node root = load(text);
         SceneDesc desc;
         desc.source = m_file;
         if (!root.IsMap()) fail(root, "a scene must be a map with camera, lights, materials and shapes");
         Keys keys(*this, root, "scene");
+        // First, as every key is evaluated at the frame.
+        if (auto n = keys.get("animation")) parse_animation(n, desc.animation);
+        desc.animation.frame = frame ? *frame : desc.animation.first;
         if (auto n = keys.get("camera")) {
-            parse_camera(n, desc.camera);
+            parse_camera(n, desc.camera, desc.animation);
         } else {
             fail(root, "the scene has no 'camera'");
         }
@@ -162,58 +167,168 @@ private:
         child.parse_into(text, desc);
     }
 
-    /// A transform: a single operation or a list of them, applied in the order written.
-    Transform transform(const YAML::Node& n) const {
+    /// One step of a transform as written: its kind and its numbers (translate, scale, euler: 3;
+    /// rotate: the axis and the angle; look_at: from, at and up; matrix: 16, row by row).
+    struct TransformStep {
+        std::string kind;
+        std::vector<float> args;
+        YAML::Node node;
+    };
+
+    /// The steps of a transform (a single step or a list), read but not yet checked.
+    std::vector<TransformStep> transform_steps(const YAML::Node& n) const {
         std::vector<YAML::Node> ops;
         if (n.IsSequence()) {
             for (const auto& e : n) ops.push_back(e);
         } else {
             ops.push_back(n);
         }
-        Transform t;
+        std::vector<TransformStep> steps;
         for (const YAML::Node& op : ops) {
             if (!op.IsMap() || op.size() != 1)
                 fail(op, "a transform step is a map with one key: translate, scale, rotate, "
                          "euler, look_at or matrix");
-            std::string kind = op.begin()->first.as<std::string>();
-            const YAML::Node v = op.begin()->second;
-            Transform step;
-            if (kind == "translate") {
-                step = Transform::translate(vector(v));
-            } else if (kind == "scale") {
-                Vector3f s = v.IsScalar() ? Vector3f(number(v), number(v), number(v)) : vector(v);
-                if (s.x == 0 || s.y == 0 || s.z == 0) fail(v, "scale by zero flattens the object");
-                step = Transform::scale(s.x, s.y, s.z);
-            } else if (kind == "rotate") {
+            TransformStep step{op.begin()->first.as<std::string>(), {}, op.begin()->second};
+            const YAML::Node& v = step.node;
+            auto add = [&](const auto& a) { step.args.insert(step.args.end(), {a.x, a.y, a.z}); };
+            if (step.kind == "translate" || step.kind == "euler") {
+                add(vector(v));
+            } else if (step.kind == "scale") {
+                add(v.IsScalar() ? Vector3f(number(v), number(v), number(v)) : vector(v));
+            } else if (step.kind == "rotate") {
                 if (!v.IsMap()) fail(v, "rotate takes {axis: [x, y, z], angle: degrees}");
-                Vector3f axis = vector(v["axis"]);
-                if (length(axis) == 0) fail(v, "rotation axis is zero");
-                step = Transform::rotate(number(v["angle"]), axis);
-            } else if (kind == "euler") {
-                Vector3f e = vector(v);
-                step = Transform::rotate_euler(e.x, e.y, e.z);
-            } else if (kind == "look_at") {
+                add(vector(v["axis"]));
+                step.args.push_back(number(v["angle"]));
+            } else if (step.kind == "look_at") {
                 if (!v.IsMap()) fail(v, "look_at takes {from, at, up}");
-                Point3f from = point(v["from"]), at = point(v["at"]);
-                Vector3f up = v["up"] ? vector(v["up"]) : Vector3f(0, 1, 0);
+                add(point(v["from"]));
+                add(point(v["at"]));
+                add(v["up"] ? vector(v["up"]) : Vector3f(0, 1, 0));
+            } else if (step.kind == "matrix") {
+                step.args = numbers(v, 16, "a matrix (16 numbers, row by row)");
+            } else {
+                fail(op, "unknown transform '" + step.kind +
+                             "' (known: translate, scale, rotate, euler, look_at, matrix)");
+            }
+            steps.push_back(std::move(step));
+        }
+        return steps;
+    }
+
+    /// The transform of checked steps, applied in the order written; n is the whole transform.
+    Transform compose(const std::vector<TransformStep>& steps, const YAML::Node& n) const {
+        Transform t;
+        for (const TransformStep& st : steps) {
+            const std::vector<float>& a = st.args;
+            const YAML::Node& v = st.node;
+            Vector3f x(a[0], a[1], a[2]);
+            Transform step;
+            if (st.kind == "translate") {
+                step = Transform::translate(x);
+            } else if (st.kind == "scale") {
+                if (x.x == 0 || x.y == 0 || x.z == 0) fail(v, "scale by zero flattens the object");
+                step = Transform::scale(x.x, x.y, x.z);
+            } else if (st.kind == "rotate") {
+                if (length(x) == 0) fail(v, "rotation axis is zero");
+                step = Transform::rotate(a[3], x);
+            } else if (st.kind == "euler") {
+                step = Transform::rotate_euler(x.x, x.y, x.z);
+            } else if (st.kind == "look_at") {
+                Point3f from(a[0], a[1], a[2]), at(a[3], a[4], a[5]);
+                Vector3f up(a[6], a[7], a[8]);
                 if (length(at - from) == 0 || length(cross(at - from, up)) == 0)
                     fail(v, "look_at needs distinct from and at, and up not along the view");
                 step = Transform::look_at(from, at, up);
-            } else if (kind == "matrix") {
-                std::vector<float> m = numbers(v, 16, "a matrix (16 numbers, row by row)");
+            } else {  // matrix
                 Matrix4 mat, inv;
-                for (int i = 0; i < 16; ++i) mat.m[i / 4][i % 4] = m[i];
+                for (int i = 0; i < 16; ++i) mat.m[i / 4][i % 4] = a[i];
                 if (!invert(mat, &inv)) fail(v, "the matrix is singular (it flattens the object)");
                 step = Transform(mat, inv);
-            } else {
-                fail(op, "unknown transform '" + kind +
-                             "' (known: translate, scale, rotate, euler, look_at, matrix)");
             }
             t = step * t;  // later steps apply after earlier ones
         }
         Matrix4 check_inverse;
         if (!invert(t.matrix(), &check_inverse)) fail(n, "the transform is degenerate (singular)");
         return t;
+    }
+
+    /// A transform: a single operation or a list of them, applied in the order written.
+    Transform transform(const YAML::Node& n) const { return compose(transform_steps(n), n); }
+
+    /// `animation: {frames: [first, last], interpolation: linear | smooth}`.
+    void parse_animation(const YAML::Node& n, AnimationDesc& a) {
+        Keys k(*this, n, "animation");
+        a.present = true;
+        a.loc = loc(n);
+        YAML::Node f = k.require("frames");
+        if (!f.IsSequence() || f.size() != 2) fail(f, "frames must be [first, last], got " + show(f));
+        a.first = integer(f[0], 0, 9999999);
+        a.last = integer(f[1], 0, 9999999);
+        if (a.last < a.first) fail(f, fmt::format("the last frame ({}) comes before the first ({})",
+                                                  a.last, a.first));
+        if (auto v = k.get("interpolation")) {
+            std::string how = string(v);
+            if (how == "linear") a.interpolation = Interpolation::Linear;
+            else if (how == "smooth") a.interpolation = Interpolation::Smooth;
+            else fail(v, "unknown interpolation '" + how + "' (known: linear, smooth)");
+        }
+    }
+
+    /// A list of keys (maps with `frame`), checked: the scene must be an animation and the frames
+    /// must increase. Returns each key's frame.
+    std::vector<double> key_frames(const YAML::Node& list, const AnimationDesc& anim,
+                                   const std::string& what) const {
+        if (!anim.present)
+            fail(list, what + " need the scene's 'animation: {frames: [first, last]}', which "
+                              "numbers the frames they are keyed at");
+        if (!list.IsSequence() || list.size() == 0)
+            fail(list, what + " must be a list of keys, each a map with 'frame'");
+        std::vector<double> frames;
+        for (const YAML::Node& key : list) {
+            if (!key.IsMap() || !key["frame"]) fail(key, "a key is a map with 'frame' and values");
+            double f = number(key["frame"]);
+            if (!frames.empty() && f <= frames.back())
+                fail(key["frame"], fmt::format("keys must be in increasing frame order: frame {} "
+                                               "after frame {}", f, frames.back()));
+            frames.push_back(f);
+        }
+        return frames;
+    }
+
+    /// `transform_keys:` a list of {frame, transform}, with the same steps in every key; each
+    /// step's numbers are interpolated (a rotation by its angle, so a full turn is a full turn).
+    Transform keyed_transform(const YAML::Node& list, AnimationDesc& anim) {
+        std::vector<double> frames = key_frames(list, anim, "transform_keys");
+        std::vector<TransformStep> first;
+        std::vector<KeyTrack> tracks;
+        YAML::Node at_node = list[0];
+        for (size_t i = 0; i < frames.size(); ++i) {
+            const YAML::Node key = list[i];
+            Keys k(*this, key, "transform key");
+            k.get("frame");
+            std::vector<TransformStep> steps = transform_steps(k.require("transform"));
+            if (i == 0) {
+                first = steps;
+                tracks.resize(steps.size());
+            }
+            if (steps.size() != first.size())
+                fail(key, fmt::format("this key has {} transform steps and the first has {}: every "
+                                      "key needs the same steps in the same order, so that their "
+                                      "numbers can be interpolated", steps.size(), first.size()));
+            for (size_t s = 0; s < steps.size(); ++s) {
+                if (steps[s].kind != first[s].kind)
+                    fail(steps[s].node,
+                         fmt::format("step {} is '{}' here and '{}' in the first key: every key "
+                                     "needs the same steps in the same order",
+                                     s + 1, steps[s].kind, first[s].kind));
+                tracks[s].add(frames[i], steps[s].args);
+            }
+            if (frames[i] <= anim.frame) at_node = key;
+        }
+        for (size_t s = 0; s < first.size(); ++s)
+            first[s].args = tracks[s].at(anim.frame, anim.interpolation);
+        ++anim.tracks;
+        return compose(first, at_node);
     }
 
     /// Tracks which keys of a map were read; the rest become warnings when it goes out of scope.
@@ -394,16 +509,23 @@ private:
         if (auto v = k.get("resolution")) e.resolution = integer(v, 16, 8192);
     }
 
-    void parse_camera(const YAML::Node& n, CameraDesc& c) {
+    void parse_camera(const YAML::Node& n, CameraDesc& c, AnimationDesc& anim) {
         Keys k(*this, n, "camera");
         c.loc = loc(n);
-        c.from = point(k.require("from"));
-        c.at = point(k.require("at"));
-        if (auto v = k.get("up")) c.up = vector(v);
-        if (auto v = k.get("fov")) {
-            c.fov = number(v);
-            c.fov_set = true;
-        }
+        // Keyed values: per name, the track of its keys.
+        std::map<std::string, KeyTrack> keyed;
+        if (auto list = k.get("keys")) keyed = camera_keys(list, anim);
+        auto value = [&](const char* key, auto read) {
+            YAML::Node v = k.get(key);
+            if (v && !keyed.count(key)) read(v);
+            return v || keyed.count(key);
+        };
+        if (!value("from", [&](const YAML::Node& v) { c.from = point(v); }))
+            fail(n, "camera needs 'from'");
+        if (!value("at", [&](const YAML::Node& v) { c.at = point(v); }))
+            fail(n, "camera needs 'at'");
+        value("up", [&](const YAML::Node& v) { c.up = vector(v); });
+        if (value("fov", [&](const YAML::Node& v) { c.fov = number(v); })) c.fov_set = true;
         if (auto v = k.get("hither")) c.hither = number(v);
         if (auto v = k.get("resolution")) {
             if (!v.IsSequence() || v.size() != 2)
@@ -411,11 +533,11 @@ private:
             c.width = integer(v[0], 1, 65536);
             c.height = integer(v[1], 1, 65536);
         }
-        if (auto v = k.get("aperture")) c.aperture = number(v, 0);
-        if (auto v = k.get("focus_distance")) {
+        value("aperture", [&](const YAML::Node& v) { c.aperture = number(v, 0); });
+        value("focus_distance", [&](const YAML::Node& v) {
             c.focus_distance = number(v, 0);
             if (c.focus_distance <= 0) fail(v, "focus_distance must be > 0");
-        }
+        });
         if (auto v = k.get("shutter")) {
             if (v.IsScalar()) {
                 // A shutter time (seconds): open at 0, as a camera's exposure.
@@ -453,9 +575,54 @@ private:
         }
         if (auto v = k.get("meters_per_unit")) c.meters_per_unit = positive(v, "meters_per_unit");
         if (auto v = k.get("vignetting")) c.vignetting = boolean(v);
-        if (c.f_number_set && c.focal_length > 0 && k.get("aperture"))
-            fail(k.get("aperture"), "give aperture or f_number with focal_length, not both: "
-                                    "each sets the lens's radius");
+        if (c.f_number_set && c.focal_length > 0 && (k.get("aperture") || keyed.count("aperture")))
+            fail(k.get("aperture") ? k.get("aperture") : n,
+                 "give aperture or f_number with focal_length, not both: each sets the lens's "
+                 "radius");
+        // The keyed values at the frame.
+        for (const auto& [name, track] : keyed) {
+            std::vector<float> x = track.at(anim.frame, anim.interpolation);
+            if (name == "from") c.from = Point3f(x[0], x[1], x[2]);
+            else if (name == "at") c.at = Point3f(x[0], x[1], x[2]);
+            else if (name == "up") c.up = Vector3f(x[0], x[1], x[2]);
+            else if (name == "fov") c.fov = x[0];
+            else if (name == "aperture") c.aperture = std::max(0.0f, x[0]);
+            else c.focus_distance = x[0];
+        }
+        if (!keyed.empty()) ++anim.tracks;
+    }
+
+    /// The camera's `keys:`, each a map with `frame` and some of from, at, up, fov, aperture
+    /// and focus_distance: a track per name.
+    std::map<std::string, KeyTrack> camera_keys(const YAML::Node& list, const AnimationDesc& anim) {
+        std::vector<double> frames = key_frames(list, anim, "camera keys");
+        std::map<std::string, KeyTrack> tracks;
+        for (size_t i = 0; i < frames.size(); ++i) {
+            for (const auto& kv : list[i]) {
+                const std::string name = kv.first.as<std::string>();
+                const YAML::Node& v = kv.second;
+                std::vector<float> x;
+                if (name == "frame") continue;
+                if (name == "from" || name == "at") {
+                    Point3f p = point(v);
+                    x = {p.x, p.y, p.z};
+                } else if (name == "up") {
+                    Vector3f u = vector(v);
+                    x = {u.x, u.y, u.z};
+                } else if (name == "fov") {
+                    x = {number(v, 0.001f, 179.999f)};
+                } else if (name == "aperture") {
+                    x = {number(v, 0)};
+                } else if (name == "focus_distance") {
+                    x = {number(v, 1e-6f)};
+                } else {
+                    fail(kv.first, "'" + name + "' cannot be keyed (the camera's keys take from, "
+                                                "at, up, fov, aperture and focus_distance)");
+                }
+                tracks[name].add(frames[i], std::move(x));
+            }
+        }
+        return tracks;
     }
 
     void parse_texture(const YAML::Node& n, SceneDesc& desc) {
@@ -723,6 +890,16 @@ private:
             s.world_from_object = parent * own;
             s.transformed = true;
         }
+        if (auto t = k.get("transform_keys")) {
+            if (k.get("transform"))
+                fail(t, "give transform or transform_keys, not both: each places the shape");
+            if (k.get("transform_end"))
+                fail(t, "transform_end (motion within a frame's shutter) cannot be combined with "
+                        "transform_keys (motion from frame to frame)");
+            own = keyed_transform(t, desc.animation);
+            s.world_from_object = parent * own;
+            s.transformed = true;
+        }
         // Without its own transform_end a shape keeps its transform at time 1 too, within its
         // (possibly moving) parent.
         if (auto t = k.get("transform_end")) {
@@ -830,16 +1007,17 @@ private:
 }  // namespace
 
 SceneDesc parse_yaml_scene(const std::string& text, const std::string& filename,
-                           std::vector<std::string>* warnings) {
+                           std::vector<std::string>* warnings, std::optional<double> frame) {
     try {
-        return YamlParser(filename, warnings).parse(text);
+        return YamlParser(filename, warnings).parse(text, frame);
     } catch (const YAML::Exception& e) {
         throw Error(SourceLoc{filename, e.mark.line + 1, e.mark.column + 1}, e.msg);
     }
 }
 
-SceneDesc read_yaml_scene(const std::string& path, std::vector<std::string>* warnings) {
-    return parse_yaml_scene(read_text_file(path), path, warnings);
+SceneDesc read_yaml_scene(const std::string& path, std::vector<std::string>* warnings,
+                          std::optional<double> frame) {
+    return parse_yaml_scene(read_text_file(path), path, warnings, frame);
 }
 
 }  // namespace lucent

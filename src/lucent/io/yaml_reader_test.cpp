@@ -822,3 +822,106 @@ TEST(YamlReaderErrors, BadDistributionKeysFailAtTheirLine) {
 
 }  // namespace
 }  // namespace lucent
+
+namespace lucent {
+namespace {
+
+// An animation of frames 1 to 5: the camera moves along x, keyed at frames 1 and 5 (and its fov
+// at frame 3 only); a group turns a full turn about y from frame 1 to 5.
+const std::string kAnimated = R"(animation: {frames: [1, 5]}
+camera:
+  at: [0, 0, 0]
+  fov: 50
+  keys:
+    - {frame: 1, from: [0, 0, 5]}
+    - {frame: 3, fov: 30}
+    - {frame: 5, from: [4, 0, 5]}
+materials:
+  - {name: m}
+shapes:
+  - type: group
+    transform_keys:
+      - {frame: 1, transform: [{translate: [0, 1, 0]}, {rotate: {axis: [0, 1, 0], angle: 0}}]}
+      - {frame: 5, transform: [{translate: [0, 1, 0]}, {rotate: {axis: [0, 1, 0], angle: 360}}]}
+    children:
+      - {type: sphere, center: [1, 0, 0], radius: 0.1, material: m}
+)";
+
+TEST(YamlAnimation, KeysAreEvaluatedAtTheFrame) {
+    // Frame 3 of kAnimated: the camera halfway, and the group half a turn round.
+    const std::string& text = kAnimated;
+    SceneDesc d = parse_yaml_scene(text, "t.yaml", nullptr, 3.0);
+    EXPECT_EQ(d.animation.first, 1);
+    EXPECT_EQ(d.animation.last, 5);
+    EXPECT_EQ(d.animation.tracks, 2);
+    testing::expect_point(d.camera.from, 2, 0, 5);
+    EXPECT_FLOAT_EQ(d.camera.fov, 30);
+    // Half of a 360-degree turn is a half turn (interpolating the matrices would give none).
+    ASSERT_EQ(d.shapes.size(), 1u);
+    Point3f p = d.shapes[0].world_from_object(Point3f(1, 0, 0));
+    EXPECT_NEAR(p.x, -1, 1e-5);
+    EXPECT_NEAR(p.y, 1, 1e-5);
+    EXPECT_NEAR(p.z, 0, 1e-5);
+    // Without a frame: the animation's first, where the keys hold their first values.
+    SceneDesc first = parse_yaml_scene(text, "t.yaml");
+    EXPECT_EQ(first.animation.frame, 1);
+    testing::expect_point(first.camera.from, 0, 0, 5);
+    EXPECT_FLOAT_EQ(first.camera.fov, 30);  // its only key holds on both sides
+    // Frame 2 of the straight keys: a quarter of the way.
+    testing::expect_point(parse_yaml_scene(text, "t.yaml", nullptr, 2.0).camera.from,
+                          1, 0, 5);
+}
+
+TEST(YamlAnimationErrors, KeysOutOfOrderOrUnkeyableOrWithoutAnAnimation) {
+    std::string shuffled = kAnimated;
+    shuffled.replace(shuffled.find("frame: 3"), 8, "frame: 7");
+    Error order = parse_error(shuffled);
+    EXPECT_EQ(order.loc().line, line_of(shuffled, "{frame: 5"));  // 5 after 7
+    EXPECT_TRUE(contains(order.message(), "increasing frame order")) << order.message();
+
+    std::string no_animation = kAnimated.substr(kAnimated.find('\n') + 1);
+    Error none = parse_error(no_animation);
+    EXPECT_EQ(none.loc().line, line_of(no_animation, "- {frame: 1, from"));
+    EXPECT_TRUE(contains(none.message(), "animation: {frames: [first, last]}")) << none.message();
+
+    std::string res = kCamera + "  keys: [{frame: 1, resolution: [4, 4]}]\nanimation: {frames: [1, 2]}\n";
+    Error unkeyable = parse_error(res);
+    EXPECT_EQ(unkeyable.loc().line, 4);
+    EXPECT_TRUE(contains(unkeyable.message(), "'resolution' cannot be keyed")) << unkeyable.message();
+
+    Error backwards = parse_error(kCamera + "animation: {frames: [5, 1]}\n");
+    EXPECT_EQ(backwards.loc().line, 4);
+    EXPECT_TRUE(contains(backwards.message(), "comes before the first")) << backwards.message();
+}
+
+TEST(YamlAnimationErrors, TransformKeysNeedTheSameSteps) {
+    const std::string shape = kCamera + R"(animation: {frames: [1, 2]}
+materials: [{name: m}]
+shapes:
+  - type: sphere
+    center: [0, 0, 0]
+    radius: 1
+    material: m
+    transform_keys:
+      - {frame: 1, transform: [{translate: [0, 1, 0]}]}
+      - {frame: 2, transform: [{scale: 2}]}
+)";
+    Error e = parse_error(shape);
+    EXPECT_EQ(e.loc().line, line_of(shape, "{scale: 2}"));
+    EXPECT_TRUE(contains(e.message(), "step 1 is 'scale' here and 'translate'")) << e.message();
+
+    std::string both = shape;
+    both.replace(both.find("    transform_keys"), 0, "    transform: {scale: 2}\n");
+    Error twice = parse_error(both);
+    EXPECT_TRUE(contains(twice.message(), "transform or transform_keys")) << twice.message();
+    // A key that turns the shape flat is caught where the key is.
+    std::string flat = shape;
+    flat.replace(flat.find("[{translate: [0, 1, 0]}]"), 24, "[{scale: 1}]");
+    flat.replace(flat.find("[{scale: 2}]"), 12, "[{scale: -1}]");
+    Error zero = testing::error_from([&] { parse_yaml_scene(flat, "t.yaml", nullptr, 1.5); }, flat);
+    EXPECT_EQ(zero.loc().line, line_of(flat, "{frame: 1, transform"));
+    EXPECT_TRUE(contains(zero.message(), "scale by zero")) << zero.message();
+}
+
+}  // namespace
+}  // namespace lucent

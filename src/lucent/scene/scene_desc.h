@@ -11,6 +11,7 @@
 #include "lucent/core/error.h"
 #include "lucent/core/transform.h"
 #include "lucent/core/vector.h"
+#include "lucent/scene/animation.h"
 
 namespace lucent {
 
@@ -209,8 +210,20 @@ struct ToneMapSettings {
     float epsilon = 0.05f;       ///< Reinhard's local operator: scale-selection threshold (> 0).
 };
 
+/// An animation (docs/animation.md): frames first..last, over which camera values and shape
+/// transforms may be keyed. A description is read at one frame, with every key evaluated there.
+struct AnimationDesc {
+    bool present = false;  ///< The scene has an `animation:` map.
+    int first = 1, last = 1;
+    Interpolation interpolation = Interpolation::Linear;
+    double frame = 1;  ///< The frame the keys were evaluated at.
+    int tracks = 0;    ///< Keyed things: the camera's keys count once, each transform_keys once.
+    SourceLoc loc;
+};
+
 struct SceneDesc {
     std::string source;  ///< The file it was read from.
+    AnimationDesc animation;
     CameraDesc camera;
     Color background{0, 0, 0};
     EnvironmentDesc environment;
