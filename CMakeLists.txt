@@ -162,6 +162,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/geometry/disk_test.cpp
         src/lucent/accel/motion_test.cpp
         src/lucent/accel/bvh_accel_test.cpp
+        src/lucent/accel/cone4_test.cpp
         src/lucent/render/whitted_test.cpp
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp

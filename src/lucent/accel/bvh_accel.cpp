@@ -54,6 +54,31 @@ NodeRef pack_triangles(const TriangleMesh& mesh, const BuildPrims& prims, uint32
     return make_leaf_ref(offset, static_cast<uint32_t>(packets.size()) - offset);
 }
 
+// A bottom-level tree over n primitives of one kind in SIMD packets: leaves of up to 8 (two
+// packets of 4). fill(packet, lane, index) writes primitive `index` into a lane, or with index -1
+// marks the lane unused.
+template <typename Packet, typename BoundsFn, typename FillFn>
+WideBvh build_packet_tree(size_t n, BuildSettings settings, BoundsFn&& bounds, FillFn&& fill,
+                          std::vector<Packet, HugePageAllocator<Packet>>& packets) {
+    BuildPrims prims;
+    prims.reserve(n);
+    for (uint32_t i = 0; i < n; ++i) prims.push_back(BuildPrim(bounds(i), i));
+    settings.max_leaf_size = 8;
+    settings.leaf_block = 4;
+    std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
+    packets.reserve(n / 3 + 1);
+    return collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
+        auto offset = static_cast<uint32_t>(packets.size());
+        for (uint32_t i = 0; i < count; i += 4) {
+            Packet block;
+            for (int lane = 0; lane < 4; ++lane)
+                fill(block, lane, i + lane < count ? int64_t(prims[first + i + lane].id) : -1);
+            packets.push_back(block);
+        }
+        return make_leaf_ref(offset, static_cast<uint32_t>(packets.size()) - offset);
+    });
+}
+
 }  // namespace
 
 Bounds3f instance_bounds(const MeshInstance& inst, const Bounds3f& object_bounds) {
@@ -115,42 +140,40 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
     BuildSettings settings;
     settings.threads = threads > 0 ? threads : hardware_threads();
 
+    const float nan = std::numeric_limits<float>::quiet_NaN();
     // Bottom level, spheres: Sphere4 leaves of up to 8 spheres (two blocks).
     if (!shapes.spheres.empty()) {
-        BuildPrims prims;
-        prims.reserve(shapes.spheres.size());
-        for (uint32_t i = 0; i < shapes.spheres.size(); ++i)
-            prims.push_back(BuildPrim(shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)), i));
-        settings.max_leaf_size = 8;
-        settings.leaf_block = 4;
-        std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
-        m_sphere_packets.reserve(shapes.spheres.size() / 3 + 1);
-        m_sphere_bvh = collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
-            auto offset = static_cast<uint32_t>(m_sphere_packets.size());
-            for (uint32_t i = 0; i < count; i += 4) {
-                Sphere4 block;
-                for (int lane = 0; lane < 4; ++lane) {
-                    bool used = i + lane < count;
-                    uint32_t index = used ? prims[first + i + lane].id : 0;
-                    const Sphere& sp = shapes.spheres[index];
-                    float nan = std::numeric_limits<float>::quiet_NaN();
-                    for (int k = 0; k < 3; ++k) block.c[k][lane] = used ? sp.center[k] : nan;
-                    block.r[lane] = used ? sp.radius : 0;
-                    block.prim[lane] = used ? index : kInvalidPrim;
-                }
-                m_sphere_packets.push_back(block);
-            }
-            return make_leaf_ref(offset, static_cast<uint32_t>(m_sphere_packets.size()) - offset);
-        });
+        m_sphere_bvh = build_packet_tree(
+            shapes.spheres.size(), settings,
+            [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)); },
+            [&](Sphere4& block, int lane, int64_t index) {
+                bool used = index >= 0;
+                const Sphere& sp = shapes.spheres[used ? index : 0];
+                for (int k = 0; k < 3; ++k) block.c[k][lane] = used ? sp.center[k] : nan;
+                block.r[lane] = used ? sp.radius : 0;
+                block.prim[lane] = used ? uint32_t(index) : kInvalidPrim;
+            },
+            m_sphere_packets);
     }
 
-    // Bottom level, polygons and cones: PrimRef leaves of up to 4.
+    // Bottom level, cones and cylinders: Cone4 leaves of up to 8 (two blocks).
+    if (!shapes.cones.empty()) {
+        m_cone_bvh = build_packet_tree(
+            shapes.cones.size(), settings,
+            [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Cone, i)); },
+            [&](Cone4& block, int lane, int64_t index) {
+                set_lane(block, lane, index >= 0 ? &shapes.cones[index] : nullptr);
+                block.prim[lane] = index >= 0 ? uint32_t(index) : kInvalidPrim;
+            },
+            m_cone_packets);
+    }
+
+    // Bottom level, polygons, disks and moving spheres: PrimRef leaves of up to 4.
     std::vector<PrimRef> refs;
     auto add = [&](PrimKind kind, size_t n) {
         for (uint32_t i = 0; i < n; ++i) refs.push_back(make_prim_ref(kind, i));
     };
     add(PrimKind::Polygon, shapes.polygons.size());
-    add(PrimKind::Cone, shapes.cones.size());
     add(PrimKind::Disk, shapes.disks.size());
     add(PrimKind::MovingSphere, shapes.moving_spheres.size());
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
@@ -200,6 +223,10 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
     if (m_sphere_bvh.root != kEmptyRef) {
         top.push_back(BuildPrim(m_sphere_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(kSpheresInstance);
+    }
+    if (m_cone_bvh.root != kEmptyRef) {
+        top.push_back(BuildPrim(m_cone_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
+        m_instances.push_back(kConesInstance);
     }
     for (uint32_t i = 0; i < shapes.instances.size(); ++i) {
         const MeshInstance& inst = shapes.instances[i];
@@ -266,6 +293,15 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
         if (found) hit->prim = make_prim_ref(PrimKind::Sphere, prim);
         return found;
     }
+    if (instance == kConesInstance) {
+        uint32_t prim = 0;
+        traverse_closest(m_cone_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
+            for (uint32_t i = 0; i < count; ++i)
+                found |= lucent::intersect(m_cone_packets[offset + i], ray, t_far, &prim);
+        }, nodes));
+        if (found) hit->prim = make_prim_ref(PrimKind::Cone, prim);
+        return found;
+    }
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
     uint32_t prim = 0;
@@ -302,6 +338,14 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
             uint32_t prim;
             for (uint32_t i = 0; i < count; ++i)
                 if (lucent::intersect(m_sphere_packets[offset + i], ray, t_far, &prim)) return true;
+            return false;
+        });
+    }
+    if (instance == kConesInstance) {
+        return traverse_any(m_cone_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
+            uint32_t prim;
+            for (uint32_t i = 0; i < count; ++i)
+                if (lucent::intersect(m_cone_packets[offset + i], ray, t_far, &prim)) return true;
             return false;
         });
     }
@@ -373,13 +417,15 @@ bool BvhAccel::occluded(const Ray& ray) const {
 
 size_t BvhAccel::bytes() const {
     size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
-               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(Sphere4);
+               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(Sphere4) +
+               m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4);
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(Triangle4);
     return b;
 }
 
 size_t BvhAccel::node_count() const {
-    size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() + m_top.nodes.size();
+    size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() + m_cone_bvh.nodes.size() +
+               m_top.nodes.size();
     for (const MeshTree& t : m_meshes) n += t.bvh.nodes.size();
     return n;
 }

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
-// with packed Triangle4 leaves, the spheres one with packed Sphere4 leaves, and the polygons,
-// cones, disks and moving spheres one with PrimRef leaves; a top-level tree over those instances
-// joins them. Planes are unbounded and tested on their own.
+// with packed Triangle4 leaves, the spheres one with packed Sphere4 leaves, the cones one with
+// Cone4 leaves, and the polygons, disks and moving spheres one with PrimRef leaves; a top-level
+// tree over those instances joins them. Planes are unbounded and tested on their own.
 #pragma once
 
 #include <cstdint>
@@ -10,6 +10,7 @@
 
 #include "lucent/accel/accel.h"
 #include "lucent/accel/bvh_node.h"
+#include "lucent/accel/cone4.h"
 #include "lucent/accel/sphere4.h"
 #include "lucent/accel/triangle4.h"
 #include "lucent/core/bounds.h"
@@ -55,6 +56,7 @@ private:
     /// A bottom-level tree placed in the scene: a mesh instance index, or one of these.
     static constexpr uint32_t kShapesInstance = 0xFFFFFFFFu;
     static constexpr uint32_t kSpheresInstance = 0xFFFFFFFEu;
+    static constexpr uint32_t kConesInstance = 0xFFFFFFFDu;
 
     bool intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                             PrimHit* hit) const;
@@ -71,6 +73,8 @@ private:
     std::vector<PrimRef> m_shape_refs;
     WideBvh m_sphere_bvh;
     std::vector<Sphere4, HugePageAllocator<Sphere4>> m_sphere_packets;
+    WideBvh m_cone_bvh;
+    std::vector<Cone4, HugePageAllocator<Cone4>> m_cone_packets;
     std::vector<MeshTree> m_meshes;
     WideBvh m_top;
     std::vector<uint32_t> m_instances;  ///< Leaves of m_top index this.

@@ -57,17 +57,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const Sphere4& s, const Ray& ray, float& t_f
     if (mask == 0) return false;
     alignas(16) float ts[4];
     _mm_store_ps(ts, t);
-    bool found = false;
-    while (mask) {
-        int i = __builtin_ctz(static_cast<unsigned>(mask));
-        mask &= mask - 1;
-        if (ts[i] < t_far) {
-            t_far = ts[i];
-            *prim = s.prim[i];
-            found = true;
-        }
-    }
-    return found;
+    return take_closest(mask, ts, s.prim, t_far, prim);
 #else
     bool found = false;
     for (int i = 0; i < 4; ++i) {

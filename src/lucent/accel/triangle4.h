@@ -58,6 +58,23 @@ inline bool intersect_lane(const Triangle4& tri, int i, const Ray& ray, float& t
     return true;
 }
 
+/// The nearest of the lanes in `mask` whose ts[i] is below t_far, in lane order (the first of
+/// equal ones): lowers t_far and reports its prim. The common end of the packet tests.
+inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
+                         uint32_t* prim) {
+    bool found = false;
+    while (mask) {
+        int i = __builtin_ctz(static_cast<unsigned>(mask));
+        mask &= mask - 1;
+        if (ts[i] < t_far) {
+            t_far = ts[i];
+            *prim = prims[i];
+            found = true;
+        }
+    }
+    return found;
+}
+
 /// Closest hit among the four triangles with t in (t_min, t_far); lowers t_far and reports the
 /// lane's prim and barycentrics. The zero-edge case falls back to the scalar test, which
 /// recomputes in double precision exactly as intersect_triangle does.
