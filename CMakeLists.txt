@@ -184,6 +184,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/io/assimp_reader_test.cpp
         src/lucent/io/ply_reader_test.cpp
         src/lucent/io/obj_check_test.cpp
+        src/lucent/io/mesh_reader_test.cpp
         src/lucent/io/file_io_test.cpp
         src/lucent/scene/texture_test.cpp
         src/lucent/scene/surface_maps_test.cpp

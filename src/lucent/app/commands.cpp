@@ -102,9 +102,10 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
 
 }  // namespace
 
-SceneDesc quick_look_scene(const std::string& path) {
+SceneDesc quick_look_scene(const std::string& path, std::vector<std::string>* warnings) {
     // Frame the mesh's bounding sphere from the front, a little right and above.
-    TriangleMesh loaded = read_any_mesh(path);
+    auto loaded_mesh = std::make_shared<TriangleMesh>(read_any_mesh(path, warnings));
+    const TriangleMesh& loaded = *loaded_mesh;
     Bounds3f b = loaded.bounds();
     Point3f c = b.center();
     float r = std::max(0.5f * length(b.diagonal()), 1e-6f);
@@ -139,6 +140,7 @@ SceneDesc quick_look_scene(const std::string& path) {
     ShapeDesc mesh;
     mesh.kind = ShapeDesc::Kind::Mesh;
     mesh.file = path;
+    mesh.preloaded = loaded_mesh;  // read once: build_scene takes it
     // The file's own materials if it has them (OBJ's MTL), else the neutral grey.
     mesh.material = loaded.file_materials.empty() ? "neutral" : "";
     mesh.loc = SourceLoc{path, 0, 0};
@@ -155,7 +157,7 @@ SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings
     if (ext == ".yaml" || ext == ".yml")
         return read_yaml_scene(path, warnings,
                                frame ? std::optional<double>(*frame) : std::nullopt);
-    if (is_any_mesh_file(path)) return quick_look_scene(path);
+    if (is_any_mesh_file(path)) return quick_look_scene(path, warnings);
     throw Error(SourceLoc{path, 0, 0},
                 "unknown scene format '" + ext +
                     "' (Lucent reads .nff, .yaml, .yml, and meshes: .obj, .ply, .stl, .gltf, .glb)");

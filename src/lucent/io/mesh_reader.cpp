@@ -146,35 +146,54 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
                                 "': both norm and map_Bump given; map_Bump is ignored");
         mesh.file_materials.push_back(f);
     }
-    std::unordered_map<std::array<int, 3>, uint32_t, KeyHash> unique;
-    unique.reserve(n_positions);
+    // Corners become shared vertices, numbered in the order they are first met. Nearly every
+    // position is met with one (normal, uv) pair: the first is kept beside the position, and
+    // only other pairs go to a hash map (a map for every corner cost a sixth of loading).
+    constexpr uint32_t kUnseen = 0xFFFFFFFFu;
+    struct First {
+        uint32_t vertex = kUnseen;
+        int normal = -1, uv = -1;
+    };
+    std::vector<First> first(n_positions);
+    std::unordered_map<std::array<int, 3>, uint32_t, KeyHash> others;
     mesh.indices.reserve(corners);
     mesh.positions.reserve(n_positions);
     bool any_material = !mesh.file_materials.empty();
+    auto add_vertex = [&](int v, int n, int t) {
+        auto index = static_cast<uint32_t>(mesh.positions.size());
+        const float* p = &attrib.vertices[3 * size_t(v)];
+        mesh.positions.emplace_back(p[0], p[1], p[2]);
+        if (all_normals) {
+            const float* q = &attrib.normals[3 * size_t(n)];
+            Normal3f nn(q[0], q[1], q[2]);
+            float len = length(nn);
+            mesh.normals.push_back(len > 0 && std::isfinite(len) ? nn * (1 / len)
+                                                                 : Normal3f(0, 0, 0));
+        }
+        if (all_uvs) {
+            const float* q = &attrib.texcoords[2 * size_t(t)];
+            mesh.uvs.push_back({q[0], q[1]});
+        }
+        return index;
+    };
     for (const tinyobj::shape_t& shape : reader.GetShapes()) {
         if (any_material)
             for (int id : shape.mesh.material_ids)
                 mesh.materials.push_back(id >= 0 && size_t(id) < mesh.file_materials.size() ? id : -1);
         for (const tinyobj::index_t& idx : shape.mesh.indices) {
-            std::array<int, 3> key{idx.vertex_index, all_normals ? idx.normal_index : -1,
-                                   all_uvs ? idx.texcoord_index : -1};
-            auto [it, inserted] = unique.emplace(key, static_cast<uint32_t>(mesh.positions.size()));
-            if (inserted) {
-                const float* p = &attrib.vertices[3 * size_t(key[0])];
-                mesh.positions.emplace_back(p[0], p[1], p[2]);
-                if (all_normals) {
-                    const float* n = &attrib.normals[3 * size_t(key[1])];
-                    Normal3f nn(n[0], n[1], n[2]);
-                    float len = length(nn);
-                    mesh.normals.push_back(len > 0 && std::isfinite(len) ? nn * (1 / len)
-                                                                         : Normal3f(0, 0, 0));
-                }
-                if (all_uvs) {
-                    const float* t = &attrib.texcoords[2 * size_t(key[2])];
-                    mesh.uvs.push_back({t[0], t[1]});
-                }
+            const int v = idx.vertex_index, n = all_normals ? idx.normal_index : -1,
+                      t = all_uvs ? idx.texcoord_index : -1;
+            First& f = first[size_t(v)];
+            if (f.vertex == kUnseen) {
+                f = First{add_vertex(v, n, t), n, t};
+                mesh.indices.push_back(f.vertex);
+            } else if (f.normal == n && f.uv == t) {
+                mesh.indices.push_back(f.vertex);
+            } else {
+                auto [it, inserted] = others.try_emplace(std::array<int, 3>{v, n, t}, 0);
+                if (inserted) it->second = add_vertex(v, n, t);
+                mesh.indices.push_back(it->second);
             }
-            mesh.indices.push_back(it->second);
         }
     }
     if (mesh.indices.size() % 3 != 0) throw Error(loc, "faces did not triangulate");

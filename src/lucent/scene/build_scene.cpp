@@ -567,7 +567,8 @@ public:
         if (it != m_index.end()) return it->second;
         TriangleMesh mesh;
         try {
-            mesh = read_any_mesh(d.file, &m_warnings);
+            // A preloaded mesh is used once: the first placement takes it, later ones share it.
+            mesh = d.preloaded ? std::move(*d.preloaded) : read_any_mesh(d.file, &m_warnings);
         } catch (const Error& e) {
             // Name the line of the scene that asked for the file, then what went wrong in it.
             throw Error(d.loc, e.what());

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -11,6 +12,7 @@
 #include "lucent/core/error.h"
 #include "lucent/core/transform.h"
 #include "lucent/core/vector.h"
+#include "lucent/geometry/mesh.h"
 #include "lucent/scene/animation.h"
 
 namespace lucent {
@@ -140,6 +142,8 @@ struct ShapeDesc {
     bool moving = false;          ///< Placed at world_from_object_end at time 1 (lerped between).
     Transform world_from_object_end;  ///< Placement at time 1 (`transform_end`); when moving.
     std::string file;             ///< Mesh: the mesh file, resolved against the scene's folder.
+    /// Mesh: the file already read (a quick look reads it to frame the camera), or null.
+    std::shared_ptr<TriangleMesh> preloaded;
     Point3f center;              ///< Sphere, disk.
     float radius = 1;            ///< Sphere (negative: visible from inside only), disk.
     float inner_radius = 0;      ///< Disk: radius of the hole (0: none).
