@@ -168,13 +168,24 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
             m_cone_packets);
     }
 
-    // Bottom level, polygons, disks and moving spheres: PrimRef leaves of up to 4.
+    // Bottom level, disks and rings: Disk4 leaves of up to 8 (two blocks).
+    if (!shapes.disks.empty()) {
+        m_disk_bvh = build_packet_tree(
+            shapes.disks.size(), settings,
+            [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Disk, i)); },
+            [&](Disk4& block, int lane, int64_t index) {
+                set_lane(block, lane, index >= 0 ? &shapes.disks[index] : nullptr);
+                block.prim[lane] = index >= 0 ? uint32_t(index) : kInvalidPrim;
+            },
+            m_disk_packets);
+    }
+
+    // Bottom level, polygons and moving spheres: PrimRef leaves of up to 4.
     std::vector<PrimRef> refs;
     auto add = [&](PrimKind kind, size_t n) {
         for (uint32_t i = 0; i < n; ++i) refs.push_back(make_prim_ref(kind, i));
     };
     add(PrimKind::Polygon, shapes.polygons.size());
-    add(PrimKind::Disk, shapes.disks.size());
     add(PrimKind::MovingSphere, shapes.moving_spheres.size());
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         m_unbounded.push_back(make_prim_ref(PrimKind::Plane, i));
@@ -224,9 +235,10 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
         top.push_back(BuildPrim(m_sphere_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(kSpheresInstance);
     }
-    if (m_cone_bvh.root != kEmptyRef) {
-        top.push_back(BuildPrim(m_cone_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
-        m_instances.push_back(kConesInstance);
+    for (auto [bvh, id] : {std::pair{&m_cone_bvh, kConesInstance}, {&m_disk_bvh, kDisksInstance}}) {
+        if (bvh->root == kEmptyRef) continue;
+        top.push_back(BuildPrim(bvh->bounds, static_cast<uint32_t>(m_instances.size())));
+        m_instances.push_back(id);
     }
     for (uint32_t i = 0; i < shapes.instances.size(); ++i) {
         const MeshInstance& inst = shapes.instances[i];
@@ -260,6 +272,30 @@ inline decltype(auto) maybe_counting(LeafFn&& leaf, uint32_t* nodes) {
         return std::forward<LeafFn>(leaf);
 }
 
+// Closest and any hit in a tree of one kind's packets (cones, disks): the leaf test is the
+// packet's intersect.
+template <bool kCount, typename Packets>
+inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind kind,
+                            const Ray& ray, PrimHit* hit, uint32_t* nodes) {
+    uint32_t prim = 0;
+    bool found = false;
+    traverse_closest(bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
+        for (uint32_t i = 0; i < count; ++i) found |= lucent::intersect(packets[offset + i], ray, t_far, &prim);
+    }, nodes));
+    if (found) hit->prim = make_prim_ref(kind, prim);
+    return found;
+}
+
+template <typename Packets>
+inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& ray) {
+    return traverse_any(bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
+        uint32_t prim;
+        for (uint32_t i = 0; i < count; ++i)
+            if (lucent::intersect(packets[offset + i], ray, t_far, &prim)) return true;
+        return false;
+    });
+}
+
 // flatten: inline the traversal loop, the leaf lambda and the Triangle4 test into one body.
 LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                                   PrimHit* hit) const {
@@ -284,24 +320,12 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
         }, nodes));
         return found;
     }
-    if (instance == kSpheresInstance) {
-        uint32_t prim = 0;
-        traverse_closest(m_sphere_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
-            for (uint32_t i = 0; i < count; ++i)
-                found |= lucent::intersect(m_sphere_packets[offset + i], ray, t_far, &prim);
-        }, nodes));
-        if (found) hit->prim = make_prim_ref(PrimKind::Sphere, prim);
-        return found;
-    }
-    if (instance == kConesInstance) {
-        uint32_t prim = 0;
-        traverse_closest(m_cone_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
-            for (uint32_t i = 0; i < count; ++i)
-                found |= lucent::intersect(m_cone_packets[offset + i], ray, t_far, &prim);
-        }, nodes));
-        if (found) hit->prim = make_prim_ref(PrimKind::Cone, prim);
-        return found;
-    }
+    if (instance == kSpheresInstance)
+        return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit, nodes);
+    if (instance == kConesInstance)
+        return packets_closest<kCount>(m_cone_bvh, m_cone_packets, PrimKind::Cone, ray, hit, nodes);
+    if (instance == kDisksInstance)
+        return packets_closest<kCount>(m_disk_bvh, m_disk_packets, PrimKind::Disk, ray, hit, nodes);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
     uint32_t prim = 0;
@@ -333,22 +357,9 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
             return false;
         });
     }
-    if (instance == kSpheresInstance) {
-        return traverse_any(m_sphere_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-            uint32_t prim;
-            for (uint32_t i = 0; i < count; ++i)
-                if (lucent::intersect(m_sphere_packets[offset + i], ray, t_far, &prim)) return true;
-            return false;
-        });
-    }
-    if (instance == kConesInstance) {
-        return traverse_any(m_cone_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-            uint32_t prim;
-            for (uint32_t i = 0; i < count; ++i)
-                if (lucent::intersect(m_cone_packets[offset + i], ray, t_far, &prim)) return true;
-            return false;
-        });
-    }
+    if (instance == kSpheresInstance) return packets_any(m_sphere_bvh, m_sphere_packets, ray);
+    if (instance == kConesInstance) return packets_any(m_cone_bvh, m_cone_packets, ray);
+    if (instance == kDisksInstance) return packets_any(m_disk_bvh, m_disk_packets, ray);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
     Ray object_ray = to_object(inst, ray);
@@ -418,14 +429,15 @@ bool BvhAccel::occluded(const Ray& ray) const {
 size_t BvhAccel::bytes() const {
     size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
                m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(Sphere4) +
-               m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4);
+               m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
+               m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(Triangle4);
     return b;
 }
 
 size_t BvhAccel::node_count() const {
     size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() + m_cone_bvh.nodes.size() +
-               m_top.nodes.size();
+               m_disk_bvh.nodes.size() + m_top.nodes.size();
     for (const MeshTree& t : m_meshes) n += t.bvh.nodes.size();
     return n;
 }

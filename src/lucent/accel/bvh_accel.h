@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
-// with packed Triangle4 leaves, the spheres one with packed Sphere4 leaves, the cones one with
-// Cone4 leaves, and the polygons, disks and moving spheres one with PrimRef leaves; a top-level
-// tree over those instances joins them. Planes are unbounded and tested on their own.
+// with packed Triangle4 leaves, the spheres, cones and disks one each with Sphere4, Cone4 and
+// Disk4 leaves, and the polygons and moving spheres one with PrimRef leaves; a top-level tree
+// over those instances joins them. Planes are unbounded and tested on their own.
 #pragma once
 
 #include <cstdint>
@@ -11,6 +11,7 @@
 #include "lucent/accel/accel.h"
 #include "lucent/accel/bvh_node.h"
 #include "lucent/accel/cone4.h"
+#include "lucent/accel/disk4.h"
 #include "lucent/accel/sphere4.h"
 #include "lucent/accel/triangle4.h"
 #include "lucent/core/bounds.h"
@@ -57,6 +58,7 @@ private:
     static constexpr uint32_t kShapesInstance = 0xFFFFFFFFu;
     static constexpr uint32_t kSpheresInstance = 0xFFFFFFFEu;
     static constexpr uint32_t kConesInstance = 0xFFFFFFFDu;
+    static constexpr uint32_t kDisksInstance = 0xFFFFFFFCu;
 
     bool intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                             PrimHit* hit) const;
@@ -75,6 +77,8 @@ private:
     std::vector<Sphere4, HugePageAllocator<Sphere4>> m_sphere_packets;
     WideBvh m_cone_bvh;
     std::vector<Cone4, HugePageAllocator<Cone4>> m_cone_packets;
+    WideBvh m_disk_bvh;
+    std::vector<Disk4, HugePageAllocator<Disk4>> m_disk_packets;
     std::vector<MeshTree> m_meshes;
     WideBvh m_top;
     std::vector<uint32_t> m_instances;  ///< Leaves of m_top index this.
