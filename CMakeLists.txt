@@ -127,15 +127,62 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp src/lucent/app/session.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
     target_link_libraries(lucent_app PUBLIC MPI::MPI_CXX)
     target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1)
 endif()
 
+# The Python module `lucent` (docs/python.md), into build/python: optional, built where Debian's
+# pybind11-dev, python3-dev and python3-numpy are installed (scripts/install-deps.sh installs them).
+option(LUCENT_WITH_PYTHON "Build the lucent Python module (pybind11) into build/python" ON)
+if(LUCENT_WITH_PYTHON)
+    # Debian's pybind11 and NumPy belong to /usr/bin/python3: prefer it to a pyenv or conda
+    # python3 earlier on PATH, which lacks them (-DPython_EXECUTABLE=... chooses another).
+    if(NOT DEFINED Python_EXECUTABLE AND EXISTS /usr/bin/python3)
+        set(Python_EXECUTABLE /usr/bin/python3)
+    endif()
+    find_package(Python 3 COMPONENTS Interpreter Development.Module NumPy)
+    if(Python_FOUND AND Python_NumPy_FOUND)
+        set(PYBIND11_FINDPYTHON ON)
+        find_package(pybind11 CONFIG)
+    endif()
+    if(NOT pybind11_FOUND)
+        message(STATUS "pybind11, python3-dev or python3-numpy not found: building without the "
+                       "Python module (apt install pybind11-dev python3-dev python3-numpy)")
+    endif()
+endif()
+if(pybind11_FOUND)
+    # A shared module links the static libraries: they are compiled position-independent, without
+    # semantic interposition so that GCC still inlines calls within a file.
+    set_target_properties(lucent_core lucent_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(lucent_core PUBLIC -fno-semantic-interposition)
+    pybind11_add_module(lucent_python MODULE NO_EXTRAS src/lucent/app/python/lucent_module.cpp)
+    set_target_properties(lucent_python PROPERTIES OUTPUT_NAME lucent
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
+    target_link_libraries(lucent_python PRIVATE lucent_app)
+endif()
+
+# `lucent serve` (docs/viewer.md), with Debian's cpp-httplib; without it the command says so.
+# The page is embedded in the program: no file is served from disk.
+pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+add_library(lucent_serve STATIC src/lucent/app/serve/serve.cpp)
+target_link_libraries(lucent_serve PUBLIC lucent_app)
+if(HTTPLIB_FOUND)
+    file(READ src/lucent/app/serve/page.html LUCENT_PAGE)
+    set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/lucent/app/serve/page.html)
+    configure_file(src/lucent/app/serve/page.inc.in
+                   ${CMAKE_BINARY_DIR}/generated/lucent/app/serve/page.inc @ONLY)
+    target_include_directories(lucent_serve PRIVATE ${CMAKE_BINARY_DIR}/generated)
+    target_compile_definitions(lucent_serve PRIVATE LUCENT_WITH_SERVE=1)
+    target_link_libraries(lucent_serve PRIVATE PkgConfig::HTTPLIB)
+else()
+    message(STATUS "cpp-httplib not found: building without lucent serve (apt install libcpp-httplib-dev)")
+endif()
+
 add_executable(lucent src/lucent/app/main.cpp)
-target_link_libraries(lucent PRIVATE lucent_app CLI11::CLI11)
+target_link_libraries(lucent PRIVATE lucent_app lucent_serve CLI11::CLI11)
 
 add_executable(lucent-bench bench/lucent_bench.cpp)
 target_link_libraries(lucent-bench PRIVATE lucent_app CLI11::CLI11)
@@ -213,6 +260,21 @@ if(LUCENT_BUILD_TESTS)
     endif()
     include(GoogleTest)
     gtest_discover_tests(lucent_tests DISCOVERY_TIMEOUT 60)
+    if(pybind11_FOUND)
+        # The Python module's tests (tests/python), with Debian's python3-pytest.
+        add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${PROJECT_SOURCE_DIR}/tests/python/test_module.py)
+        set_tests_properties(python_module PROPERTIES ENVIRONMENT
+            "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LUCENT_BINARY=$<TARGET_FILE:lucent>")
+    endif()
+    if(Python_Interpreter_FOUND AND HTTPLIB_FOUND)
+        # `lucent serve` in headless chromium (skipped, saying so, where chromium is absent);
+        # its screenshots go to build/viewer-screenshots (docs/viewer.md shows them).
+        add_test(NAME viewer_browser COMMAND ${Python_EXECUTABLE} -m pytest -q -rs
+                 -p no:cacheprovider ${PROJECT_SOURCE_DIR}/tests/python/test_viewer.py)
+        set_tests_properties(viewer_browser PROPERTIES TIMEOUT 60 ENVIRONMENT
+            "LUCENT_BINARY=$<TARGET_FILE:lucent>;LUCENT_SCREENSHOTS=${CMAKE_BINARY_DIR}/viewer-screenshots")
+    endif()
 endif()
 
 if(LUCENT_FUZZ)

@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench sanitize fuzz clean
+.PHONY: all deps configure build python demo test bench sanitize fuzz clean
 
 all: build
 
@@ -15,6 +15,10 @@ configure: deps
 
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
+
+# The Python module alone, into $(BUILD)/python (docs/python.md).
+python: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent_python
 
 demo: build
 	$(BUILD)/lucent render scenes/whitted.yaml -o whitted.png

@@ -8,6 +8,8 @@ packages=(
     libgtest-dev libyaml-cpp-dev libcli11-dev libfmt-dev libstb-dev
     libtinyobjloader-dev libembree-dev libtbb-dev zlib1g-dev libassimp-dev
     libopenexr-dev libopenmpi-dev openmpi-bin
+    pybind11-dev python3-dev python3-numpy python3-pytest
+    libcpp-httplib-dev chromium python3-websocket
 )
 # `install-deps.sh --fuzz` (make fuzz) adds clang and its libFuzzer runtime; the normal build
 # and tests never need them.

@@ -278,6 +278,11 @@ AccelKind accel_kind(const std::string& name) {
 SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings) {
     SceneDesc desc = load_scene(args.scene, warnings,
                                 args.nff_colors == "linear" ? NffColors::Linear : NffColors::Srgb);
+    apply_render_args(args, desc, warnings);
+    return desc;
+}
+
+void apply_render_args(const RenderArgs& args, SceneDesc& desc, std::vector<std::string>* warnings) {
     apply_resolution(desc.camera, args.width, args.height);
     // 2^28 pixels (16384 x 16384) take 3 GiB of floats; beyond that, refuse rather than die.
     if (int64_t(desc.camera.width) * desc.camera.height > (int64_t(1) << 28))
@@ -291,7 +296,6 @@ SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string
         warnings->push_back(desc.ambient_loc.to_string() +
                             ": warning: 'ambient' is ignored by the path tracer, which computes "
                             "the light that bounces between surfaces");
-    return desc;
 }
 
 void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {

@@ -53,6 +53,10 @@ void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optiona
 /// resolution, depth, sampling and tone options applied; throws Error on bad input.
 SceneDesc load_scene_as_rendered(const RenderArgs& args, std::vector<std::string>* warnings);
 
+/// The part of load_scene_as_rendered after reading: applies the arguments' resolution, depth,
+/// sampling and tone options to a scene however it was read (a file, a Python dict).
+void apply_render_args(const RenderArgs& args, SceneDesc& desc, std::vector<std::string>* warnings);
+
 /// The accelerator named on the command line (bvh, embree, linear).
 AccelKind accel_kind(const std::string& name);
 

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <stdexcept>
 
 #include <fmt/format.h>
 
@@ -399,6 +400,44 @@ std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) 
     return svg;
 }
 
+PixelExplanation explain_pixel(const Scene& scene, int x, int y, int sample_index) {
+    const Camera& cam = scene.camera;
+    if (x < 0 || y < 0 || x >= cam.width() || y >= cam.height())
+        throw std::invalid_argument(fmt::format("pixel ({}, {}) is outside the {} x {} image", x,
+                                                y, cam.width(), cam.height()));
+    SamplingPlan plan = make_sampling_plan(scene.settings);
+    if (sample_index < 0 || sample_index >= plan.max_spp)
+        throw std::invalid_argument(fmt::format("sample {} does not exist (the pixel has {})",
+                                                sample_index, plan.max_spp));
+    PixelExplanation e;
+    RayStats stats;
+    RayTreeRecorder tree;
+    Sampler sampler(plan.sampler, plan.spp, plan.seed);
+    e.sample = trace_pixel_sample(scene, plan, sampler, x, y, sample_index, &e.film, stats, &tree);
+    e.pixel = render_one_pixel(scene, x, y, stats);
+    e.nodes = tree.nodes();
+    e.how = fmt::format("{}, {} sample{} per pixel, {} filter", plan.estimator->name, plan.spp,
+                        plan.spp == 1 ? "" : "s", filter_name(plan.filter.kind));
+    if (scene.settings.integrator == "path")
+        e.how += fmt::format(", at most {} segments, roulette from segment {}",
+                             scene.settings.max_depth, scene.settings.rr_depth);
+    if (plan.adaptive_threshold > 0) e.how += fmt::format(", adaptive up to {}", plan.max_spp);
+    return e;
+}
+
+std::string explanation_json(const Scene& scene, const std::string& scene_name, int x, int y,
+                             int sample, const PixelExplanation& e) {
+    std::string out = "{\n";
+    out += fmt::format("  \"scene\": \"{}\",\n  \"pixel\": [{}, {}],\n  \"sample\": {},\n",
+                       json_escape(scene_name), x, y, sample);
+    out += fmt::format("  \"film_position\": [{}, {}],\n  \"sampling\": \"{}\",\n",
+                       jnum(e.film.x), jnum(e.film.y), json_escape(e.how));
+    out += fmt::format("  \"sample_color\": {},\n  \"pixel_color\": {},\n", jvec(e.sample),
+                       jvec(e.pixel));
+    out += "  \"tree\": " + ray_tree_json(scene, e.nodes) + "\n}\n";
+    return out;
+}
+
 int run_explain(const ExplainArgs& args) {
     std::unique_ptr<Scene> scene;
     try {
@@ -415,58 +454,33 @@ int run_explain(const ExplainArgs& args) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return kExitBadInput;
     }
-    const Camera& cam = scene->camera;
-    if (args.x < 0 || args.y < 0 || args.x >= cam.width() || args.y >= cam.height()) {
-        std::fprintf(stderr, "lucent: error: pixel (%d, %d) is outside the %d x %d image\n",
-                     args.x, args.y, cam.width(), cam.height());
+    PixelExplanation e;
+    try {
+        e = explain_pixel(*scene, args.x, args.y, args.sample);
+    } catch (const std::invalid_argument& error) {
+        std::fprintf(stderr, "lucent: error: %s\n", error.what());
         return kExitUsage;
     }
-    SamplingPlan plan = make_sampling_plan(scene->settings);
-    if (args.sample < 0 || args.sample >= plan.max_spp) {
-        std::fprintf(stderr, "lucent: error: sample %d does not exist (the pixel has %d)\n",
-                     args.sample, plan.max_spp);
-        return kExitUsage;
-    }
-    RayStats stats;
-    RayTreeRecorder tree;
-    Sampler sampler(plan.sampler, plan.spp, plan.seed);
-    Point2f film;
-    Color sample = trace_pixel_sample(*scene, plan, sampler, args.x, args.y, args.sample, &film,
-                                      stats, &tree);
-    Color pixel = render_one_pixel(*scene, args.x, args.y, stats);
-    std::string how =
-        fmt::format("{}, {} sample{} per pixel, {} filter", plan.estimator->name, plan.spp,
-                    plan.spp == 1 ? "" : "s", filter_name(plan.filter.kind));
-    if (scene->settings.integrator == "path")
-        how += fmt::format(", at most {} segments, roulette from segment {}",
-                           scene->settings.max_depth, scene->settings.rr_depth);
-    if (plan.adaptive_threshold > 0) how += fmt::format(", adaptive up to {}", plan.max_spp);
     if (args.json) {
-        std::string out = "{\n";
-        out += fmt::format("  \"scene\": \"{}\",\n  \"pixel\": [{}, {}],\n  \"sample\": {},\n",
-                           json_escape(args.render.scene), args.x, args.y, args.sample);
-        out += fmt::format("  \"film_position\": [{}, {}],\n  \"sampling\": \"{}\",\n",
-                           jnum(film.x), jnum(film.y), json_escape(how));
-        out += fmt::format("  \"sample_color\": {},\n  \"pixel_color\": {},\n", jvec(sample),
-                           jvec(pixel));
-        out += "  \"tree\": " + ray_tree_json(*scene, tree.nodes()) + "\n}\n";
-        std::fputs(out.c_str(), stdout);
+        std::fputs(explanation_json(*scene, args.render.scene, args.x, args.y, args.sample, e).c_str(),
+                   stdout);
     } else {
+        const Camera& cam = scene->camera;
         std::printf("pixel (%d, %d) of %s, %d x %d, %s\n", args.x, args.y,
-                    args.render.scene.c_str(), cam.width(), cam.height(), how.c_str());
+                    args.render.scene.c_str(), cam.width(), cam.height(), e.how.c_str());
         std::printf("sample %d goes through image position (%s, %s)\n\n", args.sample,
-                    num(film.x).c_str(), num(film.y).c_str());
-        std::fputs(ray_tree_text(*scene, tree.nodes()).c_str(), stdout);
-        std::printf("\nsample colour %s\n", vec(sample).c_str());
+                    num(e.film.x).c_str(), num(e.film.y).c_str());
+        std::fputs(ray_tree_text(*scene, e.nodes).c_str(), stdout);
+        std::printf("\nsample colour %s\n", vec(e.sample).c_str());
         std::printf("pixel colour  %s (the rendered pixel: every sample within the filter's "
                     "reach)\n",
-                    vec(pixel).c_str());
+                    vec(e.pixel).c_str());
     }
     if (!args.svg.empty()) {
         try {
-            write_file_atomically(args.svg, ray_tree_svg(*scene, tree.nodes()));
-        } catch (const Error& e) {
-            std::fprintf(stderr, "lucent: error: %s\n", e.what());
+            write_file_atomically(args.svg, ray_tree_svg(*scene, e.nodes));
+        } catch (const Error& error) {
+            std::fprintf(stderr, "lucent: error: %s\n", error.what());
             return kExitUsage;
         }
     }

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lucent/app/commands.h"
+#include "lucent/render/ray_tree.h"
 
 namespace lucent {
 
@@ -26,6 +27,24 @@ std::string ray_tree_json(const Scene& scene, const std::vector<RayNode>& nodes)
 /// The tree drawn over the scene seen from the side (the plane of the eye ray and the camera's
 /// up direction), as an SVG document.
 std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes);
+
+/// One pixel sample's ray tree and the values that check it, as `lucent explain` prints them.
+struct PixelExplanation {
+    std::vector<RayNode> nodes;
+    Point2f film;  ///< Where the sample crosses the image, in pixels.
+    Color sample;  ///< The sample's radiance.
+    Color pixel;   ///< The rendered pixel (every sample within the filter's reach).
+    std::string how;  ///< The sampling, in words.
+};
+
+/// Traces sample `sample` of pixel (x, y) and records its tree; throws std::invalid_argument
+/// for a pixel outside the image or a sample the pixel does not take.
+PixelExplanation explain_pixel(const Scene& scene, int x, int y, int sample);
+
+/// The document `lucent explain --json` prints (also served by `lucent serve`, parsed by the
+/// Python module).
+std::string explanation_json(const Scene& scene, const std::string& scene_name, int x, int y,
+                             int sample, const PixelExplanation& e);
 
 /// Runs `lucent explain`; returns the exit status.
 int run_explain(const ExplainArgs& args);

@@ -8,6 +8,7 @@
 #include "lucent/farm/parts.h"
 #include "lucent/app/compare.h"
 #include "lucent/app/explain.h"
+#include "lucent/app/serve/serve.h"
 #include "lucent/app/tonemap.h"
 #include "lucent/core/memory_budget.h"
 #include "lucent/render/aov.h"
@@ -238,6 +239,19 @@ int main(int argc, char** argv) {
     merge->add_flag("-q,--quiet", merge_args.quiet, "No summary");
     add_tone_options(merge, merge_args.tone);
 
+    ServeArgs serve_args;
+    CLI::App* serve = app.add_subcommand(
+        "serve", "Show the render refining in a browser; click a pixel for its ray tree");
+    serve->add_option("scene", serve_args.render.scene, "Scene or mesh file")->required();
+    serve->add_option("--port", serve_args.port, "TCP port (default 8080; 0: any free one)")
+        ->check(CLI::Range(0, 65535));
+    serve->add_option("--host", serve_args.host,
+                      "Address to listen on (default 127.0.0.1: this machine only)");
+    serve->add_option("--threads", serve_args.render.threads, "Worker threads (default: all cores)")
+        ->check(CLI::Range(1, 1024));
+    add_image_options(serve, serve_args.render);
+    add_tone_options(serve, serve_args.render.tone);
+
     try {
         app.parse(argc, argv);
     } catch (const CLI::CallForHelp& e) {
@@ -261,6 +275,7 @@ int main(int argc, char** argv) {
             return run_explain(explain_args);
         }
         if (compare->parsed()) return run_compare(compare_args);
+        if (serve->parsed()) return run_serve(serve_args);
         if (tonemap->parsed()) return run_tonemap(tonemap_args);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "lucent: error: out of memory\n");

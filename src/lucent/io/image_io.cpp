@@ -230,6 +230,13 @@ static std::vector<unsigned char> encode(const Film& film, ImageFormat format, f
     return out;
 }
 
+std::vector<unsigned char> encode_image(const Film& film, ImageFormat format, float exposure,
+                                        const ImageEncoding& encoding) {
+    if (format == ImageFormat::Exr)
+        throw Error("EXR is written to files only (write_image)");
+    return encode(film, format, std::exp2(exposure), encoding);
+}
+
 void check_writable(const std::string& path) {
     image_format_for(path);
     check_output_path(path);

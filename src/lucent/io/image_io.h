@@ -3,6 +3,7 @@
 #pragma once
 
 #include <string>
+#include <vector>
 
 #include "lucent/render/film.h"
 
@@ -34,6 +35,11 @@ float srgb_to_linear(float v);
 /// Throws Error on failure (and leaves nothing behind).
 void write_image(const Film& film, const std::string& path, float exposure = 0,
                  const ImageEncoding& encoding = {});
+
+/// The bytes write_image writes for a PNG, JPEG, PPM or PFM, in memory (for `lucent serve`);
+/// throws Error for EXR.
+std::vector<unsigned char> encode_image(const Film& film, ImageFormat format, float exposure = 0,
+                                        const ImageEncoding& encoding = {});
 
 /// Checks that an image could be written at path (the folder exists and is writable) before a
 /// long render; throws Error if not.
