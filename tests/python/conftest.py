@@ -12,8 +12,9 @@ ROOT = pathlib.Path(__file__).resolve().parents[2]
 BINARY = os.environ.get("LUCENT_BINARY", str(ROOT / "build" / "lucent"))
 
 
-def run_lucent(*args, check=True):
-    return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True, check=check)
+def run_lucent(*args, check=True, cwd=None):
+    return subprocess.run([BINARY, *map(str, args)], capture_output=True, text=True, check=check,
+                          cwd=cwd)
 
 
 def read_pfm(path):

@@ -48,8 +48,9 @@ def status_code(reply):
 def server(tmp_path):
     scene = tmp_path / "scene.yaml"
     shutil.copy(ROOT / "scenes" / "whitted.yaml", scene)
-    p = subprocess.Popen([BINARY, "serve", str(scene), "--port", "0", "--threads", "2", *OPTIONS],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    # Started in the scene's folder, so that the page shows its short name.
+    p = subprocess.Popen([BINARY, "serve", scene.name, "--port", "0", "--threads", "2", *OPTIONS],
+                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
     line = p.stdout.readline()
     assert "http://127.0.0.1:" in line, line + p.stderr.read()
     port = int(line.rsplit(":", 1)[1].split("/")[0])
@@ -102,7 +103,7 @@ class Browser:
         self.process = subprocess.Popen(
             [CHROMIUM, "--headless=new", "--no-sandbox", "--disable-gpu", "--disable-dev-shm-usage",
              "--no-first-run", "--remote-debugging-port=0", "--remote-allow-origins=*",
-             f"--user-data-dir={profile}", "--window-size=1024,720", "about:blank"],
+             f"--user-data-dir={profile}", "--window-size=1024,900", "about:blank"],
             stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
         port_file = pathlib.Path(profile) / "DevToolsActivePort"
         for _ in range(200):
@@ -141,7 +142,7 @@ class Browser:
     def screenshot(self, path):
         # Half size: the docs' pictures stay small.
         shot = self.call("Page.captureScreenshot", format="png",
-                         clip={"x": 0, "y": 0, "width": 1024, "height": 720, "scale": 0.5})
+                         clip={"x": 0, "y": 0, "width": 1024, "height": 900, "scale": 0.5})
         pathlib.Path(path).write_bytes(base64.b64decode(shot["data"]))
 
     def close(self):
@@ -195,8 +196,8 @@ def test_page_refines_and_explains_the_clicked_pixel(server, tmp_path):
             browser.call("Input.dispatchMouseEvent", type=kind, x=x, y=y, button="left",
                          clickCount=1)
         browser.wait(f"document.body.dataset.explained === '{px},{py}'")
-        cli = json.loads(run_lucent("explain", scene, "--pixel", px, py, "--json",
-                                    "--integrator", "whitted", *OPTIONS).stdout)
+        cli = json.loads(run_lucent("explain", scene.name, "--pixel", px, py, "--json",
+                                    "--integrator", "whitted", *OPTIONS, cwd=scene.parent).stdout)
         assert browser.eval("lucent.explained") == cli
         listed = browser.eval("[...document.querySelectorAll('#tree li')]"
                               ".map(li => JSON.parse(li.dataset.node))")
@@ -216,7 +217,7 @@ def test_page_refines_and_explains_the_clicked_pixel(server, tmp_path):
         browser.wait("!document.getElementById('error').hidden")
         error = browser.eval("document.getElementById('error').textContent")
         line = good.splitlines().index("    radius: 1.5") + 1
-        assert error.startswith(f"{scene}:{line}: error:"), error
+        assert error.startswith(f"{scene.name}:{line}: error:"), error
         browser.screenshot(shots / "viewer-error.png")
         scene.write_text(good)
         browser.wait("document.getElementById('error').hidden && document.body.dataset.done "
