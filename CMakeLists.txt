@@ -166,7 +166,10 @@ endif()
 
 # `lucent serve` (docs/viewer.md), with Debian's cpp-httplib; without it the command says so.
 # The page is embedded in the program: no file is served from disk.
-pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+option(LUCENT_WITH_SERVE "Build the viewer, lucent serve (cpp-httplib)" ON)
+if(LUCENT_WITH_SERVE)
+    pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
+endif()
 add_library(lucent_serve STATIC src/lucent/app/serve/serve.cpp)
 target_link_libraries(lucent_serve PUBLIC lucent_app)
 if(HTTPLIB_FOUND)
@@ -177,7 +180,7 @@ if(HTTPLIB_FOUND)
     target_include_directories(lucent_serve PRIVATE ${CMAKE_BINARY_DIR}/generated)
     target_compile_definitions(lucent_serve PRIVATE LUCENT_WITH_SERVE=1)
     target_link_libraries(lucent_serve PRIVATE PkgConfig::HTTPLIB)
-else()
+elseif(LUCENT_WITH_SERVE)
     message(STATUS "cpp-httplib not found: building without lucent serve (apt install libcpp-httplib-dev)")
 endif()
 

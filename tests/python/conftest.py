@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
-BINARY = os.environ.get("LUCENT_BINARY", str(ROOT / "build" / "lucent"))
+BINARY = str(pathlib.Path(os.environ.get("LUCENT_BINARY", ROOT / "build" / "lucent")).resolve())
 
 
 def run_lucent(*args, check=True, cwd=None):

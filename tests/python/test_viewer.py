@@ -60,7 +60,7 @@ def server(tmp_path):
 
 
 def test_refuses_paths_and_big_requests_and_survives_hangups(server):
-    _, port = server
+    scene, port = server
     for path in [b"/../../etc/passwd", b"/%2e%2e/%2e%2e/etc/passwd", b"/..%2f..%2fetc%2fpasswd",
                  b"/%252e%252e%252fetc%252fpasswd", b"/image.png/../../../etc/passwd",
                  b"//etc/passwd", b"/etc/passwd", b"/..\\..\\etc\\passwd", b"/scene.yaml"]:
@@ -94,6 +94,9 @@ def test_refuses_paths_and_big_requests_and_survives_hangups(server):
     s.close()
     with urllib.request.urlopen(f"http://127.0.0.1:{port}/status") as r:
         assert json.load(r)["width"] == WIDTH
+    # A second server on the same port says so and exits 1.
+    taken = run_lucent("serve", scene, "--port", port, check=False)
+    assert taken.returncode == 1 and f"cannot listen on 127.0.0.1 port {port}" in taken.stderr
 
 
 class Browser:
@@ -169,14 +172,17 @@ def test_page_refines_and_explains_the_clicked_pixel(server, tmp_path):
         browser.call("Page.navigate", url=f"http://127.0.0.1:{port}/")
         # Restart with the path tracer from the page, as a user would, and watch it refine.
         browser.wait("window.lucent && lucent.status && lucent.status.width > 0")
-        browser.eval("""(() => { const s = document.getElementById('integrator');
-            s.value = 'path'; s.dispatchEvent(new Event('change')); })()""")
-        browser.wait("lucent.status.integrator === 'path'")
+        # Every image the page shows, with its generation (one per restart) and pass.
         browser.eval("window.shown = []; new MutationObserver(() => shown.push([+document.body"
                      ".dataset.generation, +document.body.dataset.passes])).observe(document.body, "
                      "{attributes: true, attributeFilter: ['data-image']}); 0")
-        browser.wait("lucent.status.integrator === 'path' && document.body.dataset.done === "
-                     "'true' && +document.body.dataset.passes === lucent.status.total_passes")
+        # The last image of the current generation is on the page.
+        browser.eval("window.settled = () => !lucent.status.rendering && !lucent.status.error && "
+                     "+document.body.dataset.generation === lucent.status.generation && "
+                     "+document.body.dataset.passes === lucent.status.total_passes; 0")
+        browser.eval("""(() => { const s = document.getElementById('integrator');
+            s.value = 'path'; s.dispatchEvent(new Event('change')); })()""")
+        browser.wait("lucent.status.integrator === 'path' && settled()")
         generation = browser.eval("lucent.status.generation")
         shown = [passes for g, passes in browser.eval("shown") if g == generation]
         total = browser.eval("lucent.status.total_passes")
@@ -184,8 +190,7 @@ def test_page_refines_and_explains_the_clicked_pixel(server, tmp_path):
         # Back to Whitted for the ray tree (I = local + kr I_r + kt I_t at every hit).
         browser.eval("""(() => { const s = document.getElementById('integrator');
             s.value = 'whitted'; s.dispatchEvent(new Event('change')); })()""")
-        browser.wait("lucent.status.integrator === 'whitted' && document.body.dataset.done === "
-                     "'true' && +document.body.dataset.passes === lucent.status.total_passes")
+        browser.wait("lucent.status.integrator === 'whitted' && settled()")
         # Click the pixel through the glass sphere, where the tree reflects and refracts.
         px, py = 64, 36
         rect = browser.eval("(() => { const r = document.getElementById('image')"
@@ -220,7 +225,6 @@ def test_page_refines_and_explains_the_clicked_pixel(server, tmp_path):
         assert error.startswith(f"{scene.name}:{line}: error:"), error
         browser.screenshot(shots / "viewer-error.png")
         scene.write_text(good)
-        browser.wait("document.getElementById('error').hidden && document.body.dataset.done "
-                     "=== 'true' && +document.body.dataset.passes === lucent.status.total_passes")
+        browser.wait("document.getElementById('error').hidden && settled()")
     finally:
         browser.close()

@@ -335,6 +335,11 @@ int run_serve(const ServeArgs& args) {
     // A client that goes away mid-write must not kill the server with SIGPIPE.
     std::signal(SIGPIPE, SIG_IGN);
     httplib::Server server;
+    // SO_REUSEADDR only: httplib's default SO_REUSEPORT would let a second server share the port.
+    server.set_socket_options([](socket_t sock) {
+        int yes = 1;
+        setsockopt(sock, SOL_SOCKET, SO_REUSEADDR, &yes, sizeof yes);
+    });
     server.set_payload_max_length(kMaxPayload);
     server.set_read_timeout(5, 0);
     server.set_write_timeout(5, 0);
