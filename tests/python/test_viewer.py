@@ -64,23 +64,32 @@ def test_refuses_paths_and_big_requests_and_survives_hangups(server):
     for path in [b"/../../etc/passwd", b"/%2e%2e/%2e%2e/etc/passwd", b"/..%2f..%2fetc%2fpasswd",
                  b"/%252e%252e%252fetc%252fpasswd", b"/image.png/../../../etc/passwd",
                  b"//etc/passwd", b"/etc/passwd", b"/..\\..\\etc\\passwd", b"/scene.yaml"]:
-        reply = raw_request(port, b"GET " + path + b" HTTP/1.1\r\nHost: x\r\nConnection: close\r\n\r\n")
+        reply = raw_request(port, b"GET " + path + b" HTTP/1.1\r\nHost: 127.0.0.1\r\nConnection: close\r\n\r\n")
         assert 400 <= status_code(reply) < 500, path
         assert b"root:" not in reply and b"camera:" not in reply
+    # A page of another site reaching 127.0.0.1 by DNS rebinding names its own host.
+    reply = raw_request(port, b"GET /status HTTP/1.1\r\nHost: evil.example\r\nConnection: close\r\n\r\n")
+    assert status_code(reply) == 403
+    reply = raw_request(port, b"GET /status HTTP/1.1\r\nHost: localhost:1\r\nConnection: close\r\n\r\n")
+    assert status_code(reply) == 200
     big = b"x" * 100000
-    reply = raw_request(port, b"POST /settings HTTP/1.1\r\nHost: x\r\nContent-Length: %d\r\n"
+    reply = raw_request(port, b"POST /settings HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: %d\r\n"
                         b"Connection: close\r\n\r\n" % len(big) + big)
     assert status_code(reply) == 413
-    reply = raw_request(port, b"GET /status?" + b"a" * 20000 + b" HTTP/1.1\r\nHost: x\r\n"
+    reply = raw_request(port, b"GET /status?" + b"a" * 20000 + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                         b"Connection: close\r\n\r\n")
     assert 400 <= status_code(reply) < 500
     reply = raw_request(port, b"POST /settings?integrator=x&spp=1&exposure=0&tonemap=clamp "
-                        b"HTTP/1.1\r\nHost: x\r\nContent-Length: 0\r\nConnection: close\r\n\r\n")
+                        b"HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\nConnection: close\r\n\r\n")
     assert status_code(reply) == 400 and b"integrator" in reply
+    for query in [b"x=1abc&y=2", b"x=-1&y=0", b"x=100000&y=0", b"y=0"]:
+        reply = raw_request(port, b"GET /explain?" + query + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+                            b"Connection: close\r\n\r\n")
+        assert status_code(reply) in (400, 503), query
     # Clients that hang up in the middle of the event stream and of an image.
     for _ in range(5):
         s = socket.create_connection(("127.0.0.1", port), timeout=10)
-        s.sendall(b"GET /events HTTP/1.1\r\nHost: x\r\n\r\n")
+        s.sendall(b"GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
         assert b"data:" in s.recv(4096) + s.recv(4096)
         s.close()
     for _ in range(20):
@@ -89,7 +98,7 @@ def test_refuses_paths_and_big_requests_and_survives_hangups(server):
                 break
         time.sleep(0.1)
     s = socket.create_connection(("127.0.0.1", port), timeout=10)
-    s.sendall(b"GET /image.png HTTP/1.1\r\nHost: x\r\n\r\n")
+    s.sendall(b"GET /image.png HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
     s.recv(16)
     s.close()
     with urllib.request.urlopen(f"http://127.0.0.1:{port}/status") as r:

@@ -289,6 +289,19 @@ bool is_tone_operator(const std::string& name) {
     return parse_tone_operator(name, &op);
 }
 
+// A whole decimal number in [lo, hi], and nothing else.
+bool parse_int(const std::string& text, int lo, int hi, int* out) {
+    try {
+        size_t used = 0;
+        int v = std::stoi(text, &used);
+        if (used != text.size() || v < lo || v > hi) return false;
+        *out = v;
+        return true;
+    } catch (const std::exception&) {
+        return false;
+    }
+}
+
 // The settings a POST /settings asks for, checked; an error message if they are bad.
 std::string parse_controls(const httplib::Request& req, Controls& c) {
     auto param = [&](const char* name) {
@@ -297,16 +310,15 @@ std::string parse_controls(const httplib::Request& req, Controls& c) {
     c.integrator = param("integrator");
     if (c.integrator != "whitted" && c.integrator != "path")
         return "integrator must be whitted or path";
+    if (!parse_int(param("spp"), 1, 65536, &c.spp)) return "spp must be 1 to 65536";
     try {
         size_t used = 0;
-        std::string spp = param("spp"), exposure = param("exposure");
-        c.spp = std::stoi(spp, &used);
-        if (used != spp.size() || c.spp < 1 || c.spp > 65536) return "spp must be 1 to 65536";
+        std::string exposure = param("exposure");
         c.exposure = std::stof(exposure, &used);
         if (used != exposure.size() || !(*c.exposure >= -20 && *c.exposure <= 20))
             return "exposure must be -20 to 20 stops";
     } catch (const std::exception&) {
-        return "spp and exposure must be numbers";
+        return "exposure must be a number";
     }
     c.tonemap = param("tonemap");
     if (!is_tone_operator(c.tonemap)) return "unknown tone operator (" + tone_operator_names() + ")";
@@ -322,6 +334,21 @@ bool is_plain_path(const std::string& target) {
         path.find('\\') != std::string::npos || path.find("//") != std::string::npos)
         return false;
     return target.size() - path.size() <= kMaxQuery;
+}
+
+// On the loopback address only pages of this machine may talk to the server: a Host header
+// naming another host is a page elsewhere reaching in by DNS rebinding.
+bool is_local_host(const std::string& host_header) {
+    std::string host = host_header;
+    if (!host.empty() && host[0] == '[')
+        host = host.substr(0, host.find(']') + 1);
+    else
+        host = host.substr(0, host.find(':'));
+    return host == "127.0.0.1" || host == "localhost" || host == "[::1]";
+}
+
+bool is_loopback(const std::string& address) {
+    return address == "127.0.0.1" || address == "localhost" || address == "::1";
 }
 
 void text(httplib::Response& res, int status, const std::string& body) {
@@ -343,7 +370,13 @@ int run_serve(const ServeArgs& args) {
     server.set_payload_max_length(kMaxPayload);
     server.set_read_timeout(5, 0);
     server.set_write_timeout(5, 0);
-    server.set_pre_routing_handler([](const httplib::Request& req, httplib::Response& res) {
+    const bool loopback = is_loopback(args.host);
+    server.set_pre_routing_handler([loopback](const httplib::Request& req,
+                                              httplib::Response& res) {
+        if (loopback && !is_local_host(req.get_header_value("Host"))) {
+            text(res, 403, "lucent serve: refused: the page is served to this machine only");
+            return httplib::Server::HandlerResponse::Handled;
+        }
         if (!is_plain_path(req.target)) {
             text(res, 400, "lucent serve: refused: " + std::string(req.method) +
                                " with an unusual path");
@@ -388,12 +421,9 @@ int run_serve(const ServeArgs& args) {
         std::shared_ptr<const BuiltScene> built = viewer.scene();
         if (!built) return text(res, 503, "no scene yet");
         int x, y;
-        try {
-            x = std::stoi(req.get_param_value("x"));
-            y = std::stoi(req.get_param_value("y"));
-        } catch (const std::exception&) {
+        if (!parse_int(req.get_param_value("x"), 0, 1 << 30, &x) ||
+            !parse_int(req.get_param_value("y"), 0, 1 << 30, &y))
             return text(res, 400, "explain needs the pixel as ?x=X&y=Y");
-        }
         try {
             PixelExplanation e = explain_pixel(*built->scene, x, y, 0);
             res.set_content(
