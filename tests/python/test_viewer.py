@@ -76,9 +76,9 @@ def test_refuses_paths_and_big_requests_and_survives_hangups(server):
     reply = raw_request(port, b"POST /settings HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: %d\r\n"
                         b"Connection: close\r\n\r\n" % len(big) + big)
     assert status_code(reply) == 413
-    reply = raw_request(port, b"GET /status?" + b"a" * 20000 + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n"
+    reply = raw_request(port, b"GET /status?" + b"a" * 1000 + b" HTTP/1.1\r\nHost: 127.0.0.1\r\n"
                         b"Connection: close\r\n\r\n")
-    assert 400 <= status_code(reply) < 500
+    assert status_code(reply) == 400  # queries are bounded at 512 bytes
     reply = raw_request(port, b"POST /settings?integrator=x&spp=1&exposure=0&tonemap=clamp "
                         b"HTTP/1.1\r\nHost: 127.0.0.1\r\nContent-Length: 0\r\nConnection: close\r\n\r\n")
     assert status_code(reply) == 400 and b"integrator" in reply
@@ -90,7 +90,11 @@ def test_refuses_paths_and_big_requests_and_survives_hangups(server):
     for _ in range(5):
         s = socket.create_connection(("127.0.0.1", port), timeout=10)
         s.sendall(b"GET /events HTTP/1.1\r\nHost: 127.0.0.1\r\n\r\n")
-        assert b"data:" in s.recv(4096) + s.recv(4096)
+        got = b""
+        while b"data:" not in got:
+            chunk = s.recv(4096)
+            assert chunk, got
+            got += chunk
         s.close()
     for _ in range(20):
         with urllib.request.urlopen(f"http://127.0.0.1:{port}/status") as r:
