@@ -49,14 +49,16 @@ def server(tmp_path):
     scene = tmp_path / "scene.yaml"
     shutil.copy(ROOT / "scenes" / "whitted.yaml", scene)
     # Started in the scene's folder, so that the page shows its short name.
+    log = open(tmp_path / "serve.log", "w")  # a file: a pipe nobody reads could fill up
     p = subprocess.Popen([BINARY, "serve", scene.name, "--port", "0", "--threads", "2", *OPTIONS],
-                         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, cwd=tmp_path)
+                         stdout=subprocess.PIPE, stderr=log, text=True, cwd=tmp_path)
     line = p.stdout.readline()
-    assert "http://127.0.0.1:" in line, line + p.stderr.read()
+    assert "http://127.0.0.1:" in line, line + (tmp_path / "serve.log").read_text()
     port = int(line.rsplit(":", 1)[1].split("/")[0])
     yield scene, port
     p.terminate()
     assert p.wait(timeout=10) == 0
+    log.close()
 
 
 def test_refuses_paths_and_big_requests_and_survives_hangups(server):

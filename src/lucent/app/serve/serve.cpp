@@ -180,8 +180,12 @@ private:
         std::shared_ptr<BuiltScene> built;
         try {
             std::vector<std::string> warnings;
-            SceneDesc desc = load_scene(args.scene, &warnings);
+            SceneDesc desc = load_scene(
+                args.scene, &warnings,
+                args.nff_colors == "linear" ? NffColors::Linear : NffColors::Srgb);
             built = std::make_shared<BuiltScene>(build_as_rendered(std::move(desc), args));
+            warnings.insert(warnings.end(), built->warnings.begin(), built->warnings.end());
+            for (const std::string& w : warnings) std::fprintf(stderr, "%s\n", w.c_str());
             // The tone operator is checked here, so that a bad one is shown, not thrown later.
             ToneOperator op;
             if (!parse_tone_operator(built->tone.op, &op))
