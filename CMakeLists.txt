@@ -143,6 +143,9 @@ target_link_libraries(lucent-bench PRIVATE lucent_app CLI11::CLI11)
 add_executable(lucent-sampling-bench bench/sampling_bench.cpp)
 target_link_libraries(lucent-sampling-bench PRIVATE lucent_app CLI11::CLI11)
 
+add_executable(lucent-polygon-bench bench/polygon_bench.cpp)
+target_link_libraries(lucent-polygon-bench PRIVATE lucent_core CLI11::CLI11)
+
 if(LUCENT_BUILD_TESTS)
     enable_testing()
     find_package(GTest REQUIRED)
@@ -201,6 +204,7 @@ if(LUCENT_BUILD_TESTS)
         tests/resume_cli_test.cpp
         tests/farm_cli_test.cpp
         tests/mpi_cli_test.cpp
+        tests/first_steps_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

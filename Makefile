@@ -16,8 +16,15 @@ configure: deps
 build: configure
 	cmake --build $(BUILD) -j $(JOBS)
 
-demo: build
+# Only the program: the tests and benchmarks are built by `make test` and `make bench`.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
 	$(BUILD)/lucent render scenes/whitted.yaml -o whitted.png
+	@echo
+	@echo "The image is $(CURDIR)/whitted.png. Look at it with any image viewer:"
+	@echo "  xdg-open whitted.png    (a desktop), or copy it off a remote machine: scp HOST:$(CURDIR)/whitted.png ."
+	@echo "Every ray of one pixel: $(BUILD)/lucent explain scenes/whitted.yaml --pixel 640 360"
+	@echo "The tutorial, one step at a time: docs/tutorial.md"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)

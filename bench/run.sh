@@ -19,6 +19,9 @@ echo
 echo
 "$(dirname "$0")/scenes.sh" "$build"
 echo
+# The polygon inside tests: crossings against the lecture's angle sum (docs/tutorial.md).
+"$build/lucent-polygon-bench" --json "$out/polygon-tests.json"
+echo
 # Distribution ray tracing: time per sample and the sampler's share, on the Whitted scene and on
 # an SPD scene whose point lights become spheres.
 "$build/lucent-sampling-bench" "$(dirname "$0")/../scenes/whitted.yaml" --width 640 --spp 16 \

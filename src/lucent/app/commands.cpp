@@ -101,8 +101,45 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
 
 }  // namespace
 
+void frame_all(const std::vector<Point3f>& points, const Vector3f& view, CameraDesc& camera,
+               float fill) {
+    Bounds3f b;
+    for (const Point3f& p : points) b.extend(p);
+    Point3f c = b.center();
+    float r = std::max(0.5f * length(b.diagonal()), 1e-6f);
+    // The view basis and the tangents of the half fields of view (fov is across the shorter side).
+    Vector3f w = normalize(view), right = normalize(cross(camera.up, w)), up = cross(w, right);
+    float aspect = float(camera.width) / float(camera.height);
+    float tan_short = std::tan(radians(camera.fov) / 2);
+    float tan_x = aspect >= 1 ? tan_short * aspect : tan_short;
+    float tan_y = aspect >= 1 ? tan_short : tan_short / aspect;
+    // The bounding sphere's distance first: everything is in front and within the view. Then the
+    // silhouette, which a mesh's vertices bound exactly, is centred and scaled to `fill` of the
+    // limiting image side; perspective makes it a fixed point, reached in a few steps.
+    float dist = r / std::sin(std::atan(std::min(tan_x, tan_y))) * 1.05f;
+    float shift_x = 0, shift_y = 0;
+    for (int step = 0; step < 12 && !points.empty(); ++step) {
+        Point3f eye = c + w * dist + right * shift_x + up * shift_y;
+        float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f;
+        for (const Point3f& p : points) {
+            Vector3f q = p - eye;
+            float depth = std::max(-dot(q, w), 1e-6f * r);
+            float sx = dot(q, right) / (depth * tan_x), sy = dot(q, up) / (depth * tan_y);
+            lo_x = std::min(lo_x, sx), hi_x = std::max(hi_x, sx);
+            lo_y = std::min(lo_y, sy), hi_y = std::max(hi_y, sy);
+        }
+        float extent = std::max(hi_x - lo_x, hi_y - lo_y) / 2;  // of the image's [-1, 1]
+        shift_x += 0.5f * (lo_x + hi_x) * tan_x * dist;
+        shift_y += 0.5f * (lo_y + hi_y) * tan_y * dist;
+        // Never closer than just outside the bounding sphere, so no vertex falls behind.
+        dist = std::max(dist * extent / fill, 1.01f * r);
+    }
+    camera.from = c + w * dist + right * shift_x + up * shift_y;
+    camera.at = camera.from - w * dist;
+}
+
 SceneDesc quick_look_scene(const std::string& path) {
-    // Frame the mesh's bounding sphere from the front, a little right and above.
+    // Frame the mesh from the front, a little right and above, as a viewer's "frame all" does.
     TriangleMesh loaded = read_any_mesh(path);
     Bounds3f b = loaded.bounds();
     Point3f c = b.center();
@@ -113,10 +150,8 @@ SceneDesc quick_look_scene(const std::string& path) {
     d.camera.width = 800;
     d.camera.height = 600;
     Vector3f view = normalize(Vector3f(0.4f, 0.35f, 1.0f));
-    float dist = r / std::sin(radians(d.camera.fov) / 2) * 1.1f;
-    d.camera.from = c + view * dist;
-    d.camera.at = c;
     d.camera.up = Vector3f(0, 1, 0);
+    frame_all(loaded.positions, view, d.camera, kQuickLookFill);
     d.camera.hither = 0;
     d.camera.loc = SourceLoc{path, 0, 0};
     d.background = Color(0.18f, 0.2f, 0.24f);
@@ -145,17 +180,36 @@ SceneDesc quick_look_scene(const std::string& path) {
     return d;
 }
 
+// What load_scene reads, for the messages about what it cannot.
+static const char* const kReadableFormats =
+    "Lucent reads scenes (.nff, .yaml, .yml; docs/scene-format.md) and meshes, which it frames "
+    "in a quick look (.obj, .ply, .stl, .gltf, .glb)";
+
 SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
                      NffColors nff_colors) {
     std::string ext = lower_extension(path);
     std::error_code ec;
     if (!fs::exists(path, ec)) throw Error(SourceLoc{path, 0, 0}, "no such file");
+    if (fs::is_directory(path, ec)) {
+        // Name the scenes it holds, so that the next command is a copy away.
+        std::vector<std::string> found;
+        for (const auto& entry : fs::directory_iterator(path, ec)) {
+            std::string e = lower_extension(entry.path().string());
+            if (e == ".nff" || e == ".yaml" || e == ".yml" || is_any_mesh_file(entry.path().string()))
+                found.push_back(entry.path().filename().string());
+        }
+        std::sort(found.begin(), found.end());
+        std::string list;
+        for (size_t i = 0; i < found.size() && i < 8; ++i) list += (i ? ", " : "") + found[i];
+        if (found.size() > 8) list += fmt::format(" and {} more", found.size() - 8);
+        throw Error(SourceLoc{path, 0, 0},
+                    std::string("is a folder, not a scene: ") + kReadableFormats +
+                        (found.empty() ? "; it holds none of them" : "; it holds " + list));
+    }
     if (ext == ".nff") return read_nff(path, nff_colors);
     if (ext == ".yaml" || ext == ".yml") return read_yaml_scene(path, warnings);
     if (is_any_mesh_file(path)) return quick_look_scene(path);
-    throw Error(SourceLoc{path, 0, 0},
-                "unknown scene format '" + ext +
-                    "' (Lucent reads .nff, .yaml, .yml, and meshes: .obj, .ply, .stl, .gltf, .glb)");
+    throw Error(SourceLoc{path, 0, 0}, "unknown scene format '" + ext + "': " + kReadableFormats);
 }
 
 int run_info(const std::string& path) {
@@ -305,6 +359,7 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.light_radius) settings.light_radius = *args.light_radius;
     if (args.integrator) settings.integrator = *args.integrator;
     if (args.clamp) settings.clamp = *args.clamp;
+    if (args.polygon_test) settings.polygon_test = *args.polygon_test;
 }
 
 namespace {
@@ -316,11 +371,11 @@ std::string image_options(const RenderArgs& args, const Scene& scene) {
     return fmt::format(
         "{}x{}, {} sampler, seed {}, {} filter radius {}, adaptive {} up to {}, "
         "light radius {}, integrator {}, clamp {}, max depth {}, min weight {}, roulette from {}, "
-        "strategy {}, accel {}, NFF colours {}",
+        "strategy {}, accel {}, NFF colours {}, polygon test {}",
         scene.camera.width(), scene.camera.height(), r.sampler, r.seed, r.filter, r.filter_radius,
         r.adaptive_threshold, r.max_spp, r.light_radius,
         r.integrator.empty() ? "whitted" : r.integrator, r.clamp, r.max_depth, r.min_weight,
-        r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors);
+        r.rr_depth, int(r.path_sampling), args.accel, args.nff_colors, r.polygon_test);
 }
 
 // What a checkpoint must match: the scene file's bytes, the options, the spp and the part.

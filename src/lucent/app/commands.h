@@ -34,6 +34,7 @@ struct RenderArgs {
     std::optional<std::string> sampler, filter;
     std::optional<float> filter_radius, adaptive, light_radius, clamp;
     std::optional<std::string> integrator;
+    std::optional<std::string> polygon_test;  ///< --polygon-test: crossings or angle_sum.
     std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
     bool resume = false;                ///< --resume: continue from OUTPUT.checkpoint.
     std::string part;                   ///< --part K/N: render the K-th of N pieces (farm/parts.h).
@@ -45,6 +46,15 @@ struct RenderArgs {
 /// (camera framing its bounds, two lights, a neutral material); throws Error on bad input.
 SceneDesc load_scene(const std::string& path, std::vector<std::string>* warnings,
                      NffColors nff_colors = NffColors::Srgb);
+
+/// How much of the limiting image side a bare mesh's quick look fills.
+inline constexpr float kQuickLookFill = 0.85f;
+
+/// Places camera (its fov, resolution and up already set) looking along -view at the points so
+/// that their silhouette is centred and fills `fill` of the image along its limiting side, as a
+/// viewer's "frame all" does.
+void frame_all(const std::vector<Point3f>& points, const Vector3f& view, CameraDesc& camera,
+               float fill);
 
 /// Applies --width/--height: one alone keeps the aspect ratio; the field of view is kept.
 void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optional<int> height);

@@ -63,6 +63,10 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "How NFF colours are read: srgb (display values, decoded; default) or "
                     "linear (taken as radiance, as Lucent read them before)")
         ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_option("--polygon-test", args.polygon_test,
+                    "Inside test of polygons: crossings (even-odd, default) or angle_sum (the "
+                    "lecture's sum of angles to the vertices; slower, docs/tutorial.md)")
+        ->check(CLI::IsMember({"crossings", "angle_sum"}));
     cmd->add_option("--light-radius", args.light_radius,
                     "Turn point lights into spheres of this radius, for soft shadows")
         ->check(CLI::Range(0.0f, 1e30f));

@@ -49,6 +49,7 @@ std::string explain_command(const RenderArgs& a, int x, int y) {
     if (a.light_radius) cmd += fmt::format(" --light-radius {}", *a.light_radius);
     if (a.integrator) cmd += " --integrator " + *a.integrator;
     if (a.clamp) cmd += fmt::format(" --clamp {}", *a.clamp);
+    if (a.polygon_test) cmd += " --polygon-test " + *a.polygon_test;
     if (a.accel != "bvh") cmd += " --accel " + a.accel;
     return cmd;
 }

@@ -65,6 +65,33 @@ bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float
     return inside;
 }
 
+bool contains_angle_sum(const Polygon& polygon, const Point3f* vertices, float u, float v) {
+    int iu = (polygon.drop_axis + 1) % 3;
+    int iv = (polygon.drop_axis + 2) % 3;
+    const Point3f* vert = vertices + polygon.first;
+    uint32_t n = polygon.count;
+    // Dropping an axis is an affine map of the plane: it may mirror the outline, which flips
+    // the sum's sign, but never changes its magnitude, so |sum| decides.
+    float sum = 0;
+    for (uint32_t i = 0, j = n - 1; i < n; j = i++) {
+        float ax = vert[j][iu] - u, ay = vert[j][iv] - v;
+        float bx = vert[i][iu] - u, by = vert[i][iv] - v;
+        sum += std::atan2(ax * by - ay * bx, ax * bx + ay * by);
+    }
+    return std::fabs(sum) > kPi;
+}
+
+const char* polygon_test_name(PolygonTest test) {
+    return test == PolygonTest::AngleSum ? "angle_sum" : "crossings";
+}
+
+bool parse_polygon_test(const std::string& name, PolygonTest* test) {
+    if (name == "crossings") *test = PolygonTest::Crossings;
+    else if (name == "angle_sum") *test = PolygonTest::AngleSum;
+    else return false;
+    return true;
+}
+
 bool intersect(const Polygon& polygon, const Point3f* vertices, const Ray& ray, float t_max,
                float* t) {
     float denom = dot(polygon.normal, ray.d);
@@ -74,7 +101,10 @@ bool intersect(const Polygon& polygon, const Point3f* vertices, const Ray& ray, 
     Point3f p = ray.at(th);
     int iu = (polygon.drop_axis + 1) % 3;
     int iv = (polygon.drop_axis + 2) % 3;
-    if (!contains_2d(polygon, vertices, p[iu], p[iv])) return false;
+    bool inside = polygon.test == PolygonTest::AngleSum
+                      ? contains_angle_sum(polygon, vertices, p[iu], p[iv])
+                      : contains_2d(polygon, vertices, p[iu], p[iv]);
+    if (!inside) return false;
     *t = th;
     return true;
 }

@@ -4,12 +4,18 @@
 
 #include <array>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "lucent/core/ray.h"
 #include "lucent/geometry/primitive.h"
 
 namespace lucent {
+
+/// How a polygon decides whether the plane's hit point lies inside its outline: the even-odd
+/// crossing test (the default, what renderers use) or the lecture's sum of the angles subtended
+/// at the point by the edges (2 pi inside, 0 outside), kept for teaching and for comparison.
+enum class PolygonTest : uint8_t { Crossings, AngleSum };
 
 /// A planar polygon of any vertex count, convex or concave, whose vertices live in a shared array.
 struct Polygon {
@@ -18,6 +24,7 @@ struct Polygon {
     Normal3f normal;     ///< Unit normal from the counter-clockwise order of the first vertices.
     float d = 0;         ///< Plane offset: dot(normal, p) + d = 0.
     uint8_t drop_axis = 2;  ///< The axis of largest normal component, dropped for the 2D test.
+    PolygonTest test = PolygonTest::Crossings;  ///< Fits in drop_axis's padding.
     int material = 0;
 };
 
@@ -30,6 +37,17 @@ bool make_polygon(const std::vector<Point3f>& vertices, uint32_t first, uint32_t
 /// polygon.drop_axis. Points exactly on an edge follow a half-open rule, so that two polygons
 /// sharing an edge never both claim (or both miss) it.
 bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float v);
+
+/// The angle-sum test of point (u, v) in the same plane: the signed angles from each vertex to
+/// the next, seen from the point, add up to 2 pi times the winding number. Inside when the sum
+/// is nearer 2 pi than 0, so a self-overlapping outline counts its doubly wound parts as inside
+/// (crossings calls them outside). Points on an edge are undefined: the sum jumps there.
+bool contains_angle_sum(const Polygon& polygon, const Point3f* vertices, float u, float v);
+
+/// The name of a test in scene files and on the command line ("crossings", "angle_sum"); and
+/// the test of a name, false if it is none.
+const char* polygon_test_name(PolygonTest test);
+bool parse_polygon_test(const std::string& name, PolygonTest* test);
 
 /// t of the hit within (ray.t_min, t_max) inside the outline; false if none.
 bool intersect(const Polygon& polygon, const Point3f* vertices, const Ray& ray, float t_max,

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -323,6 +324,95 @@ TEST(Polygon, TriangulateConcavePolygonsPreservesArea) {
         EXPECT_GT(expected, 0);
         EXPECT_NEAR(area, expected, 1e-5 * expected) << outline.size() << " vertices";
     }
+}
+
+// The lecture's angle sum by hand: from the centre of the unit square each edge subtends 90
+// degrees (4 x 90 = 360: inside); from (2, 0.5) the edges (0,0)-(1,0), (1,0)-(1,1), (1,1)-(0,1),
+// (0,1)-(0,0) subtend +12.53, -53.13, +12.53 and +28.07 degrees: 0, outside.
+TEST(Polygon, AngleSumHandWorkedCases) {
+    std::vector<Point3f> square = in_z_plane({{0, 0}, {1, 0}, {1, 1}, {0, 1}});
+    Polygon p = build(square, 0, 4);
+    EXPECT_TRUE(contains_angle_sum(p, square.data(), 0.5f, 0.5f));
+    EXPECT_TRUE(contains_angle_sum(p, square.data(), 0.9f, 0.1f));
+    EXPECT_FALSE(contains_angle_sum(p, square.data(), 2, 0.5f));
+    EXPECT_FALSE(contains_angle_sum(p, square.data(), -0.5f, -0.5f));
+    std::vector<Point3f> l = in_z_plane(kL);
+    Polygon pl = build(l, 0, uint32_t(kL.size()));
+    EXPECT_TRUE(contains_angle_sum(pl, l.data(), 0.5f, 1.5f));
+    EXPECT_FALSE(contains_angle_sum(pl, l.data(), 1.5f, 1.5f)) << "in the notch";
+    // Clockwise order: the sum is -360 degrees, still inside.
+    std::vector<Point3f> cw = in_z_plane({{0, 0}, {0, 1}, {1, 1}, {1, 0}});
+    Polygon pcw = build(cw, 0, 4);
+    EXPECT_TRUE(contains_angle_sum(pcw, cw.data(), 0.5f, 0.5f));
+}
+
+// A pentagram drawn as one self-crossing outline {5/2}: its centre is wound twice, so the angles
+// sum to 720 degrees (inside for the angle sum) while a ray from it crosses two edges (outside
+// for the even-odd rule). The points of the star, wound once, are inside for both.
+TEST(Polygon, PentagramCentreIsWhereTheTestsDiffer) {
+    std::vector<Point2> outline;
+    for (int i = 0; i < 5; ++i) {
+        double angle = kPi / 2 + i * 4 * kPi / 5;
+        outline.push_back({std::cos(angle), std::sin(angle)});
+    }
+    std::vector<Point3f> vertices = in_z_plane(outline);
+    Polygon p = build(vertices, 0, 5);
+    EXPECT_TRUE(contains_angle_sum(p, vertices.data(), 0, 0));
+    EXPECT_FALSE(contains_2d(p, vertices.data(), 0, 0));
+    EXPECT_TRUE(contains_angle_sum(p, vertices.data(), 0, 0.8f)) << "the top point";
+    EXPECT_TRUE(contains_2d(p, vertices.data(), 0, 0.8f)) << "the top point";
+}
+
+// Away from the edges (where the angle sum jumps and crossings follow a half-open rule) both
+// tests agree, on convex, concave and star outlines, in a tilted plane, through intersect().
+TEST(Polygon, AngleSumAgreesWithCrossingsAwayFromEdges) {
+    std::vector<Point2> hexagon;
+    for (int i = 0; i < 6; ++i)
+        hexagon.push_back({1.5 * std::cos(i * kPi / 3), 1.5 * std::sin(i * kPi / 3)});
+    const Vector3f u = normalize(Vector3f(1, 0.2f, 0)), v = normalize(Vector3f(0, 0.5f, 1));
+    const Vector3f n = normalize(cross(u, v));
+    const Point3f origin(1, 2, -3);
+    std::mt19937 rng(17);
+    for (const std::vector<Point2>& outline : {hexagon, kL, kComb, star(), spiky12()}) {
+        std::vector<Point3f> vertices;
+        for (const Point2& p : outline) vertices.push_back(origin + u * float(p.u) + v * float(p.v));
+        Polygon crossings = build(vertices, 0, uint32_t(outline.size()));
+        Polygon angles = crossings;
+        angles.test = PolygonTest::AngleSum;
+        double lo = kInfinity, hi = -kInfinity;
+        for (const Point2& p : outline) lo = std::min({lo, p.u, p.v}), hi = std::max({hi, p.u, p.v});
+        std::uniform_real_distribution<double> coord(lo - 0.3, hi + 0.3);
+        int inside = 0, tested = 0;
+        for (int i = 0; i < 4000; ++i) {
+            Point2 p{coord(rng), coord(rng)};
+            if (distance_to_outline(outline, p) < 1e-3) continue;
+            Point3f target = origin + u * float(p.u) + v * float(p.v);
+            Ray ray = make_ray(target + n * 4 + u * 0.3f, n * -4 - u * 0.3f);
+            float t1 = 0, t2 = 0;
+            bool a = intersect(crossings, vertices.data(), ray, kInfinity, &t1);
+            bool b = intersect(angles, vertices.data(), ray, kInfinity, &t2);
+            ASSERT_EQ(a, b) << outline.size() << " vertices, point " << p.u << ", " << p.v;
+            ASSERT_EQ(a, winding_angle_inside(outline, p));
+            if (a) {
+                EXPECT_EQ(t1, t2);
+            }
+            inside += a;
+            ++tested;
+        }
+        EXPECT_GT(inside, 100) << outline.size() << " vertices";
+        EXPECT_LT(inside, tested - 100);
+    }
+}
+
+TEST(Polygon, PolygonTestNames) {
+    PolygonTest t = PolygonTest::Crossings;
+    EXPECT_TRUE(parse_polygon_test("angle_sum", &t));
+    EXPECT_EQ(t, PolygonTest::AngleSum);
+    EXPECT_STREQ(polygon_test_name(t), "angle_sum");
+    EXPECT_TRUE(parse_polygon_test("crossings", &t));
+    EXPECT_EQ(t, PolygonTest::Crossings);
+    EXPECT_FALSE(parse_polygon_test("winding", &t));
+    EXPECT_EQ(sizeof(Polygon), 32u) << "the test fits in the padding";
 }
 
 TEST(Polygon, DegenerateOutlinesAreRejected) {

@@ -14,6 +14,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "lucent/bsdf/bsdf.h"
+#include "lucent/geometry/polygon.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/number_words.h"
 #include "lucent/render/estimator.h"
@@ -100,6 +101,7 @@ public:
             }
             if (auto v = r.get("clamp")) st.clamp = number(v, 0);
             if (auto v = r.get("rr_depth")) st.rr_depth = integer(v, 1, 1000);
+            if (auto v = r.get("polygon_test")) st.polygon_test = polygon_test(v);
         }
         if (auto n = keys.get("tonemap")) parse_tonemap(n, desc.tonemap);
         parse_entities(keys, desc);
@@ -299,6 +301,13 @@ private:
     std::string string(const YAML::Node& n) const {
         if (!n.IsScalar()) fail(n, "expected a name, got " + show(n));
         return n.Scalar();
+    }
+    std::string polygon_test(const YAML::Node& n) const {
+        std::string name = string(n);
+        PolygonTest test;
+        if (!parse_polygon_test(name, &test))
+            fail(n, "unknown polygon_test '" + name + "' (known: crossings, angle_sum)");
+        return name;
     }
     std::vector<float> numbers(const YAML::Node& n, size_t count, const char* what) const {
         if (!n.IsSequence() || n.size() != count)
@@ -769,6 +778,7 @@ private:
             s.points = points("points");
             if (type == "triangle" && s.points.size() != 3)
                 fail(n, fmt::format("a triangle needs 3 points, got {}", s.points.size()));
+            if (auto v = k.get("polygon_test")) s.polygon_test = polygon_test(v);
         } else if (type == "patch") {
             s.kind = Kind::Patch;
             s.points = points("points");

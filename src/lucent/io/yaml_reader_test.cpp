@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "lucent/geometry/polygon.h"
 #include "lucent/scene/build_scene.h"
 #include "test_helpers.h"
 
@@ -818,6 +819,44 @@ TEST(YamlReaderErrors, BadDistributionKeysFailAtTheirLine) {
         "camera:\n  from: [0, 0, 5]\n  at: [0, 0, 0]\n  shutter: [1, 0]\n");
     EXPECT_EQ(shutter.loc().line, 4);
     EXPECT_TRUE(contains(shutter.message(), "shutter")) << shutter.message();
+}
+
+TEST(YamlReader, PolygonTestInRenderAndPerPolygon) {
+    const std::string square = "    points: [[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]]\n"
+                               "    material: m\n";
+    std::vector<std::string> warnings;
+    SceneDesc d = parse_yaml_scene(kCamera + "render: {polygon_test: angle_sum}\n"
+                                             "materials: [{name: m}]\n"
+                                             "shapes:\n  - type: polygon\n" + square +
+                                       "  - type: polygon\n    polygon_test: crossings\n" +
+                                       square + "  - type: triangle\n"
+                                       "    points: [[0, 0, 1], [1, 0, 1], [0, 1, 1]]\n"
+                                       "    material: m\n",
+                                   "t.yaml", &warnings);
+    EXPECT_TRUE(warnings.empty()) << warnings.front();
+    EXPECT_EQ(d.settings.polygon_test, "angle_sum");
+    EXPECT_EQ(d.shapes[0].polygon_test, "");
+    EXPECT_EQ(d.shapes[1].polygon_test, "crossings");
+    auto scene = build_scene(d);
+    // The triangle asked for angle sums is a polygon too (loose triangles have no such test).
+    ASSERT_EQ(scene->shapes.polygons.size(), 3u);
+    EXPECT_EQ(scene->shapes.polygons[0].test, PolygonTest::AngleSum);
+    EXPECT_EQ(scene->shapes.polygons[1].test, PolygonTest::Crossings);
+    EXPECT_EQ(scene->shapes.polygons[2].test, PolygonTest::AngleSum);
+    EXPECT_EQ(build_scene(parse_yaml_scene(kCamera + "materials: [{name: m}]\n"
+                                                     "shapes:\n  - type: polygon\n" + square,
+                                           "t.yaml"))
+                  ->shapes.polygons[0]
+                  .test,
+              PolygonTest::Crossings)
+        << "the default";
+}
+
+TEST(YamlReaderErrors, UnknownPolygonTest) {
+    Error e = parse_error(kCamera + "render:\n  polygon_test: winding\n");
+    EXPECT_EQ(e.loc().line, 5);
+    EXPECT_TRUE(contains(e.message(), "unknown polygon_test 'winding' (known: crossings, angle_sum)"))
+        << e.message();
 }
 
 }  // namespace

@@ -779,15 +779,18 @@ void build_moving_sphere(const ShapeDesc& d, int material, ShapeSet& s) {
 }
 
 // A polygon of points[first, first + count) (count >= 3): a triangle goes to the loose triangles
-// (the faster watertight test, keeping NFF's counter-clockwise front), others to s.polygons.
+// (the faster watertight test, keeping NFF's counter-clockwise front), others to s.polygons;
+// so do triangles asked to take the angle-sum test, which only polygons have.
 void build_polygon(const std::vector<Point3f>& points, uint32_t first, uint32_t count,
-                   int material, const SourceLoc& loc, ShapeSet& s, LooseTriangles& loose) {
+                   int material, const std::string& test, const SourceLoc& loc, ShapeSet& s,
+                   LooseTriangles& loose) {
     const Point3f* p = &points[first];
     for (uint32_t i = 0; i < count; ++i) check(finite(p[i]), loc, "vertex is not a finite number");
     Polygon poly;
     check(make_polygon(points, first, count, material, &poly), loc,
           "polygon has zero area (its vertices are collinear or repeated)");
-    if (count == 3) {
+    check(parse_polygon_test(test, &poly.test), loc, "unknown polygon test '" + test + "'");
+    if (count == 3 && poly.test == PolygonTest::Crossings) {
         loose.add(p[0], p[1], p[2], nullptr, material);
         return;
     }
@@ -825,8 +828,8 @@ void build_patch(const std::vector<Point3f>& points, const std::vector<Normal3f>
     }
 }
 
-void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangles& loose,
-                 MeshCache& meshes) {
+void build_shape(const ShapeDesc& shape, int material, const std::string& polygon_test,
+                 ShapeSet& s, LooseTriangles& loose, MeshCache& meshes) {
     using Kind = ShapeDesc::Kind;
     if (shape.moving) {
         check(shape.kind == Kind::Sphere || shape.kind == Kind::Mesh, shape.loc,
@@ -866,8 +869,8 @@ void build_shape(const ShapeDesc& shape, int material, ShapeSet& s, LooseTriangl
         case Kind::Polygon:
             check(d.points.size() >= 3, d.loc,
                   fmt::format("polygon needs at least 3 vertices, got {}", d.points.size()));
-            build_polygon(d.points, 0, static_cast<uint32_t>(d.points.size()), material, d.loc, s,
-                          loose);
+            build_polygon(d.points, 0, static_cast<uint32_t>(d.points.size()), material,
+                          d.polygon_test.empty() ? polygon_test : d.polygon_test, d.loc, s, loose);
             break;
         case Kind::Patch:
             check(d.points.size() >= 3, d.loc,
@@ -1089,7 +1092,7 @@ std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel
         loose.smooth_origins.resize(loose.smooth.triangle_count(), index);
     };
     auto build_and_record = [&](const ShapeDesc& d, int material, bool light) {
-        build_shape(d, material, scene->shapes, loose, meshes);
+        build_shape(d, material, desc.settings.polygon_test, scene->shapes, loose, meshes);
         record(d.kind, light, file_index(d.loc.file), d.loc.line,
                d.file.empty() ? -1 : static_cast<int>(file_index(d.file)));
     };
@@ -1113,8 +1116,8 @@ std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel
                 build_patch(list.points, list.normals, e.first, e.count, e.material, list_loc,
                             loose);
             else
-                build_polygon(list.points, e.first, e.count, e.material, list_loc,
-                              scene->shapes, loose);
+                build_polygon(list.points, e.first, e.count, e.material,
+                              desc.settings.polygon_test, list_loc, scene->shapes, loose);
             record(e.patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon, false, list_file,
                    e.line, -1);
         }

@@ -148,6 +148,7 @@ struct ShapeDesc {
     std::vector<Normal3f> normals;   ///< Patch: one per point.
     Point3f base, apex;              ///< Cone.
     float base_radius = 1, apex_radius = 1;  ///< Cone (both negative: visible from inside).
+    std::string polygon_test;        ///< Polygon: crossings or angle_sum; empty: the render's.
     SourceLoc loc;
 };
 
@@ -194,6 +195,7 @@ struct RenderSettings {
     float clamp = 0;                 ///< > 0: path samples' radiance is clamped to this.
     int rr_depth = 3;                ///< Path segments before Russian roulette may end a path.
     PathSampling path_sampling = PathSampling::Mis;
+    std::string polygon_test = "crossings";  ///< Inside test of polygons: crossings, angle_sum.
 };
 
 /// How the image is developed for display (docs/photography.md): the tone operator and its
