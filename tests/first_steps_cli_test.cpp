@@ -105,5 +105,92 @@ TEST_F(FirstStepsCli, FolderOrUnknownFormatSaysWhatLucentReads) {
     EXPECT_FALSE(std::filesystem::exists(m_work / "out.png"));
 }
 
+// A 16x12 YAML scene with one light above, a grey material, and the given camera and shapes.
+std::string dark_scene(const std::string& camera, const std::string& lights,
+                       const std::string& shapes) {
+    return "camera: {" + camera + ", resolution: [16, 12]}\n"
+           "background: [0.1, 0.1, 0.1]\n"
+           "materials: [{name: grey, color: 0.8}]\n" +
+           lights + "shapes:\n" + shapes;
+}
+const std::string kLight = "lights: [{position: [0, 8, 6]}]\n";
+
+TEST_F(FirstStepsCli, ReportSaysEverythingIsBehindTheCamera) {
+    write_file(m_work / "s.yaml",
+               dark_scene("from: [0, 0, 5], at: [0, 0, 10]", kLight,
+                          "  - {type: sphere, center: [0, 0, 0], radius: 1, material: grey}\n"
+                          "  - {type: sphere, center: [2, 0, -1], radius: 0.5, material: grey}\n"));
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(m_work / "out.png"));
+    EXPECT_TRUE(contains(r.err, "why      no camera ray hit anything (0 of 192)")) << r.err;
+    EXPECT_TRUE(contains(r.err, "everything is behind the camera: the shapes lie within "
+                                "(-1, -1, -1.5) to (2.5, 1, 1), behind the eye at (0, 0, 5), "
+                                "which looks along (0, 0, 1); point `at` to (0.75, 0, -0.25)"))
+        << r.err;
+}
+
+TEST_F(FirstStepsCli, ReportSaysTheShapesAreOutsideTheView) {
+    write_file(m_work / "s.yaml",
+               dark_scene("from: [0, 0, 5], at: [0, 0, 0], fov: 10", kLight,
+                          "  - {type: sphere, center: [3, 0, 0], radius: 1, material: grey}\n"));
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "no camera ray hit anything (0 of 192)")) << r.err;
+    EXPECT_TRUE(contains(r.err, "within (2, -1, -1) to (4, 1, 1), are outside the field of view"))
+        << r.err;
+}
+
+TEST_F(FirstStepsCli, ReportSaysThereAreNoLights) {
+    write_file(m_work / "s.yaml",
+               dark_scene("from: [0, 0, 5], at: [0, 0, 0]", "",
+                          "  - {type: sphere, center: [0, 0, 0], radius: 1, material: grey}\n"));
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "why      the scene has no lights")) << r.err;
+    EXPECT_FALSE(contains(r.err, "no camera ray hit")) << r.err;
+    EXPECT_FALSE(contains(r.err, "shadow ray was blocked")) << r.err;
+}
+
+// The light inside a closed sphere: every shadow ray, from the sphere and from the floor, meets
+// the sphere first. The camera sees the sphere and 112 pixels of the two; the sky, 80 more.
+TEST_F(FirstStepsCli, ReportSaysEveryShadowRayWasBlocked) {
+    write_file(m_work / "s.yaml",
+               dark_scene("from: [0, 1, 6], at: [0, 0, 0]", "lights: [{position: [0, 0, 0]}]\n",
+                          "  - {type: sphere, center: [0, 0, 0], radius: 1, material: grey}\n"
+                          "  - {type: plane, normal: [0, 1, 0], offset: 1, material: grey}\n"));
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "why      every shadow ray was blocked (")) << r.err;
+    EXPECT_TRUE(contains(r.err, "shadow 112 (blocked 112)")) << r.err;
+    EXPECT_FALSE(contains(r.err, "inside")) << r.err;
+}
+
+TEST_F(FirstStepsCli, ReportSaysTheCameraIsInsideAShape) {
+    std::string text = dark_scene("from: [0, 0, 0.5], at: [0, 0, 0]", kLight,
+                                  "  - {type: sphere, center: [0, 0, 0], radius: 1, "
+                                  "material: grey}\n"
+                                  "  - {type: sphere, center: [0, 0, -3], radius: 1, "
+                                  "material: grey}\n");
+    write_file(m_work / "s.yaml", text);
+    int line = testing::line_of(text, "center: [0, 0, 0]");
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(m_work / "out.png"));
+    EXPECT_TRUE(contains(r.err, "why      the camera at (0, 0, 0.5) is inside sphere at ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "s.yaml:" + std::to_string(line) + ": every ray")) << r.err;
+    // Seen from inside, no point of the sphere sees the light outside it.
+    EXPECT_TRUE(contains(r.err, "every shadow ray was blocked")) << r.err;
+}
+
+TEST_F(FirstStepsCli, ReportOfAnOrdinarySceneHasNoWhy) {
+    write_file(m_work / "s.yaml",
+               dark_scene("from: [0, 0, 5], at: [0, 0, 0]", kLight,
+                          "  - {type: sphere, center: [0, 0, 0], radius: 1, material: grey}\n"));
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_FALSE(contains(r.err, "why")) << r.err;
+}
+
 }  // namespace
 }  // namespace lucent

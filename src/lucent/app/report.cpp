@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "lucent/render/distribution.h"
+#include "lucent/scene/build_scene.h"
 #include "lucent/scene/scene.h"
 
 namespace lucent {
@@ -26,7 +27,83 @@ std::string count(uint64_t n) {
     return std::to_string(n);
 }
 
+std::string point(const Point3f& p) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", p.x, p.y, p.z); }
+
+// The shape around the eye: rays from it in 26 directions all leave through the inside (the
+// back) of one and the same shape. Empty if there is none.
+std::string enclosing_shape(const Scene& scene, const Point3f& eye) {
+    std::string name;
+    for (int i = -1; i <= 1; ++i)
+        for (int j = -1; j <= 1; ++j)
+            for (int k = -1; k <= 1; ++k) {
+                if (i == 0 && j == 0 && k == 0) continue;
+                Ray ray{eye, normalize(Vector3f(float(i), float(j), float(k)))};
+                SurfaceHit hit;
+                if (!scene.intersect(ray, &hit) || dot(hit.ng, ray.d) <= 0) return "";
+                int shape = scene.shape_of(hit);
+                if (shape < 0 || shape >= int(scene.shape_info.size())) return "";
+                std::string this_one = scene.shape_name(shape);
+                if (!name.empty() && this_one != name) return "";
+                name = this_one;
+            }
+    return name;
+}
+
 }  // namespace
+
+std::string why_dark(const Scene& scene, const RayStats& rays) {
+    std::vector<std::string> why;
+    const Camera& camera = scene.camera;
+    const Point3f eye = camera.eye();
+    if (rays.camera > 0 && rays.camera_hits == 0) {
+        Bounds3f b = shape_set_bounds(scene.shapes);
+        std::string line = fmt::format("no camera ray hit anything (0 of {}): the image is the "
+                                       "background",
+                                       rays.camera);
+        bool bounded = !b.empty() && scene.shapes.planes.empty();
+        bool behind = bounded;
+        for (int c = 0; c < 8 && behind; ++c) {
+            Point3f corner((c & 1) ? b.max.x : b.min.x, (c & 2) ? b.max.y : b.min.y,
+                           (c & 4) ? b.max.z : b.min.z);
+            behind = dot(corner - eye, camera.forward()) <= 0;
+        }
+        if (behind)
+            line += fmt::format("; everything is behind the camera: the shapes lie within {} to "
+                                "{}, behind the eye at {}, which looks along {}; point `at` to "
+                                "{}, their centre",
+                                point(b.min), point(b.max), point(eye),
+                                point(Point3f(0, 0, 0) + camera.forward()), point(b.center()));
+        else if (bounded)
+            line += fmt::format("; the shapes, within {} to {}, are outside the field of view; "
+                                "point `at` to {}, their centre, or widen `fov`",
+                                point(b.min), point(b.max), point(b.center()));
+        else if (scene.shapes.size() == 0)
+            line += "; the scene has no shapes";
+        why.push_back(line);
+    }
+    // Whitted's recursion lights by the lights alone; the path tracer by the background too.
+    bool path = scene.settings.integrator == "path";
+    if (scene.lights.empty() && (!path || scene.environment.is_black()))
+        why.push_back(std::string("the scene has no lights") +
+                      (path ? " and a black background" : "") +
+                      ": surfaces show only their ambient term; add a light (`lights:` in YAML, "
+                      "`l` in NFF)");
+    if (rays.shadow > 0 && rays.shadow_blocked == rays.shadow)
+        why.push_back(fmt::format("every shadow ray was blocked ({} of {}): no lit point sees a "
+                                  "light, so surfaces show only their ambient term",
+                                  rays.shadow_blocked, rays.shadow));
+    if (!why.empty() || rays.camera_hits == rays.camera) {
+        std::string around = scene.shapes.size() > 0 ? enclosing_shape(scene, eye) : "";
+        if (!around.empty())
+            why.push_back(fmt::format("the camera at {} is inside {}: every ray from the eye "
+                                      "meets its inside; move `from` out of it (or make its "
+                                      "normals face inward)",
+                                      point(eye), around));
+    }
+    std::string out;
+    for (const std::string& line : why) out += "  why      " + line + "\n";
+    return out;
+}
 
 uint64_t peak_memory_bytes() {
     struct rusage usage {};
@@ -85,6 +162,7 @@ std::string render_report(const RenderArgs& args, const Scene& scene, const Rend
     }
     out += fmt::format("  memory   peak {:.1f} MiB\n", peak_memory_bytes() / (1024.0 * 1024.0));
     out += fmt::format("  image    hash {:016x}\n", image_hash);
+    out += why_dark(scene, rays);
     static const char* const kNames[] = {"NaN", "infinite", "negative"};
     uint64_t problems = rays.problems[0] + rays.problems[1] + rays.problems[2];
     if (problems == 0) {

@@ -25,6 +25,12 @@ uint64_t peak_memory_bytes();
 /// the scene and every option that changes the image.
 std::string explain_command(const RenderArgs& args, int x, int y);
 
+/// Why an image is black or flat, when it can be told from the render's counts and the scene:
+/// no camera ray hit anything (everything behind the camera, or outside the view), every shadow
+/// ray was blocked, there are no lights, the camera is inside a shape. Lines of the report
+/// ("  why      ..."); empty when none of these holds.
+std::string why_dark(const Scene& scene, const RayStats& rays);
+
 /// The summary printed at the end of a render (a few lines, each starting with two spaces after
 /// the first).
 std::string render_report(const RenderArgs& args, const Scene& scene, const RenderTimes& times,
