@@ -205,6 +205,7 @@ if(LUCENT_BUILD_TESTS)
         tests/farm_cli_test.cpp
         tests/mpi_cli_test.cpp
         tests/first_steps_cli_test.cpp
+        tests/tutorial_images_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)
