@@ -227,3 +227,51 @@ if(LUCENT_FUZZ)
         target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)
     endforeach()
 endif()
+
+# `lucent --version` names the commit, read when CMake configures (only main.cpp sees it, so a
+# new commit rebuilds one file); "unknown" outside a git checkout, as in a source tarball.
+find_package(Git QUIET)
+set(LUCENT_GIT_COMMIT "unknown")
+if(GIT_FOUND)
+    execute_process(COMMAND ${GIT_EXECUTABLE} rev-parse --short=12 HEAD
+        WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} OUTPUT_VARIABLE commit
+        OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET RESULT_VARIABLE git_status)
+    if(git_status EQUAL 0 AND commit)
+        set(LUCENT_GIT_COMMIT "${commit}")
+    endif()
+endif()
+set_property(SOURCE src/lucent/app/main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+    LUCENT_GIT_COMMIT="${LUCENT_GIT_COMMIT}")
+
+# `make install` (PREFIX, DESTDIR) and `make package` (a .deb): Debian's layout under the prefix.
+include(GNUInstallDirs)
+install(TARGETS lucent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lucent/scenes)
+install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})
+install(FILES man/lucent.1 DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+install(FILES scripts/completion/lucent.bash
+        DESTINATION ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME lucent)
+if(TARGET lucent_python)
+    # The Python module, where Debian's python3 looks for packages outside its own.
+    set(LUCENT_PYTHON_DIR "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages" CACHE STRING
+        "Where make install puts the Python module, under the prefix")
+    install(TARGETS lucent_python LIBRARY DESTINATION ${LUCENT_PYTHON_DIR})
+endif()
+set(CPACK_GENERATOR DEB)
+set(CPACK_PACKAGE_NAME lucent)
+set(CPACK_PACKAGE_VENDOR "Lucent")
+set(CPACK_PACKAGE_CONTACT "Lucent developers <lucent@localhost>")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Whitted, distribution and path tracing ray tracer")
+set(CPACK_PACKAGING_INSTALL_PREFIX /usr)
+set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
+set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
+# Depends: the Debian packages of the shared libraries lucent links, found by dpkg-shlibdeps.
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+include(CPack)
+
+if(LUCENT_BUILD_TESTS)
+    # Installs into a temporary root and renders the demo scene from there (tests/install_test.sh).
+    add_test(NAME Install.RendersTheDemoFromATemporaryRoot
+             COMMAND ${PROJECT_SOURCE_DIR}/tests/install_test.sh ${PROJECT_BINARY_DIR})
+endif()

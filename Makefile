@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build demo test bench sanitize fuzz clean
+.PHONY: all deps configure build demo test bench install package sanitize fuzz clean
+PREFIX ?= /usr/local
 
 all: build
 
@@ -31,6 +32,18 @@ test: build
 
 bench: build
 	./bench/run.sh $(BUILD)
+
+# bin/lucent, share/lucent/scenes, share/doc/lucent, the man page and bash completion under
+# PREFIX (DESTDIR=/tmp/root puts them under /tmp/root$(PREFIX)).
+install: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# A .deb of the same files under /usr, whose Depends are the libraries lucent links.
+package: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
+	cd $(BUILD) && cpack -G DEB
+	./tests/install_test.sh $(BUILD) $$(ls -t $(BUILD)/lucent_*.deb | head -1)
 
 # The test suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps

@@ -8,6 +8,7 @@ packages=(
     libgtest-dev libyaml-cpp-dev libcli11-dev libfmt-dev libstb-dev
     libtinyobjloader-dev libembree-dev libtbb-dev zlib1g-dev libassimp-dev
     libopenexr-dev libopenmpi-dev openmpi-bin
+    dpkg-dev  # dpkg-shlibdeps: the .deb's Depends (make package)
 )
 # `install-deps.sh --fuzz` (make fuzz) adds clang and its libFuzzer runtime; the normal build
 # and tests never need them.

@@ -129,10 +129,15 @@ void add_memory_option(CLI::App* cmd, std::string& max_memory) {
 int main(int argc, char** argv) {
     using namespace lucent;
     CLI::App app{"Lucent: a recursive (Whitted) and distribution ray tracer for NFF and YAML scenes"};
+#if !defined(LUCENT_GIT_COMMIT)
+#define LUCENT_GIT_COMMIT "unknown"
+#endif
 #if defined(LUCENT_WITH_MPI)
-    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (with MPI)");
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION +
+                                          " (commit " LUCENT_GIT_COMMIT ", with MPI)");
 #else
-    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (without MPI)");
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION +
+                                          " (commit " LUCENT_GIT_COMMIT ", without MPI)");
 #endif
     app.require_subcommand(1);
 
