@@ -1,6 +1,6 @@
 # Step 11: the depth limit. The scene of step 10 with max_depth 2: the eye ray and one more
-# bounce; a ray that would go deeper returns black. Glass, which needs two refractions to be
-# seen through, goes dark; the mirror still shows its first reflection.
+# bounce; a ray at depth 2 is shaded locally and spawns nothing. Glass, which needs two
+# refractions to be seen through, goes dark; the mirror still shows its first reflection.
 camera:
   from: [0, 1.6, 6]
   at: [0, 0.7, 0]
