@@ -183,6 +183,21 @@ TEST_F(FirstStepsCli, ReportSaysTheCameraIsInsideAShape) {
     EXPECT_TRUE(contains(r.err, "every shadow ray was blocked")) << r.err;
 }
 
+TEST_F(FirstStepsCli, ReportSaysTheCameraIsInsideABox) {
+    std::string text = dark_scene("from: [0.2, 0.1, 0], at: [0, 0, -1]", kLight,
+                                  "  - {type: sphere, center: [0, 0, -5], radius: 1, "
+                                  "material: grey}\n"
+                                  "  - {type: box, min: [-1, -1, -1], max: [1, 1, 1], "
+                                  "material: grey}\n");
+    write_file(m_work / "s.yaml", text);
+    int line = testing::line_of(text, "type: box");
+    RunResult r = run("render s.yaml -o out.png");
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(contains(r.err, "why      the camera at (0.2, 0.1, 0) is inside polygon at "))
+        << r.err;
+    EXPECT_TRUE(contains(r.err, "s.yaml:" + std::to_string(line) + ": every ray")) << r.err;
+}
+
 TEST_F(FirstStepsCli, ReportOfAnOrdinarySceneHasNoWhy) {
     write_file(m_work / "s.yaml",
                dark_scene("from: [0, 0, 5], at: [0, 0, 0]", kLight,

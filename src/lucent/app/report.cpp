@@ -4,6 +4,9 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "lucent/render/distribution.h"
@@ -29,23 +32,24 @@ std::string count(uint64_t n) {
 
 std::string point(const Point3f& p) { return fmt::format("({:.3g}, {:.3g}, {:.3g})", p.x, p.y, p.z); }
 
-// The shape around the eye: rays from it in 26 directions all leave through the inside (the
+// The shape around the eye: rays from it in 32 directions spread over the sphere (a golden
+// spiral, which keeps clear of a box's edges and corners) all leave through the inside (the
 // back) of one and the same shape. Empty if there is none.
 std::string enclosing_shape(const Scene& scene, const Point3f& eye) {
+    constexpr int kDirections = 32;
     std::string name;
-    for (int i = -1; i <= 1; ++i)
-        for (int j = -1; j <= 1; ++j)
-            for (int k = -1; k <= 1; ++k) {
-                if (i == 0 && j == 0 && k == 0) continue;
-                Ray ray{eye, normalize(Vector3f(float(i), float(j), float(k)))};
-                SurfaceHit hit;
-                if (!scene.intersect(ray, &hit) || dot(hit.ng, ray.d) <= 0) return "";
-                int shape = scene.shape_of(hit);
-                if (shape < 0 || shape >= int(scene.shape_info.size())) return "";
-                std::string this_one = scene.shape_name(shape);
-                if (!name.empty() && this_one != name) return "";
-                name = this_one;
-            }
+    for (int i = 0; i < kDirections; ++i) {
+        float z = 1 - (2 * i + 1) / float(kDirections);
+        float r = std::sqrt(std::max(0.0f, 1 - z * z)), phi = 2.39996323f * float(i);
+        Ray ray{eye, normalize(Vector3f(r * std::cos(phi), r * std::sin(phi), z))};
+        SurfaceHit hit;
+        if (!scene.intersect(ray, &hit) || dot(hit.ng, ray.d) <= 0) return "";
+        int shape = scene.shape_of(hit);
+        if (shape < 0 || shape >= int(scene.shape_info.size())) return "";
+        std::string this_one = scene.shape_name(shape);
+        if (!name.empty() && this_one != name) return "";
+        name = this_one;
+    }
     return name;
 }
 
