@@ -19,7 +19,11 @@ using testing::contains;
 using testing::RunResult;
 using testing::write_file;
 
-class FirstStepsCli : public testing::CliTest {};
+class FirstStepsCli : public testing::CliTest {
+public:
+    const std::filesystem::path& work() const { return m_work; }
+    RunResult render(const std::string& args) { return run(args); }
+};
 
 // A pentagram as one self-crossing outline, filling a 9x9 image in front of a black background:
 // its centre is wound twice (angle sum 720 degrees: inside), which the even-odd rule calls out.
@@ -166,36 +170,41 @@ TEST_F(FirstStepsCli, ReportSaysEveryShadowRayWasBlocked) {
     EXPECT_FALSE(contains(r.err, "inside")) << r.err;
 }
 
+// Renders `shapes` from `from` (looking down -z) and returns the report, having checked that it
+// says the camera is inside the shape described on the line holding `needle`, a `kind`.
+std::string expect_camera_inside(FirstStepsCli& test, const std::string& from,
+                                 const std::string& shapes, const std::string& needle,
+                                 const std::string& kind) {
+    std::string text = dark_scene("from: " + from + ", at: [0, 0, -1]", kLight, shapes);
+    write_file(test.work() / "s.yaml", text);
+    RunResult r = test.render("render s.yaml -o out.png");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
+    EXPECT_TRUE(std::filesystem::exists(test.work() / "out.png"));
+    EXPECT_TRUE(contains(r.err, "is inside " + kind + " at ")) << r.err;
+    EXPECT_TRUE(contains(r.err, "s.yaml:" + std::to_string(testing::line_of(text, needle)) +
+                                    ": every ray"))
+        << r.err;
+    return r.err;
+}
+
 TEST_F(FirstStepsCli, ReportSaysTheCameraIsInsideAShape) {
-    std::string text = dark_scene("from: [0, 0, 0.5], at: [0, 0, 0]", kLight,
-                                  "  - {type: sphere, center: [0, 0, 0], radius: 1, "
-                                  "material: grey}\n"
-                                  "  - {type: sphere, center: [0, 0, -3], radius: 1, "
-                                  "material: grey}\n");
-    write_file(m_work / "s.yaml", text);
-    int line = testing::line_of(text, "center: [0, 0, 0]");
-    RunResult r = run("render s.yaml -o out.png");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(std::filesystem::exists(m_work / "out.png"));
-    EXPECT_TRUE(contains(r.err, "why      the camera at (0, 0, 0.5) is inside sphere at ")) << r.err;
-    EXPECT_TRUE(contains(r.err, "s.yaml:" + std::to_string(line) + ": every ray")) << r.err;
+    std::string err = expect_camera_inside(
+        *this, "[0, 0, 0.5]",
+        "  - {type: sphere, center: [0, 0, 0], radius: 1, material: grey}\n"
+        "  - {type: sphere, center: [0, 0, -3], radius: 1, material: grey}\n",
+        "center: [0, 0, 0]", "sphere");
+    EXPECT_TRUE(contains(err, "why      the camera at (0, 0, 0.5) is inside sphere")) << err;
     // Seen from inside, no point of the sphere sees the light outside it.
-    EXPECT_TRUE(contains(r.err, "every shadow ray was blocked")) << r.err;
+    EXPECT_TRUE(contains(err, "every shadow ray was blocked")) << err;
 }
 
 TEST_F(FirstStepsCli, ReportSaysTheCameraIsInsideABox) {
-    std::string text = dark_scene("from: [0.2, 0.1, 0], at: [0, 0, -1]", kLight,
-                                  "  - {type: sphere, center: [0, 0, -5], radius: 1, "
-                                  "material: grey}\n"
-                                  "  - {type: box, min: [-1, -1, -1], max: [1, 1, 1], "
-                                  "material: grey}\n");
-    write_file(m_work / "s.yaml", text);
-    int line = testing::line_of(text, "type: box");
-    RunResult r = run("render s.yaml -o out.png");
-    ASSERT_EQ(r.exit_code, 0) << r.err;
-    EXPECT_TRUE(contains(r.err, "why      the camera at (0.2, 0.1, 0) is inside polygon at "))
-        << r.err;
-    EXPECT_TRUE(contains(r.err, "s.yaml:" + std::to_string(line) + ": every ray")) << r.err;
+    std::string err = expect_camera_inside(
+        *this, "[0.2, 0.1, 0]",
+        "  - {type: sphere, center: [0, 0, -5], radius: 1, material: grey}\n"
+        "  - {type: box, min: [-1, -1, -1], max: [1, 1, 1], material: grey}\n",
+        "type: box", "polygon");
+    EXPECT_TRUE(contains(err, "why      the camera at (0.2, 0.1, 0) is inside polygon")) << err;
 }
 
 TEST_F(FirstStepsCli, ReportOfAnOrdinarySceneHasNoWhy) {
