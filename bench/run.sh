@@ -21,6 +21,13 @@ echo
 echo
 # The polygon inside tests: crossings against the lecture's angle sum (docs/tutorial.md).
 "$build/lucent-polygon-bench" --json "$out/polygon-tests.json"
+# ... and over a whole render of 400 stars filling the view, one thread.
+"$(dirname "$0")/polygon_grid.py" 20 >"$out/polygon-grid.yaml"
+for test in crossings angle_sum; do
+    "$build/lucent" render "$out/polygon-grid.yaml" -o "$out/polygon-grid-$test.png" --spp 4 \
+        --threads 1 --polygon-test "$test" --stats "$out/polygon-grid-$test.json" -q
+    echo "polygon grid, $test: $(grep -o '"render_s": [0-9.]*' "$out/polygon-grid-$test.json")"
+done
 echo
 # Distribution ray tracing: time per sample and the sampler's share, on the Whitted scene and on
 # an SPD scene whose point lights become spheres.
