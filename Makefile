@@ -3,7 +3,8 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build python demo test bench sanitize fuzz clean
+.PHONY: all deps configure build python demo test bench install package sanitize fuzz clean
+PREFIX ?= /usr/local
 
 all: build
 
@@ -20,14 +21,33 @@ build: configure
 python: configure
 	cmake --build $(BUILD) -j $(JOBS) --target lucent_python
 
-demo: build
+# Only the program: the tests and benchmarks are built by `make test` and `make bench`.
+demo: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
 	$(BUILD)/lucent render scenes/whitted.yaml -o whitted.png
+	@echo
+	@echo "The image is $(CURDIR)/whitted.png. Look at it with any image viewer:"
+	@echo "  xdg-open whitted.png    (a desktop), or copy it off a remote machine: scp HOST:$(CURDIR)/whitted.png ."
+	@echo "Every ray of one pixel: $(BUILD)/lucent explain scenes/whitted.yaml --pixel 640 360"
+	@echo "The tutorial, one step at a time: docs/tutorial.md"
 
 test: build
 	cd $(BUILD) && ctest --output-on-failure -j $(JOBS)
 
 bench: build
 	./bench/run.sh $(BUILD)
+
+# bin/lucent, share/lucent/scenes, share/doc/lucent, the man page and bash completion under
+# PREFIX (DESTDIR=/tmp/root puts them under /tmp/root$(PREFIX)).
+install: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
+	cmake --install $(BUILD) --prefix $(PREFIX)
+
+# A .deb of the same files under /usr, whose Depends are the libraries lucent links.
+package: configure
+	cmake --build $(BUILD) -j $(JOBS) --target lucent
+	cd $(BUILD) && cpack -G DEB
+	./tests/install_test.sh $(BUILD) $$(ls -t $(BUILD)/lucent_*.deb | head -1)
 
 # The test suite once more under AddressSanitizer and UndefinedBehaviorSanitizer.
 sanitize: deps

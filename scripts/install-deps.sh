@@ -10,6 +10,7 @@ packages=(
     libopenexr-dev libopenmpi-dev openmpi-bin
     pybind11-dev python3-dev python3-numpy python3-pytest
     libcpp-httplib-dev chromium python3-websocket
+    dpkg-dev  # dpkg-shlibdeps: the .deb's Depends (make package)
 )
 # `install-deps.sh --fuzz` (make fuzz) adds clang and its libFuzzer runtime; the normal build
 # and tests never need them.

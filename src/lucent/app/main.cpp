@@ -65,6 +65,10 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "How NFF colours are read: srgb (display values, decoded; default) or "
                     "linear (taken as radiance, as Lucent read them before)")
         ->check(CLI::IsMember({"srgb", "linear"}));
+    cmd->add_option("--polygon-test", args.polygon_test,
+                    "Inside test of polygons: crossings (even-odd, default) or angle_sum (the "
+                    "lecture's sum of angles to the vertices; slower, docs/tutorial.md)")
+        ->check(CLI::IsMember({"crossings", "angle_sum"}));
     cmd->add_option("--light-radius", args.light_radius,
                     "Turn point lights into spheres of this radius, for soft shadows")
         ->check(CLI::Range(0.0f, 1e30f));
@@ -127,10 +131,15 @@ void add_memory_option(CLI::App* cmd, std::string& max_memory) {
 int main(int argc, char** argv) {
     using namespace lucent;
     CLI::App app{"Lucent: a recursive (Whitted) and distribution ray tracer for NFF and YAML scenes"};
+#if !defined(LUCENT_GIT_COMMIT)
+#define LUCENT_GIT_COMMIT "unknown"
+#endif
 #if defined(LUCENT_WITH_MPI)
-    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (with MPI)");
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION +
+                                          " (commit " LUCENT_GIT_COMMIT ", with MPI)");
 #else
-    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION + " (without MPI)");
+    app.set_version_flag("--version", std::string("lucent ") + LUCENT_VERSION +
+                                          " (commit " LUCENT_GIT_COMMIT ", without MPI)");
 #endif
     app.require_subcommand(1);
 
