@@ -106,6 +106,7 @@ add_library(lucent_core STATIC
     src/lucent/render/whitted.cpp
     src/lucent/render/estimator.cpp
     src/lucent/render/path.cpp
+    src/lucent/render/sppm.cpp
     src/lucent/render/progress.cpp
     src/lucent/render/sampler.cpp
     src/lucent/render/filter.cpp
@@ -201,6 +202,9 @@ if(LUCENT_BUILD_TESTS)
         tests/resume_cli_test.cpp
         tests/farm_cli_test.cpp
         tests/mpi_cli_test.cpp
+        src/lucent/render/sppm_test.cpp
+        tests/sppm_images_test.cpp
+        tests/sppm_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)

@@ -61,7 +61,7 @@ TEST_F(PathCli, IntegratorFlagAndKeyAreChecked) {
     r = run("render bad.yaml -o out.png");
     EXPECT_EQ(r.exit_code, 1) << r.err;
     EXPECT_TRUE(contains(r.err, "bad.yaml:3:")) << r.err;
-    EXPECT_TRUE(contains(r.err, "unknown integrator 'photon' (known: whitted, path)")) << r.err;
+    EXPECT_TRUE(contains(r.err, "unknown integrator 'photon' (known: whitted, path, sppm)")) << r.err;
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
     r = run("render box.yaml -o out.png --clamp -1");
     EXPECT_EQ(r.exit_code, 2) << r.err;

@@ -20,15 +20,8 @@ using testing::pixel_mean;
 using testing::rect_form_factor;
 using testing::render;
 using testing::sphere_shape;
+using testing::typed;
 
-MaterialDesc typed(const std::string& name, const std::string& type, Color color) {
-    MaterialDesc m;
-    m.name = name;
-    m.type = type;
-    m.color = color;
-    m.ior = 1.5f;
-    return m;
-}
 
 // Mean and standard error of the mean of the image's red channel.
 struct MeanError {

@@ -9,6 +9,7 @@
 
 #include "lucent/render/distribution.h"
 #include "lucent/render/film.h"
+#include "lucent/render/sppm.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent::testing {
@@ -20,6 +21,16 @@ inline MaterialDesc flat_material(const std::string& name, Color color) {
     m.color = color;
     m.ambient = 1;
     m.diffuse = 0;
+    return m;
+}
+
+/// A material of the path tracer's kind (`type:` diffuse, dielectric...), of index 1.5.
+inline MaterialDesc typed(const std::string& name, const std::string& type, Color color) {
+    MaterialDesc m;
+    m.name = name;
+    m.type = type;
+    m.color = color;
+    m.ior = 1.5f;
     return m;
 }
 
@@ -117,6 +128,9 @@ inline Film render(const SceneDesc& desc, int threads = 1, RayStats* stats = nul
     Film film(scene->camera.width(), scene->camera.height());
     RenderOptions options;
     options.threads = threads;
+    // SPPM's photons are a pass of their own, which the pixel loop does not run.
+    if (scene->settings.integrator == "sppm")
+        return SppmIntegrator().render_image(*scene, options, stats);
     film = DistributionIntegrator().render_image(*scene, options, stats);
     return film;
 }

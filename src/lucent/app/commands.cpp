@@ -31,6 +31,7 @@
 #include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
 #include "lucent/render/film.h"
+#include "lucent/render/sppm.h"
 #include "lucent/render/checkpoint.h"
 #include "lucent/render/tonemap.h"
 #include "lucent/scene/build_scene.h"
@@ -305,6 +306,19 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.light_radius) settings.light_radius = *args.light_radius;
     if (args.integrator) settings.integrator = *args.integrator;
     if (args.clamp) settings.clamp = *args.clamp;
+    if (args.photons) settings.photons = *args.photons;
+    if (args.sppm_radius) settings.sppm_radius = *args.sppm_radius;
+    if (args.sppm_alpha) settings.sppm_alpha = *args.sppm_alpha;
+}
+
+std::string check_sppm_args(const RenderArgs& args) {
+    if (args.photons && *args.photons < 1)
+        return fmt::format("--photons must be a positive count, got {}", *args.photons);
+    if (args.sppm_radius && !(*args.sppm_radius > 0 && std::isfinite(*args.sppm_radius)))
+        return fmt::format("--sppm-radius must be a positive length, got {}", *args.sppm_radius);
+    if (args.sppm_alpha && !(*args.sppm_alpha > 0 && *args.sppm_alpha < 1))
+        return fmt::format("--sppm-alpha must be in (0, 1), got {}", *args.sppm_alpha);
+    return "";
 }
 
 namespace {
@@ -355,6 +369,10 @@ int run_render(const RenderArgs& args_in) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;
     }
+    if (std::string bad = check_sppm_args(args); !bad.empty()) {
+        std::fprintf(stderr, "lucent: error: %s\n", bad.c_str());
+        return kExitBadInput;
+    }
     // Debug images (render/aov.h); bvh_nodes counts Lucent's own BVH, which the others lack.
     std::vector<AovKind> aov_kinds;
     try {
@@ -398,6 +416,21 @@ int run_render(const RenderArgs& args_in) {
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return kExitBadInput;
+    }
+    const bool sppm = scene->settings.integrator == "sppm";
+    if (sppm) {
+        if (mpi || args.resume || args.time_limit || !args.part.empty()) {
+            std::fprintf(stderr, "lucent: error: --integrator sppm renders in one piece: its "
+                                 "pixels' radii are not sums that parts, checkpoints or MPI "
+                                 "ranks can merge\n");
+            return kExitUsage;
+        }
+        try {
+            make_sppm_plan(*scene);
+        } catch (const std::invalid_argument& e) {
+            std::fprintf(stderr, "%s: error: %s\n", args.scene.c_str(), e.what());
+            return kExitBadInput;
+        }
     }
     Timings t;
     t.load = seconds_since(t_start);
@@ -467,7 +500,12 @@ int run_render(const RenderArgs& args_in) {
             return args.time_limit && state.passes > passes_before &&
                    seconds_since(t_render) >= *args.time_limit;
         };
-        complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
+        if (sppm) {
+            SppmIntegrator().render(*scene, state.film, options, &rays);
+            complete = true;
+        } else {
+            complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
+        }
     }
     const bool interrupted = !complete && InterruptGuard::last_requested();
     Film film = develop(state.film, scene->camera.sensor());

@@ -34,6 +34,8 @@ struct RenderArgs {
     std::optional<std::string> sampler, filter;
     std::optional<float> filter_radius, adaptive, light_radius, clamp;
     std::optional<std::string> integrator;
+    std::optional<int> photons;                      ///< --photons (SPPM).
+    std::optional<float> sppm_radius, sppm_alpha;    ///< --sppm-radius, --sppm-alpha.
     std::vector<std::string> aov;  ///< Debug images to write beside the output (render/aov.h).
     bool resume = false;                ///< --resume: continue from OUTPUT.checkpoint.
     std::string part;                   ///< --part K/N: render the K-th of N pieces (farm/parts.h).
@@ -58,6 +60,9 @@ AccelKind accel_kind(const std::string& name);
 
 /// Applies the sampling options given on the command line over the scene's settings.
 void apply_sampling_args(const RenderArgs& args, RenderSettings& settings);
+
+/// The message for a bad SPPM flag (--photons, --sppm-radius, --sppm-alpha); empty if none.
+std::string check_sppm_args(const RenderArgs& args);
 
 /// The string with JSON's special characters escaped.
 std::string json_escape(const std::string& s);

@@ -52,9 +52,16 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "Most samples an adaptively refined pixel takes (default: 16 x spp)")
         ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--integrator", args.integrator,
-                    "How each sample is estimated: whitted (Whitted's recursion, default) or "
-                    "path (path tracing: global illumination)")
-        ->check(CLI::IsMember({"whitted", "path"}));
+                    "How each sample is estimated: whitted (Whitted's recursion, default), "
+                    "path (path tracing: global illumination) or sppm (progressive photon "
+                    "mapping: caustics; --spp iterations)")
+        ->check(CLI::IsMember({"whitted", "path", "sppm"}));
+    cmd->add_option("--photons", args.photons,
+                    "SPPM: photons per iteration (default: one per pixel)");
+    cmd->add_option("--sppm-radius", args.sppm_radius,
+                    "SPPM: the initial gathering radius (default: from the scene's size)");
+    cmd->add_option("--sppm-alpha", args.sppm_alpha,
+                    "SPPM: the share of new photons each iteration keeps, in (0, 1) (default 2/3)");
     cmd->add_option("--clamp", args.clamp,
                     "Path tracing: clamp each sample's largest channel to this (default: none; "
                     "biased, trades fireflies for energy)")

@@ -100,6 +100,17 @@ public:
             }
             if (auto v = r.get("clamp")) st.clamp = number(v, 0);
             if (auto v = r.get("rr_depth")) st.rr_depth = integer(v, 1, 1000);
+            if (auto v = r.get("photons")) st.photons = integer(v, 1, 1 << 30);
+            if (auto v = r.get("sppm_radius")) {
+                st.sppm_radius = number(v);
+                if (!(st.sppm_radius > 0) || !std::isfinite(st.sppm_radius))
+                    fail(v, "sppm_radius must be a positive length, got " + show(v));
+            }
+            if (auto v = r.get("sppm_alpha")) {
+                st.sppm_alpha = number(v);
+                if (!(st.sppm_alpha > 0 && st.sppm_alpha < 1))
+                    fail(v, "sppm_alpha must be in (0, 1), got " + show(v));
+            }
         }
         if (auto n = keys.get("tonemap")) parse_tonemap(n, desc.tonemap);
         parse_entities(keys, desc);

@@ -73,9 +73,8 @@ SamplingPlan make_sampling_plan(const RenderSettings& s) {
     return plan;
 }
 
-Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
-                         int y, int index, Point2f* film_position, RayStats& stats,
-                         RayObserver* observer) {
+Ray pixel_sample_ray(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
+                     int y, int index, Point2f* film_position) {
     sampler.start_pixel_sample(x, y, index);
     // The pixel position is always drawn first so that the later dimensions (lens, time,
     // lights, lobes) are the same ones at any sample count; one sample goes through the centre.
@@ -97,7 +96,13 @@ Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& 
     else
         sampler.skip(1);
     *film_position = film;
-    Ray ray = scene.camera.generate_ray(film, lens, u_time);
+    return scene.camera.generate_ray(film, lens, u_time);
+}
+
+Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
+                         int y, int index, Point2f* film_position, RayStats& stats,
+                         RayObserver* observer) {
+    Ray ray = pixel_sample_ray(scene, plan, sampler, x, y, index, film_position);
     ++stats.camera;
     if (observer) observer->begin_ray(RayKind::Camera, ray, 1, Color(1));
     Color L = plan.estimator->li(scene, ray, sampler, stats, observer);

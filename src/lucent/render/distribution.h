@@ -91,6 +91,11 @@ public:
                        RayStats* stats) const;
 };
 
+/// The eye ray of sample `index` of pixel (x, y) and its image position (pixels); the sampler is
+/// restarted for it and left at the first dimension the estimator draws.
+Ray pixel_sample_ray(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
+                     int y, int index, Point2f* film_position);
+
 /// The image position (pixels) and radiance of sample `index` of pixel (x, y); the sampler is
 /// restarted for it. An observer, if given, hears the sample's whole ray tree.
 Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,

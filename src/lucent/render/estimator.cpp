@@ -3,6 +3,7 @@
 #include "lucent/render/estimator.h"
 
 #include "lucent/render/path.h"
+#include "lucent/render/sppm.h"
 #include "lucent/render/whitted.h"
 
 namespace lucent {
@@ -17,6 +18,8 @@ Color whitted_li(const Scene& scene, const Ray& ray, Sampler& sampler, RayStats&
 const Estimator kEstimators[] = {
     {"whitted", "Whitted's recursion: local Phong light, mirror and refracted rays", whitted_li},
     {"path", "Path tracing: the rendering equation, with light sampling and MIS", trace_path},
+    {"sppm", "Stochastic progressive photon mapping: caustics, from photons of every light",
+     trace_sppm_eye, true},
 };
 
 }  // namespace

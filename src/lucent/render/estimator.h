@@ -24,6 +24,8 @@ struct Estimator {
     const char* name;         ///< As `--integrator` and `render: integrator:` spell it.
     const char* description;  ///< One line for --help and the docs.
     LiFunction li;
+    /// The pixel loop gives only the eye pass: the image needs SppmIntegrator's photons.
+    bool photons = false;
 };
 
 /// The estimator of this name ("whitted", "path"); nullptr if there is none.

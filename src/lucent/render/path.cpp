@@ -106,6 +106,19 @@ Bsdf bsdf_at(const Scene& scene, const Material& m, const SurfaceHit& hit) {
     return bsdf;
 }
 
+Frame shading_frame(const Scene& scene, const Material& m, const SurfaceHit& hit,
+                    const Bsdf& bsdf, const Vector3f& wo, Vector3f* ng) {
+    // Opaque surfaces scatter on the side the ray came from, whichever way they face;
+    // transmitting ones keep their outward normal so the BSDF knows inside from outside.
+    Vector3f ns = to_vector(mapped_shading_normal(scene, m, hit));
+    *ng = to_vector(hit.ng);
+    if (!transmits(bsdf) && dot(*ng, wo) < 0) {
+        ns = -ns;
+        *ng = -*ng;
+    }
+    return Frame::from_z(ns);
+}
+
 Color emitted_at(const Scene& scene, const Material& m, const SurfaceHit& hit) {
     if (m.emission.is_black() || !(hit.front_face || m.emits_both_faces)) return Color(0);
     if (m.emission_texture < 0) return m.emission;
@@ -203,16 +216,9 @@ Color trace_path(const Scene& scene, const Ray& eye_ray, Sampler& sampler, RaySt
         if (segment >= settings.max_depth) return finish(false);
 
         Bsdf bsdf = bsdf_at(scene, m, hit);
-        Vector3f wo = -ray.d;
-        // Opaque surfaces scatter on the side the ray came from, whichever way they face;
-        // transmitting ones keep their outward normal so the BSDF knows inside from outside.
-        Vector3f ns = to_vector(mapped_shading_normal(scene, m, hit)), ng = to_vector(hit.ng);
-        if (!transmits(bsdf) && dot(ng, wo) < 0) {
-            ns = -ns;
-            ng = -ng;
-        }
+        Vector3f wo = -ray.d, ng;
+        Frame frame = shading_frame(scene, m, hit, bsdf, wo, &ng);
         if (observer) observer->path_vertex(segment, hit, bsdf, beta);
-        Frame frame = Frame::from_z(ns);
         Vector3f wo_local = frame.to_local(wo);
         const uint32_t flags = bsdf_flags(bsdf);
 

@@ -3,6 +3,8 @@
 // random path per sample, with light sampling and BSDF sampling combined by multiple importance.
 #pragma once
 
+#include "lucent/bsdf/bsdf.h"
+#include "lucent/core/frame.h"
 #include "lucent/core/ray.h"
 #include "lucent/render/integrator.h"
 #include "lucent/render/ray_observer.h"
@@ -22,6 +24,12 @@ Color trace_path(const Scene& scene, const Ray& ray, Sampler& sampler, RayStats&
 
 /// The BSDF of the material at the hit, its textures applied (colour, roughness, metallic).
 Bsdf bsdf_at(const Scene& scene, const Material& material, const SurfaceHit& hit);
+
+/// The shading frame at the hit (the mapped shading normal as +z) and the geometric normal ng,
+/// both turned to the side of wo (unit, leaving the surface) unless the BSDF transmits: then
+/// outward, so that the BSDF tells inside from outside.
+Frame shading_frame(const Scene& scene, const Material& material, const SurfaceHit& hit,
+                    const Bsdf& bsdf, const Vector3f& wo, Vector3f* ng);
 
 /// The radiance the material emits at the hit towards the side the ray came from (front faces
 /// only, unless the material is explicitly two-sided).

@@ -1155,6 +1155,7 @@ std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel
     add_emitter_lights(*scene);
     Bounds3f bounds = shape_set_bounds(scene->shapes);
     scene->scene_radius = bounds.empty() ? 1 : std::max(1e-6f, 0.5f * length(bounds.diagonal()));
+    if (!bounds.empty()) scene->scene_center = bounds.center();
     // Path tracing picks lights by power; the environment of radiance L around a scene of
     // radius R sends 4 pi^2 R^2 L (pbrt-v4's UniformInfiniteLight::Phi).
     std::vector<float> power;

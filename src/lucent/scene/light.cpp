@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <cmath>
 
+#include "lucent/core/frame.h"
 #include "lucent/core/sampling.h"
+#include "lucent/scene/environment.h"
 
 namespace lucent {
 namespace {
@@ -434,6 +436,104 @@ float light_power(const Light& light, float scene_radius) {
         return (disk->emits_both_faces ? 2 : 1) * kPi * disk_area(*disk) * luminance(disk->radiance);
     const auto& tris = std::get<TriangleLight>(light);
     return (tris.emits_both_faces ? 2 : 1) * kPi * tris.area * luminance(tris.radiance);
+}
+
+namespace {
+
+// A photon leaving a surface point p of unit normal n (and -n too when both faces emit) by the
+// cosine; radiance L over `area`. Power: L A pi, twice that for two faces.
+bool surface_emission(const Point3f& p, const Normal3f& n, float area, const Color& radiance,
+                      bool both_faces, Point2f u, LightEmission* e) {
+    Vector3f normal = to_vector(n);
+    float faces = 1;
+    if (both_faces) {
+        // The first half of u.x picks the front, the second the back, each rescaled to [0, 1).
+        faces = 2;
+        if (u.x < 0.5f) {
+            u.x *= 2;
+        } else {
+            u.x = std::min(2 * u.x - 1, 0x1.fffffep-1f);
+            normal = -normal;
+        }
+    }
+    Vector3f local = sample_cosine_hemisphere(u);
+    if (!(local.z > 0)) return false;
+    e->direction = normalize(Frame::from_z(normal).from_local(local));
+    // Off the surface, so that the photon does not hit the emitter's own shape at once.
+    float scale = 1 + std::max({std::fabs(p.x), std::fabs(p.y), std::fabs(p.z)});
+    e->origin = p + normal * (1e-5f * scale);
+    e->power = radiance * (faces * kPi * area);
+    return area > 0;
+}
+
+// A photon travelling along the unit direction d from a disk of radius R facing it, centred
+// R beyond the scene's centre: it crosses the bounding sphere as parallel light does.
+void parallel_emission(const Point3f& center, float radius, const Vector3f& d, Point2f u,
+                       const Color& irradiance, LightEmission* e) {
+    Vector3f s, t;
+    coordinate_system(d, &s, &t);
+    Point2f q = sample_uniform_disk_concentric(u);
+    e->origin = center - d * radius + (s * q.x + t * q.y) * radius;
+    e->direction = d;
+    e->power = irradiance * (kPi * radius * radius);
+}
+
+}  // namespace
+
+bool sample_emission(const Light& light, const Point3f& center, float scene_radius,
+                     Point2f u_position, Point2f u_direction, float u_pick, LightEmission* e) {
+    if (const auto* point = std::get_if<PointLight>(&light)) {
+        e->origin = point->position;
+        e->direction = sample_uniform_sphere(u_direction);
+        e->power = point->intensity * (4 * kPi);
+        return true;
+    }
+    if (const auto* dir = std::get_if<DirectionalLight>(&light)) {
+        parallel_emission(center, scene_radius, normalize(dir->direction), u_position,
+                          dir->intensity, e);
+        return true;
+    }
+    if (const auto* disk = std::get_if<DistantDiskLight>(&light)) {
+        parallel_emission(center, scene_radius, -sample_distant_disk(*disk, u_direction),
+                          u_position, disk->radiance * solid_angle(*disk), e);
+        return true;
+    }
+    if (const auto* blurred = std::get_if<SphericalPointLight>(&light)) {
+        // A sphere of radiance I / (pi r^2): 4 pi I, the point light's power.
+        Vector3f n = sample_uniform_sphere(u_position);
+        return surface_emission(blurred->center + n * blurred->radius, Normal3f(n),
+                                4 * kPi * blurred->radius * blurred->radius,
+                                blurred_radiance(*blurred), false, u_direction, e);
+    }
+    if (const auto* sphere = std::get_if<SphereLight>(&light)) {
+        Vector3f n = sample_uniform_sphere(u_position);
+        return surface_emission(sphere->center + n * sphere->radius, Normal3f(n),
+                                4 * kPi * sphere->radius * sphere->radius, sphere->radiance,
+                                sphere->emits_both_faces, u_direction, e);
+    }
+    if (const auto* rect = std::get_if<RectLight>(&light))
+        return surface_emission(rect->corner + rect->edge_u * u_position.x +
+                                    rect->edge_v * u_position.y,
+                                rect->normal, rect->area, rect->radiance, rect->emits_both_faces,
+                                u_direction, e);
+    if (const auto* disk = std::get_if<DiskLight>(&light))
+        return surface_emission(point_on_disk(*disk, u_position), disk->normal, disk_area(*disk),
+                                disk->radiance, disk->emits_both_faces, u_direction, e);
+    const auto& tris = std::get<TriangleLight>(light);
+    size_t i = tris.by_area.sample(u_pick);
+    return surface_emission(point_on_triangle(tris, i, u_position), tris.normals[i], tris.area,
+                            tris.radiance, tris.emits_both_faces, u_direction, e);
+}
+
+bool sample_environment_emission(const Environment& environment, const Point3f& center,
+                                 float scene_radius, Point2f u_position, Point2f u_direction,
+                                 LightEmission* e) {
+    Vector3f wi;
+    Color L;
+    float pdf = 0;
+    if (!environment.sample(u_direction, &wi, &L, &pdf) || !(pdf > 0)) return false;
+    parallel_emission(center, scene_radius, -wi, u_position, L * (1 / pdf), e);
+    return true;
 }
 
 }  // namespace lucent

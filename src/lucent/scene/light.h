@@ -167,6 +167,29 @@ bool is_delta_light(const Light& light);
 /// scene_radius bounds the scene, for directional light.
 float light_power(const Light& light, float scene_radius);
 
+/// A photon leaving a light (stochastic progressive photon mapping): where it starts, which way
+/// it goes, and its power Le |cos| / (pdf_position pdf_direction), before dividing by the
+/// probability of having chosen the light.
+struct LightEmission {
+    Point3f origin;
+    Vector3f direction;  ///< Unit.
+    Color power;
+};
+
+/// Samples a photon of the light with the numbers u_position, u_direction (2D) and u_pick (a
+/// triangle). Area lights emit by the cosine from a point uniform over their area; point lights
+/// uniformly over the sphere; directional lights and distant disks from a disk of radius
+/// scene_radius about scene_center that faces them (light_power's area). False if none leaves.
+bool sample_emission(const Light& light, const Point3f& scene_center, float scene_radius,
+                     Point2f u_position, Point2f u_direction, float u_pick, LightEmission* e);
+
+class Environment;
+/// A photon of the environment: a direction by the map's importance, from a disk of radius
+/// scene_radius facing it, outside the scene's bounding sphere.
+bool sample_environment_emission(const Environment& environment, const Point3f& scene_center,
+                                 float scene_radius, Point2f u_position, Point2f u_direction,
+                                 LightEmission* e);
+
 /// The rectangle light for a parallelogram; two_sided emits both ways.
 RectLight make_rect_light(const Point3f& corner, const Vector3f& edge_u, const Vector3f& edge_v,
                           const Color& radiance, bool two_sided);

@@ -78,6 +78,7 @@ struct Scene {
     AliasTable light_choice;
     int environment_light = -1;  ///< Its index in light_choice; -1 when it is black.
     float scene_radius = 1;  ///< Of the bounding sphere of the bounded shapes.
+    Point3f scene_center;    ///< The centre of that sphere.
 
     /// The light of the emitter the hit is on; -1 if it is on none.
     int light_of(const SurfaceHit& hit) const;

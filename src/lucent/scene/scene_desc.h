@@ -190,10 +190,13 @@ struct RenderSettings {
     float adaptive_threshold = 0;    ///< > 0: refine pixels whose samples disagree by more.
     int max_spp = 0;                 ///< Most samples a refined pixel takes (0: 16 x spp).
     float light_radius = 0;          ///< > 0: point lights become spheres of this radius.
-    std::string integrator;          ///< whitted or path; empty: whitted.
+    std::string integrator;          ///< whitted, path or sppm; empty: whitted.
     float clamp = 0;                 ///< > 0: path samples' radiance is clamped to this.
     int rr_depth = 3;                ///< Path segments before Russian roulette may end a path.
     PathSampling path_sampling = PathSampling::Mis;
+    int photons = 0;                 ///< SPPM: photons per iteration (0: one per pixel).
+    float sppm_radius = 0;           ///< SPPM: initial radius (0: from the scene's size).
+    float sppm_alpha = 2.0f / 3;     ///< SPPM: the share of new photons kept, in (0, 1).
 };
 
 /// How the image is developed for display (docs/photography.md): the tone operator and its
