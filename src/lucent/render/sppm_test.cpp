@@ -97,6 +97,82 @@ TEST(Sppm, RadiusSequenceOfARenderFollowsTheRule) {
     EXPECT_GT(checked, 100) << "many updates received photons (the caustic's pixels)";
 }
 
+// The power of the photons that reach a diffuse sphere of radius 5 about the origin first.
+double landed_power(SceneDesc d, int photons) {
+    d.materials.push_back(typed("wall", "diffuse", Color(0.5f)));
+    d.shapes.push_back(sphere_shape({0, 0, 0}, 5, "wall"));
+    auto scene = build_scene(d, AccelKind::Bvh);
+    std::vector<RayStats> per_thread(2);
+    double sum[2] = {0, 0};
+    trace_photons(*scene, 0, photons, 2,
+                  [&](const PhotonHit& hit, int thread) {
+                      if (hit.depth == 0) sum[thread] += hit.power.g;
+                  },
+                  per_thread);
+    return (sum[0] + sum[1]) / photons;
+}
+
+TEST(Sppm, EachLightKindsPhotonsCarryItsPower) {
+    // Inside the sphere all of a light's power lands on it; from outside (parallel light, the
+    // environment) the power that crosses its cross-section, or its whole surface.
+    const SceneDesc empty = camera_scene(8, 8, 50, {0, 0, 0}, {0, 0, -1}, {0, 1, 0}, 1);
+    struct Case {
+        const char* what;
+        LightDesc light;
+        double power;
+    };
+    std::vector<Case> cases;
+    LightDesc l;
+    l.position = Point3f(0.3f, -0.2f, 0.1f);
+    l.color = Color(2);
+    cases.push_back({"point, 4 pi I", l, 4 * M_PI * 2});
+    l.radius = 0.5f;
+    cases.push_back({"point of radius 0.5, 4 pi I", l, 4 * M_PI * 2});
+    l = LightDesc();
+    l.kind = LightDesc::Kind::Rect;
+    l.corner = Point3f(-0.5f, -1, 1);
+    l.edge_u = Vector3f(0, 2, 0);
+    l.edge_v = Vector3f(1, 0, 0);
+    l.color = Color(1);
+    cases.push_back({"rect, pi A L", l, M_PI * 2});
+    l.two_sided = true;
+    cases.push_back({"two-sided rect, 2 pi A L", l, 2 * M_PI * 2});
+    l = LightDesc();
+    l.kind = LightDesc::Kind::Disk;
+    l.position = Point3f(0, 0, 1);
+    l.radius = 0.5f;
+    l.color = Color(2);
+    cases.push_back({"disk, pi (pi r^2) L", l, M_PI * M_PI * 0.25 * 2});
+    l = LightDesc();
+    l.kind = LightDesc::Kind::Sphere;
+    l.position = Point3f(0, 1, 0);
+    l.radius = 0.5f;
+    l.color = Color(1);
+    cases.push_back({"sphere, 4 pi^2 r^2 L", l, 4 * M_PI * M_PI * 0.25});
+    l = LightDesc();
+    l.kind = LightDesc::Kind::Directional;
+    l.direction = Vector3f(0.3f, -1, 0.2f);
+    l.color = Color(1.5f);
+    cases.push_back({"directional, E pi R^2 of the sphere", l, 1.5 * M_PI * 25});
+    for (const Case& c : cases) {
+        SceneDesc d = empty;
+        d.lights = {c.light};
+        EXPECT_NEAR(landed_power(d, 40000), c.power, 0.01 * c.power) << c.what;
+    }
+    // An emissive triangle of area 0.5 and radiance 3: pi A L.
+    SceneDesc d = empty;
+    MaterialDesc lamp = typed("lamp", "diffuse", Color(0));
+    lamp.emission = Color(3);
+    d.materials = {lamp};
+    d.shapes = {testing::polygon_shape({{0, 0, 1}, {1, 0, 1}, {0, 1, 1}}, "lamp")};
+    EXPECT_NEAR(landed_power(d, 40000), M_PI * 0.5 * 3, 0.01 * M_PI * 1.5) << "emissive mesh";
+    // A constant environment of radiance L lights the outside: pi L on each of 4 pi r^2.
+    d = empty;
+    d.background = Color(0.25f);
+    EXPECT_NEAR(landed_power(d, 40000), 4 * M_PI * M_PI * 25 * 0.25, 0.01 * M_PI * M_PI * 25)
+        << "environment";
+}
+
 TEST(Sppm, PhotonCountsPerLightFollowThePowerSplit) {
     SceneDesc d = camera_scene(8, 8, 50, {0, -5, 2}, {0, 0, 0}, {0, 0, 1}, 1);
     d.settings.sampler = "independent";  // a multinomial draw, as the chi-square test assumes
