@@ -20,6 +20,10 @@ TEST_P(Gallery, SceneRendersAnImageWithSomethingInIt) {
     EXPECT_TRUE(warnings.empty()) << warnings.front();
     d.camera.height = std::max(1, d.camera.height * 96 / d.camera.width);
     d.camera.width = 96;
+    if (d.settings.integrator == "sppm") {  // a few iterations of few photons: seconds, not minutes
+        d.settings.spp = 2;
+        d.settings.photons = 20000;
+    }
     Film film = testing::render(d, 2);
     int not_background = 0;
     float lo = 1e30f, hi = -1e30f;
@@ -39,7 +43,7 @@ INSTANTIATE_TEST_SUITE_P(Scenes, Gallery,
                                            "gallery/materials.yaml", "gallery/environment.yaml",
                                            "gallery/outdoor/noon.yaml",
                                            "gallery/outdoor/afternoon.yaml",
-                                           "gallery/outdoor/sunset.yaml"),
+                                           "gallery/outdoor/sunset.yaml", "gallery/caustic.yaml"),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                              std::string name = fs::path(info.param).stem().string();
                              for (char& c : name)
