@@ -1,8 +1,9 @@
 #!/usr/bin/env bash
 # `make bench`: Lucent's BVH against Embree on the Stanford bunny and on about a million
 # triangles (15 copies of the bunny), then whole renders against POV-Ray 3.7 when it is installed,
-# then the cost per sample of distribution ray tracing, and last path tracing against Blender
-# Cycles and Embree's path tracer when either is installed (bench/pathtracer.sh).
+# then the cost per sample of distribution ray tracing, photon mapping (bench/sppm.sh), and last
+# path tracing against Blender Cycles and Embree's path tracer when either is installed
+# (bench/pathtracer.sh).
 set -euo pipefail
 build=${1:-build}
 shared=$(cd "$(dirname "$0")/../.." && pwd)/shared
@@ -30,6 +31,10 @@ echo
 echo
 "$build/lucent-sampling-bench" "$(dirname "$0")/../scenes/cornell/cornell-path.yaml" --width 256 \
     --spp 16 --runs 3 --json "$out/sampling-cornell-path.json"
+# Photon mapping on the caustic scene: photons per second, and its error against the path
+# tracer's at equal time (bench/sppm.sh).
+echo
+BENCH_OUT=$out "$(dirname "$0")/sppm.sh" "$build"
 # Path tracing on the Cornell box against Blender Cycles and Embree's tutorial path tracer, only
 # when one of them is installed (bench/pathtracer.sh --install installs both).
 if command -v blender >/dev/null || command -v "${EMBREE_PATHTRACER:-pathtracer}" >/dev/null; then
