@@ -47,11 +47,17 @@ TEST_F(SppmCli, RendersWithTheFlagAndTheKey) {
                       "0.1 --sppm-alpha 0.5 --stats stats.json");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(m_work / "out.png"));
-    EXPECT_TRUE(contains(testing::read_file(m_work / "stats.json"), "\"integrator\": \"sppm\""));
+    const std::string stats = testing::read_file(m_work / "stats.json");
+    EXPECT_TRUE(contains(stats, "\"integrator\": \"sppm\"")) << stats;
+    EXPECT_TRUE(contains(stats, "\"photons\": 4000,")) << stats;  // 2 iterations of 2000
+    EXPECT_TRUE(contains(r.err, "photons  4000 from the lights")) << r.err;
     write_scene("{integrator: sppm, spp: 2, photons: 1000, sppm_radius: 0.2, sppm_alpha: 0.7}");
     r = run("render s.yaml -o key.exr");
     ASSERT_EQ(r.exit_code, 0) << r.err;
     EXPECT_TRUE(fs::exists(m_work / "key.exr"));
+    r = run("info s.yaml");
+    EXPECT_TRUE(contains(r.out, "photon mapping (sppm), 2 iterations of 1000 photons, radius 0.2, "
+                                "alpha 0.7")) << r.out;
 }
 
 TEST_F(SppmCli, BadFlagValuesAreRefused) {
@@ -86,6 +92,15 @@ TEST_F(SppmCli, ResumeAndPartsAreUsageErrors) {
     EXPECT_EQ(r.exit_code, 2) << r.err;
     EXPECT_TRUE(contains(r.err, "renders in one piece")) << r.err;
     EXPECT_FALSE(fs::exists(m_work / "out.exr"));
+}
+
+TEST_F(SppmCli, ExplainSaysItCannotFollowPhotons) {
+    write_scene("{integrator: sppm}");
+    RunResult r = run("explain s.yaml --pixel 3 3");
+    EXPECT_EQ(r.exit_code, 2) << r.err;
+    EXPECT_TRUE(contains(r.err, "--integrator path or whitted")) << r.err;
+    r = run("explain s.yaml --pixel 3 3 --integrator path");
+    EXPECT_EQ(r.exit_code, 0) << r.err;
 }
 
 }  // namespace

@@ -74,6 +74,7 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "  \"integrator\": \"{}\",\n"
         "  \"paths\": {},\n"
         "  \"roulette_ends\": {},\n"
+        "  \"photons\": {},\n"
         "  \"image_hash\": \"{:016x}\",\n"
         "  \"rays\": {{\n"
         "    \"camera\": {},\n"
@@ -95,7 +96,7 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
         scene.settings.filter, scene.settings.seed,
         scene.settings.integrator.empty() ? "whitted" : scene.settings.integrator, paths,
-        rays.roulette_ends, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
+        rays.roulette_ends, rays.photons, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
         rays.reflected, rays.refracted, rays.total(), rays.problems[0], rays.problems[1],
         rays.problems[2], peak_memory_bytes(), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
 }
@@ -205,7 +206,16 @@ int run_info(const std::string& path) {
     if (!bounds.empty())
         std::printf("bounds     (%g, %g, %g) to (%g, %g, %g)\n", bounds.min.x, bounds.min.y,
                     bounds.min.z, bounds.max.x, bounds.max.y, bounds.max.z);
-    if (desc.settings.integrator == "path")
+    if (desc.settings.integrator == "sppm") {
+        try {
+            SppmPlan p = make_sppm_plan(*scene);
+            std::printf("render     photon mapping (sppm), %d iterations of %d photons, radius %g, "
+                        "alpha %g, at most %d segments\n",
+                        p.iterations, p.photons, p.radius, p.alpha, desc.settings.max_depth);
+        } catch (const std::invalid_argument& e) {
+            std::printf("render     photon mapping (sppm): %s\n", e.what());
+        }
+    } else if (desc.settings.integrator == "path")
         std::printf("render     path tracing, at most %d segments, roulette from segment %d%s\n",
                     desc.settings.max_depth, desc.settings.rr_depth,
                     desc.settings.clamp > 0 ? fmt::format(", clamp {}", desc.settings.clamp).c_str()

@@ -422,6 +422,13 @@ int run_explain(const ExplainArgs& args) {
         return kExitUsage;
     }
     SamplingPlan plan = make_sampling_plan(scene->settings);
+    if (plan.estimator->photons) {
+        // A pixel's SPPM value is every photon that landed near its visible points: no tree.
+        std::fprintf(stderr, "lucent: error: explain follows one sample's ray tree, and an sppm "
+                             "pixel is made of photons from the whole scene: explain it with "
+                             "--integrator path or whitted\n");
+        return kExitUsage;
+    }
     if (args.sample < 0 || args.sample >= plan.max_spp) {
         std::fprintf(stderr, "lucent: error: sample %d does not exist (the pixel has %d)\n",
                      args.sample, plan.max_spp);

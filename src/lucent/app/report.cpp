@@ -69,6 +69,9 @@ std::string render_report(const RenderArgs& args, const Scene& scene, const Rend
         count(rays.total()), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0,
         count(rays.camera), count(rays.camera_hits), count(rays.shadow),
         count(rays.shadow_blocked), count(rays.reflected), count(rays.refracted));
+    if (rays.photons > 0)
+        out += fmt::format("  photons  {} from the lights, along {} rays\n", count(rays.photons),
+                           count(rays.photon_rays));
     uint64_t paths = 0;
     for (uint64_t n : rays.path_length) paths += n;
     if (paths > 0) {

@@ -27,6 +27,8 @@ struct alignas(64) RayStats {  // a cache line of its own: one per thread, count
     uint64_t shadow_blocked = 0;
     uint64_t reflected = 0;
     uint64_t refracted = 0;
+    uint64_t photons = 0;      ///< SPPM: photons that left a light.
+    uint64_t photon_rays = 0;  ///< SPPM: the segments they were traced along.
     uint64_t sample_dimensions = 0;  ///< Random numbers drawn from the sampler, all samples.
     /// Path tracing: paths by their number of segments (bin 0 unused), and those that Russian
     /// roulette ended.
@@ -50,6 +52,8 @@ struct alignas(64) RayStats {  // a cache line of its own: one per thread, count
         shadow_blocked += o.shadow_blocked;
         reflected += o.reflected;
         refracted += o.refracted;
+        photons += o.photons;
+        photon_rays += o.photon_rays;
         sample_dimensions += o.sample_dimensions;
         for (int i = 0; i < kPathLengthBins; ++i) path_length[i] += o.path_length[i];
         roulette_ends += o.roulette_ends;
@@ -58,7 +62,7 @@ struct alignas(64) RayStats {  // a cache line of its own: one per thread, count
             first_problem_pixel[i] = std::min(first_problem_pixel[i], o.first_problem_pixel[i]);
         }
     }
-    uint64_t total() const { return camera + shadow + reflected + refracted; }
+    uint64_t total() const { return camera + shadow + reflected + refracted + photon_rays; }
 };
 
 struct RenderOptions {

@@ -207,10 +207,12 @@ void trace_photons(const Scene& scene, int iteration, int count, int threads,
                                             scene.scene_radius, u_position, u_direction, u_pick,
                                             &e);
             if (!ok || e.power.is_black()) continue;
+            ++stats.photons;
             Color beta = e.power * (1 / scene.light_choice.pmf(photon.light));
             Ray ray{e.origin, e.direction};
             for (int depth = 0; depth < max_depth; ++depth) {
                 SurfaceHit hit;
+                ++stats.photon_rays;
                 if (!next_surface(scene, ray, &hit)) break;
                 const Material& m = scene.materials[hit.material];
                 Bsdf bsdf = bsdf_at(scene, m, hit);
@@ -237,7 +239,6 @@ void trace_photons(const Scene& scene, int iteration, int count, int threads,
                 if (!bs.is_specular()) photon.specular_only = false;
                 if (!survives(beta, beta * bs.f * (std::fabs(bs.wi.z) / bs.pdf), u_roulette))
                     break;
-                ++(bs.is_transmission() ? stats.refracted : stats.reflected);
                 ray = spawn_ray(hit, wi);
             }
         }
