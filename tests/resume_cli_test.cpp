@@ -112,6 +112,20 @@ TEST_F(ResumeCli, CtrlCStopsAtAPassWithExit130AndResumes) {
     EXPECT_EQ(hash_of("stopped.pfm"), hash_of("whole.pfm"));
 }
 
+TEST_F(ResumeCli, CtrlCEndsAnSppmRenderAtAnIterationWithItsImageAndNoCheckpoint) {
+    // path_traced_scene's background lights it; iterations enough never to end by themselves.
+    write_file(m_work / "sppm.yaml",
+               testing::path_traced_scene("{integrator: sppm, spp: 1000000, photons: 20000}"));
+    pid_t pid = spawn({"render", "sppm.yaml", "-o", "sppm.pfm", "--threads", "2", "-q"});
+    ASSERT_TRUE(wait_for_render(pid));
+    ::kill(pid, SIGINT);
+    EXPECT_EQ(exit_code(pid), 130);
+    std::string err = read_file(m_root / "err.txt");
+    EXPECT_TRUE(contains(err, "of 1000000 sppm iterations: sppm.pfm holds their image")) << err;
+    EXPECT_NO_THROW(read_image((m_work / "sppm.pfm").string()));
+    EXPECT_FALSE(fs::exists(m_work / "sppm.pfm.checkpoint"));
+}
+
 TEST_F(ResumeCli, SecondCtrlCEndsAtOnceAndLeavesEarlierFilesWhole) {
     ASSERT_EQ(run("render scene.yaml -o out.png --spp 1 -q").exit_code, 0);
     const std::string before = read_file(m_work / "out.png");

@@ -487,7 +487,7 @@ int run_render(const RenderArgs& args_in) {
     const int passes_before = state.passes;
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
-    bool complete = false;
+    bool complete = false, sppm_stopped = false;
     std::string rank_lines;
     if (mpi) {
         options.progress = false;
@@ -511,13 +511,20 @@ int run_render(const RenderArgs& args_in) {
                    seconds_since(t_render) >= *args.time_limit;
         };
         if (sppm) {
-            SppmIntegrator().render(*scene, state.film, options, &rays);
+            // Stopped between iterations, the image is that of the iterations done; there is
+            // no checkpoint to resume from.
+            int done = SppmIntegrator().render_iterations(*scene, state.film, options, &rays);
             complete = true;
+            sppm_stopped = done < scene->settings.spp;
+            if (sppm_stopped)
+                std::fprintf(stderr, "lucent: interrupted after %d of %d sppm iterations: %s "
+                                     "holds their image\n",
+                             done, scene->settings.spp, args.output.c_str());
         } else {
             complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
         }
     }
-    const bool interrupted = !complete && InterruptGuard::last_requested();
+    const bool interrupted = (!complete || sppm_stopped) && InterruptGuard::last_requested();
     Film film = develop(state.film, scene->camera.sensor());
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.

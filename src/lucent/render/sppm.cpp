@@ -345,6 +345,13 @@ struct Deposits {
 
 void SppmIntegrator::render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                             RayStats* stats) const {
+    RenderOptions all = options;
+    all.stop = nullptr;  // a render that returns no count runs to the end
+    render_iterations(scene, film, all, stats);
+}
+
+int SppmIntegrator::render_iterations(const Scene& scene, SampleFilm& film,
+                                      const RenderOptions& options, RayStats* stats) const {
     const SppmPlan sppm = make_sppm_plan(scene);
     const SamplingPlan plan = make_sampling_plan(scene.settings);
     const int width = film.width(), height = film.height();
@@ -366,7 +373,9 @@ void SppmIntegrator::render(const Scene& scene, SampleFilm& film, const RenderOp
                  scene.environment.luminance_integral();
     const double unit = 0x1p28 / std::max(total, 1e-30);
     ProgressBar progress(sppm.iterations, options.progress);
+    int done = 0;
     for (int iteration = 0; iteration < sppm.iterations; ++iteration) {
+        if (options.stop && options.stop()) break;
         // 1. The eye pass: one sample a pixel, row by row.
         parallel_for(height, threads, [&](int y, int thread) {
             RayStats& local = per_thread[thread];
@@ -422,15 +431,16 @@ void SppmIntegrator::render(const Scene& scene, SampleFilm& film, const RenderOp
                 pixels[i].last_photons = 0;
         }
         if (on_iteration) on_iteration(iteration, pixels);
+        done = iteration + 1;
         progress.tick();
     }
     progress.finish();
     // L = direct / iterations + tau / (photons emitted * pi r^2).
-    const double emitted = double(sppm.photons) * sppm.iterations;
+    const double emitted = double(sppm.photons) * std::max(done, 1);
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) {
             const SppmPixel& p = pixels[size_t(y) * width + x];
-            Color L = p.direct * (1.0f / sppm.iterations);
+            Color L = p.direct * (1.0f / std::max(done, 1));
             if (p.radius > 0)
                 L += p.flux * float(1 / (emitted * kPi * double(p.radius) * p.radius));
             film.at(x, y) = PixelSum();
@@ -438,6 +448,7 @@ void SppmIntegrator::render(const Scene& scene, SampleFilm& film, const RenderOp
         }
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
+    return done;
 }
 
 }  // namespace lucent

@@ -76,6 +76,10 @@ class SppmIntegrator final : public Integrator {
 public:
     void render(const Scene& scene, SampleFilm& film, const RenderOptions& options,
                 RayStats* stats) const override;
+    /// render(), which options.stop() may end between iterations: the film then holds the
+    /// estimate of the iterations done, which are returned.
+    int render_iterations(const Scene& scene, SampleFilm& film, const RenderOptions& options,
+                          RayStats* stats) const;
     /// Heard after each iteration's update (tests): the iteration and every pixel's state.
     std::function<void(int iteration, const std::vector<SppmPixel>& pixels)> on_iteration;
 };
