@@ -408,6 +408,8 @@ int SppmIntegrator::render_iterations(const Scene& scene, SampleFilm& film,
                 // other side of a thin wall) are not this surface's light.
                 if (dot(hit.ng, vp.ng) < kSameSurface) return;
                 Color phi = hit.power * bsdf_f(vp.bsdf, vp.wo_local, vp.frame.to_local(hit.wi));
+                if (!(std::isfinite(phi.r) && std::isfinite(phi.g) && std::isfinite(phi.b)))
+                    return;  // a broken photon must not spoil the pixel
                 const float c[3] = {phi.r, phi.g, phi.b};
                 for (int k = 0; k < 3; ++k) {
                     double q = std::clamp(double(c[k]) * unit, -0x1p52, 0x1p52);
