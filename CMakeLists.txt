@@ -166,12 +166,14 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp
         src/lucent/render/aov_test.cpp
+        src/lucent/render/sppm_test.cpp
         src/lucent/scene/light_test.cpp
         src/lucent/scene/environment_test.cpp
         src/lucent/scene/sky_test.cpp
         src/lucent/scene/camera_test.cpp
         tests/distribution_images_test.cpp
         tests/path_images_test.cpp
+        tests/sppm_images_test.cpp
         tests/explain_test.cpp
         src/lucent/app/report_test.cpp
         src/lucent/io/nff_reader_test.cpp
@@ -193,6 +195,7 @@ if(LUCENT_BUILD_TESTS)
         tests/fuzz_corpus_test.cpp
         tests/aov_cli_test.cpp
         tests/path_cli_test.cpp
+        tests/sppm_cli_test.cpp
         src/lucent/app/compare_test.cpp
         tests/compare_cli_test.cpp
         src/lucent/render/tonemap_test.cpp
@@ -202,9 +205,6 @@ if(LUCENT_BUILD_TESTS)
         tests/resume_cli_test.cpp
         tests/farm_cli_test.cpp
         tests/mpi_cli_test.cpp
-        src/lucent/render/sppm_test.cpp
-        tests/sppm_images_test.cpp
-        tests/sppm_cli_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
     target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)
