@@ -107,6 +107,7 @@ add_library(lucent_core STATIC
     src/lucent/render/whitted.cpp
     src/lucent/render/estimator.cpp
     src/lucent/render/path.cpp
+    src/lucent/render/sppm.cpp
     src/lucent/render/progress.cpp
     src/lucent/render/sampler.cpp
     src/lucent/render/filter.cpp
@@ -221,6 +222,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp
         src/lucent/render/aov_test.cpp
+        src/lucent/render/sppm_test.cpp
         src/lucent/scene/light_test.cpp
         src/lucent/scene/environment_test.cpp
         src/lucent/scene/sky_test.cpp
@@ -228,6 +230,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/scene/animation_test.cpp
         tests/distribution_images_test.cpp
         tests/path_images_test.cpp
+        tests/sppm_images_test.cpp
         tests/explain_test.cpp
         src/lucent/app/report_test.cpp
         src/lucent/io/nff_reader_test.cpp
@@ -250,6 +253,7 @@ if(LUCENT_BUILD_TESTS)
         tests/fuzz_corpus_test.cpp
         tests/aov_cli_test.cpp
         tests/path_cli_test.cpp
+        tests/sppm_cli_test.cpp
         src/lucent/app/compare_test.cpp
         tests/compare_cli_test.cpp
         src/lucent/render/tonemap_test.cpp

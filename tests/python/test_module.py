@@ -54,6 +54,7 @@ def same_bits(a, b):
 @pytest.mark.parametrize("scene,options", [
     (WHITTED, dict(width=64, spp=4, seed=3)),
     (CORNELL, dict(width=48, spp=8, seed=1, integrator="path")),
+    (CORNELL, dict(width=32, spp=3, seed=2, integrator="sppm")),  # photons, an iteration a pass
 ])
 def test_render_is_the_command_lines_pfm(tmp_path, scene, options):
     pfm = tmp_path / "cli.pfm"

@@ -32,6 +32,7 @@
 #include "lucent/render/aov.h"
 #include "lucent/render/distribution.h"
 #include "lucent/render/film.h"
+#include "lucent/render/sppm.h"
 #include "lucent/render/checkpoint.h"
 #include "lucent/render/tonemap.h"
 #include "lucent/scene/build_scene.h"
@@ -74,6 +75,7 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         "  \"integrator\": \"{}\",\n"
         "  \"paths\": {},\n"
         "  \"roulette_ends\": {},\n"
+        "  \"photons\": {},\n"
         "  \"image_hash\": \"{:016x}\",\n"
         "  \"rays\": {{\n"
         "    \"camera\": {},\n"
@@ -95,7 +97,7 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
         threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
         scene.settings.filter, scene.settings.seed,
         scene.settings.integrator.empty() ? "whitted" : scene.settings.integrator, paths,
-        rays.roulette_ends, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
+        rays.roulette_ends, rays.photons, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
         rays.reflected, rays.refracted, rays.total(), rays.problems[0], rays.problems[1],
         rays.problems[2], peak_memory_bytes(), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
 }
@@ -269,7 +271,16 @@ int run_info(const std::string& path) {
     if (!bounds.empty())
         std::printf("bounds     (%g, %g, %g) to (%g, %g, %g)\n", bounds.min.x, bounds.min.y,
                     bounds.min.z, bounds.max.x, bounds.max.y, bounds.max.z);
-    if (desc.settings.integrator == "path")
+    if (desc.settings.integrator == "sppm") {
+        try {
+            SppmPlan p = make_sppm_plan(*scene);
+            std::printf("render     photon mapping (sppm), %d iterations of %d photons, radius %g, "
+                        "alpha %g, at most %d segments\n",
+                        p.iterations, p.photons, p.radius, p.alpha, desc.settings.max_depth);
+        } catch (const std::invalid_argument& e) {
+            std::printf("render     photon mapping (sppm): %s\n", e.what());
+        }
+    } else if (desc.settings.integrator == "path")
         std::printf("render     path tracing, at most %d segments, roulette from segment %d%s\n",
                     desc.settings.max_depth, desc.settings.rr_depth,
                     desc.settings.clamp > 0 ? fmt::format(", clamp {}", desc.settings.clamp).c_str()
@@ -376,6 +387,19 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings) {
     if (args.integrator) settings.integrator = *args.integrator;
     if (args.clamp) settings.clamp = *args.clamp;
     if (args.polygon_test) settings.polygon_test = *args.polygon_test;
+    if (args.photons) settings.photons = *args.photons;
+    if (args.sppm_radius) settings.sppm_radius = *args.sppm_radius;
+    if (args.sppm_alpha) settings.sppm_alpha = *args.sppm_alpha;
+}
+
+std::string check_sppm_args(const RenderArgs& args) {
+    if (args.photons && *args.photons < 1)
+        return fmt::format("--photons must be a positive count, got {}", *args.photons);
+    if (args.sppm_radius && !(*args.sppm_radius > 0 && std::isfinite(*args.sppm_radius)))
+        return fmt::format("--sppm-radius must be a positive length, got {}", *args.sppm_radius);
+    if (args.sppm_alpha && !(*args.sppm_alpha > 0 && *args.sppm_alpha < 1))
+        return fmt::format("--sppm-alpha must be in (0, 1), got {}", *args.sppm_alpha);
+    return "";
 }
 
 namespace {
@@ -428,6 +452,10 @@ static int render_one(const RenderArgs& args_in) {
         std::fprintf(stderr, "lucent: error: %s\n", e.what());
         return kExitUsage;
     }
+    if (std::string bad = check_sppm_args(args); !bad.empty()) {
+        std::fprintf(stderr, "lucent: error: %s\n", bad.c_str());
+        return kExitBadInput;
+    }
     // Debug images (render/aov.h); bvh_nodes counts Lucent's own BVH, which the others lack.
     std::vector<AovKind> aov_kinds;
     try {
@@ -471,6 +499,21 @@ static int render_one(const RenderArgs& args_in) {
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return kExitBadInput;
+    }
+    const bool sppm = scene->settings.integrator == "sppm";
+    if (sppm) {
+        if (mpi || args.resume || args.time_limit || !args.part.empty()) {
+            std::fprintf(stderr, "lucent: error: --integrator sppm renders in one piece: its "
+                                 "pixels' radii are not sums that parts, checkpoints or MPI "
+                                 "ranks can merge\n");
+            return kExitUsage;
+        }
+        try {
+            make_sppm_plan(*scene);
+        } catch (const std::invalid_argument& e) {
+            std::fprintf(stderr, "%s: error: %s\n", args.scene.c_str(), e.what());
+            return kExitBadInput;
+        }
     }
     Timings t;
     t.load = seconds_since(t_start);
@@ -517,7 +560,7 @@ static int render_one(const RenderArgs& args_in) {
     const int passes_before = state.passes;
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
-    bool complete = false;
+    bool complete = false, sppm_stopped = false;
     std::string rank_lines;
     if (mpi) {
         options.progress = false;
@@ -540,9 +583,21 @@ static int render_one(const RenderArgs& args_in) {
             return args.time_limit && state.passes > passes_before &&
                    seconds_since(t_render) >= *args.time_limit;
         };
-        complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
+        if (sppm) {
+            // Stopped between iterations, the image is that of the iterations done; there is
+            // no checkpoint to resume from.
+            int done = SppmIntegrator().render_iterations(*scene, state.film, options, &rays);
+            complete = true;
+            sppm_stopped = done < scene->settings.spp;
+            if (sppm_stopped)
+                std::fprintf(stderr, "lucent: interrupted after %d of %d sppm iterations: %s "
+                                     "holds their image\n",
+                             done, scene->settings.spp, args.output.c_str());
+        } else {
+            complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
+        }
     }
-    const bool interrupted = !complete && InterruptGuard::last_requested();
+    const bool interrupted = (!complete || sppm_stopped) && InterruptGuard::last_requested();
     Film film = develop(state.film, scene->camera.sensor());
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.

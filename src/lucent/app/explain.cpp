@@ -406,6 +406,11 @@ PixelExplanation explain_pixel(const Scene& scene, int x, int y, int sample_inde
         throw std::invalid_argument(fmt::format("pixel ({}, {}) is outside the {} x {} image", x,
                                                 y, cam.width(), cam.height()));
     SamplingPlan plan = make_sampling_plan(scene.settings);
+    if (plan.estimator->photons)
+        // A pixel's SPPM value is every photon that landed near its visible points: no tree.
+        throw std::invalid_argument("explain follows one sample's ray tree, and an sppm pixel is "
+                                    "made of photons from the whole scene: explain it with "
+                                    "--integrator path or whitted");
     if (sample_index < 0 || sample_index >= plan.max_spp)
         throw std::invalid_argument(fmt::format("sample {} does not exist (the pixel has {})",
                                                 sample_index, plan.max_spp));

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "lucent/core/memory_budget.h"
+#include "lucent/render/sppm.h"
 #include "lucent/scene/build_scene.h"
 
 namespace lucent {
@@ -25,6 +26,7 @@ BuiltScene build_as_rendered(SceneDesc desc, const RenderArgs& args) {
 
 int render_pass_count(const Scene& scene) {
     const SamplingPlan plan = make_sampling_plan(scene.settings);
+    if (plan.estimator->photons) return scene.settings.spp;  // SPPM: a pass an iteration
     const int batch = pass_samples(plan);
     return (plan.max_spp + batch - 1) / batch;
 }
@@ -34,6 +36,19 @@ bool render_progressively(const Scene& scene, RenderState& state, int threads,
     RenderOptions options;
     options.threads = threads;
     bool stopped = false;
+    if (make_sampling_plan(scene.settings).estimator->photons) {
+        // SPPM's iterations are its passes: asked before each, counted after the first.
+        bool first = true;
+        options.stop = [&] {
+            if (!first) ++state.passes;
+            first = false;
+            return stopped = between_passes(state);
+        };
+        int done = SppmIntegrator().render_iterations(scene, state.film, options, nullptr);
+        state.passes = done;
+        if (!stopped) between_passes(state);
+        return done == scene.settings.spp;
+    }
     options.stop = [&] { return stopped = between_passes(state); };
     bool complete = DistributionIntegrator().render_passes(scene, state, options, nullptr);
     // render_passes asks only before a pass: the last one is reported here.
