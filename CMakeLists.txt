@@ -282,8 +282,15 @@ if(LUCENT_BUILD_TESTS)
         # The Python module's tests (tests/python), with Debian's python3-pytest.
         add_test(NAME python_module COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                  ${PROJECT_SOURCE_DIR}/tests/python/test_module.py)
-        set_tests_properties(python_module PROPERTIES ENVIRONMENT
-            "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LUCENT_BINARY=$<TARGET_FILE:lucent>")
+        set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LUCENT_BINARY=$<TARGET_FILE:lucent>")
+        if(LUCENT_SANITIZE)
+            # An instrumented module in an uninstrumented python3: AddressSanitizer's runtime
+            # must be loaded first, and the interpreter's own allocations are not ours to report.
+            execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+                            OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+            list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+        endif()
+        set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}")
     endif()
     if(Python_Interpreter_FOUND AND HTTPLIB_FOUND)
         # `lucent serve` in headless chromium (skipped, saying so, where chromium is absent);
