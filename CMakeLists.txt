@@ -285,10 +285,15 @@ if(LUCENT_BUILD_TESTS)
         set(python_env "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LUCENT_BINARY=$<TARGET_FILE:lucent>")
         if(LUCENT_SANITIZE)
             # An instrumented module in an uninstrumented python3: AddressSanitizer's runtime
-            # must be loaded first, and the interpreter's own allocations are not ours to report.
+            # must be loaded first, with libstdc++ beside it (else its __cxa_throw interceptor
+            # finds nothing to call and aborts at the first C++ exception), and the
+            # interpreter's own allocations are not ours to report.
             execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
                             OUTPUT_VARIABLE asan_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
-            list(APPEND python_env "LD_PRELOAD=${asan_runtime}" "ASAN_OPTIONS=detect_leaks=0")
+            execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+                            OUTPUT_VARIABLE cxx_runtime OUTPUT_STRIP_TRAILING_WHITESPACE)
+            list(APPEND python_env "LD_PRELOAD=${asan_runtime} ${cxx_runtime}"
+                 "ASAN_OPTIONS=detect_leaks=0")
         endif()
         set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}")
     endif()
