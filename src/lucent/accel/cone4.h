@@ -11,7 +11,7 @@
 #include <immintrin.h>
 #endif
 
-#include "lucent/accel/triangle4.h"
+#include "lucent/accel/packet.h"
 #include "lucent/geometry/cone.h"
 
 namespace lucent {
@@ -66,16 +66,6 @@ inline bool scalar_lane(const Cone4& c, int i, const Ray& ray, float& t_far, uin
 /// scalar test.
 LUCENT_ALWAYS_INLINE bool intersect(const Cone4& c, const Ray& ray, float& t_far, uint32_t* prim) {
 #if defined(__SSE2__)
-    auto load3 = [](const float (&a)[3][4], __m128* x) {
-        x[0] = _mm_load_ps(a[0]);
-        x[1] = _mm_load_ps(a[1]);
-        x[2] = _mm_load_ps(a[2]);
-    };
-    // dot(p, q) as the scalar code sums it: (p.x q.x + p.y q.y) + p.z q.z.
-    auto dot = [](const __m128* p, const __m128* q) {
-        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(p[0], q[0]), _mm_mul_ps(p[1], q[1])),
-                          _mm_mul_ps(p[2], q[2]));
-    };
     __m128 base[3], u[3], v[3], w[3];
     load3(c.base, base);
     load3(c.u, u);
@@ -85,8 +75,8 @@ LUCENT_ALWAYS_INLINE bool intersect(const Cone4& c, const Ray& ray, float& t_far
                          _mm_sub_ps(_mm_set1_ps(ray.o.y), base[1]),
                          _mm_sub_ps(_mm_set1_ps(ray.o.z), base[2])};
     const __m128 d[3] = {_mm_set1_ps(ray.d.x), _mm_set1_ps(ray.d.y), _mm_set1_ps(ray.d.z)};
-    __m128 ox = dot(f, u), oy = dot(f, v), oz = dot(f, w);
-    __m128 dx = dot(d, u), dy = dot(d, v), dz = dot(d, w);
+    __m128 ox = dot3(f, u), oy = dot3(f, v), oz = dot3(f, w);
+    __m128 dx = dot3(d, u), dy = dot3(d, v), dz = dot3(d, w);
     __m128 k = _mm_load_ps(c.slope), r0 = _mm_load_ps(c.base_radius);
     __m128 r_o = _mm_add_ps(r0, _mm_mul_ps(k, oz));
     __m128 a = _mm_sub_ps(_mm_add_ps(_mm_mul_ps(dx, dx), _mm_mul_ps(dy, dy)),

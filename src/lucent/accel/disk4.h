@@ -10,7 +10,7 @@
 #include <immintrin.h>
 #endif
 
-#include "lucent/accel/triangle4.h"
+#include "lucent/accel/packet.h"
 #include "lucent/geometry/disk.h"
 
 namespace lucent {
@@ -38,14 +38,6 @@ inline void set_lane(Disk4& p, int lane, const Disk* disk) {
 /// Closest hit among the four disks with t in (t_min, t_far); lowers t_far.
 LUCENT_ALWAYS_INLINE bool intersect(const Disk4& p, const Ray& ray, float& t_far, uint32_t* prim) {
 #if defined(__SSE2__)
-    auto load3 = [](const float (&a)[3][4], __m128* x) {
-        for (int k = 0; k < 3; ++k) x[k] = _mm_load_ps(a[k]);
-    };
-    // dot(a, b) as the scalar code sums it: (a.x b.x + a.y b.y) + a.z b.z.
-    auto dot = [](const __m128* a, const __m128* b) {
-        return _mm_add_ps(_mm_add_ps(_mm_mul_ps(a[0], b[0]), _mm_mul_ps(a[1], b[1])),
-                          _mm_mul_ps(a[2], b[2]));
-    };
     __m128 c[3], n[3], u[3], v[3];
     load3(p.center, c);
     load3(p.normal, n);
@@ -55,8 +47,8 @@ LUCENT_ALWAYS_INLINE bool intersect(const Disk4& p, const Ray& ray, float& t_far
     const __m128 to_center[3] = {_mm_sub_ps(c[0], _mm_set1_ps(ray.o.x)),
                                  _mm_sub_ps(c[1], _mm_set1_ps(ray.o.y)),
                                  _mm_sub_ps(c[2], _mm_set1_ps(ray.o.z))};
-    __m128 denom = dot(n, d);
-    __m128 th = _mm_div_ps(dot(n, to_center), denom);
+    __m128 denom = dot3(n, d);
+    __m128 th = _mm_div_ps(dot3(n, to_center), denom);
     __m128 ok = _mm_and_ps(_mm_cmpneq_ps(denom, _mm_setzero_ps()),
                            _mm_and_ps(_mm_cmpgt_ps(th, _mm_set1_ps(ray.t_min)),
                                       _mm_cmplt_ps(th, _mm_set1_ps(t_far))));
@@ -64,7 +56,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const Disk4& p, const Ray& ray, float& t_far
     const __m128 f[3] = {_mm_sub_ps(_mm_mul_ps(d[0], th), to_center[0]),
                          _mm_sub_ps(_mm_mul_ps(d[1], th), to_center[1]),
                          _mm_sub_ps(_mm_mul_ps(d[2], th), to_center[2])};
-    __m128 x = dot(f, u), y = dot(f, v);
+    __m128 x = dot3(f, u), y = dot3(f, v);
     __m128 r2 = _mm_add_ps(_mm_mul_ps(x, x), _mm_mul_ps(y, y));
     __m128 radius = _mm_load_ps(p.radius), inner = _mm_load_ps(p.inner_radius);
     __m128 off = _mm_or_ps(_mm_cmpgt_ps(r2, _mm_mul_ps(radius, radius)),
@@ -74,7 +66,9 @@ LUCENT_ALWAYS_INLINE bool intersect(const Disk4& p, const Ray& ray, float& t_far
     _mm_store_ps(ts, th);
     return take_closest(mask, ts, p.prim, t_far, prim);
 #else
-    bool found = false;
+    // Without SSE: the scalar test, lane by lane.
+    alignas(16) float ts[4];
+    int mask = 0;
     for (int i = 0; i < 4; ++i) {
         if (p.prim[i] == kInvalidPrim) continue;
         Disk disk;
@@ -84,14 +78,9 @@ LUCENT_ALWAYS_INLINE bool intersect(const Disk4& p, const Ray& ray, float& t_far
         disk.v = Vector3f(p.v[0][i], p.v[1][i], p.v[2][i]);
         disk.radius = p.radius[i];
         disk.inner_radius = p.inner_radius[i];
-        float t;
-        if (lucent::intersect(disk, ray, t_far, &t)) {
-            t_far = t;
-            *prim = p.prim[i];
-            found = true;
-        }
+        if (lucent::intersect(disk, ray, t_far, &ts[i])) mask |= 1 << i;
     }
-    return found;
+    return take_closest(mask, ts, p.prim, t_far, prim);
 #endif
 }
 

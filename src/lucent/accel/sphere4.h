@@ -9,7 +9,7 @@
 #include <immintrin.h>
 #endif
 
-#include "lucent/accel/triangle4.h"
+#include "lucent/accel/packet.h"
 #include "lucent/geometry/sphere.h"
 
 namespace lucent {

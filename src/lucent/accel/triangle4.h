@@ -9,6 +9,7 @@
 #include <immintrin.h>
 #endif
 
+#include "lucent/accel/packet.h"
 #include "lucent/core/ray.h"
 #include "lucent/geometry/triangle.h"
 
@@ -19,7 +20,6 @@ struct alignas(16) Triangle4 {
     float v[3][3][4];
     uint32_t prim[4];  ///< Triangle index within its mesh; kInvalidPrim for unused lanes.
 };
-inline constexpr uint32_t kInvalidPrim = 0xFFFFFFFFu;
 
 /// Per-ray constants of the watertight test: the permutation and shear (Woop et al. 2013).
 struct ShearedRay {
@@ -58,31 +58,9 @@ inline bool intersect_lane(const Triangle4& tri, int i, const Ray& ray, float& t
     return true;
 }
 
-/// The nearest of the lanes in `mask` whose ts[i] is below t_far, in lane order (the first of
-/// equal ones): lowers t_far and reports its prim. The common end of the packet tests.
-inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
-                         uint32_t* prim) {
-    bool found = false;
-    while (mask) {
-        int i = __builtin_ctz(static_cast<unsigned>(mask));
-        mask &= mask - 1;
-        if (ts[i] < t_far) {
-            t_far = ts[i];
-            *prim = prims[i];
-            found = true;
-        }
-    }
-    return found;
-}
-
 /// Closest hit among the four triangles with t in (t_min, t_far); lowers t_far and reports the
 /// lane's prim and barycentrics. The zero-edge case falls back to the scalar test, which
 /// recomputes in double precision exactly as intersect_triangle does.
-#if defined(__GNUC__)
-#define LUCENT_ALWAYS_INLINE inline __attribute__((always_inline))
-#else
-#define LUCENT_ALWAYS_INLINE inline
-#endif
 LUCENT_ALWAYS_INLINE bool intersect(const Triangle4& tri, const ShearedRay& r, const Ray& ray,
                                     float& t_far, uint32_t* prim, float* b1, float* b2) {
 #if defined(__SSE2__)

@@ -37,11 +37,10 @@ bool render_progressively(const Scene& scene, RenderState& state, int threads,
     options.threads = threads;
     bool stopped = false;
     if (make_sampling_plan(scene.settings).estimator->photons) {
-        // SPPM's iterations are its passes: asked before each, counted after the first.
-        bool first = true;
+        // SPPM's iterations are its passes: asked before iteration i, i are done.
+        int asked = 0;
         options.stop = [&] {
-            if (!first) ++state.passes;
-            first = false;
+            state.passes = asked++;
             return stopped = between_passes(state);
         };
         int done = SppmIntegrator().render_iterations(scene, state.film, options, nullptr);
