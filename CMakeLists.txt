@@ -207,6 +207,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/core/transform_test.cpp
         src/lucent/core/sampling_test.cpp
         src/lucent/core/piecewise_test.cpp
+        src/lucent/core/zeroed_allocator_test.cpp
         src/lucent/bsdf/bsdf_test.cpp
         src/lucent/geometry/sphere_test.cpp
         src/lucent/geometry/plane_test.cpp
@@ -268,7 +269,7 @@ if(LUCENT_BUILD_TESTS)
         tests/tutorial_images_test.cpp
     )
     target_include_directories(lucent_tests PRIVATE tests)
-    target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR GTest::gtest_main)
+    target_link_libraries(lucent_tests PRIVATE lucent_core lucent_app OpenEXR::OpenEXR ZLIB::ZLIB GTest::gtest_main)
     target_compile_definitions(lucent_tests PRIVATE
         LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LUCENT_BINARY="$<TARGET_FILE:lucent>")

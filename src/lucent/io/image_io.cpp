@@ -20,6 +20,7 @@
 
 #include "lucent/core/error.h"
 #include "lucent/core/math.h"
+#include "lucent/core/parallel.h"
 #include "lucent/io/exr_io.h"
 #include "lucent/io/file_io.h"
 
@@ -83,17 +84,38 @@ private:
     unsigned char m_bucket[kBuckets];
 };
 
-static std::vector<unsigned char> encode_8bit(const Film& film, float scale) {
+// One row of sRGB codes: 8 bits a channel, or 16 bits big-endian as PNG and PPM store them.
+static void encode_row(const Film& film, int y, float scale, int bit_depth, unsigned char* dst) {
     static const SrgbEncoder to_byte;
-    std::vector<unsigned char> rgb;
-    rgb.reserve(size_t(film.width()) * film.height() * 3);
-    for (const Color& c : film.pixels()) {
-        rgb.push_back(to_byte(c.r * scale));
-        rgb.push_back(to_byte(c.g * scale));
-        rgb.push_back(to_byte(c.b * scale));
+    const Color* c = &film.at(0, y);
+    const int w = film.width();
+    if (bit_depth == 8) {
+        for (int x = 0; x < w; ++x, dst += 3) {
+            dst[0] = to_byte(c[x].r * scale);
+            dst[1] = to_byte(c[x].g * scale);
+            dst[2] = to_byte(c[x].b * scale);
+        }
+        return;
     }
+    for (int x = 0; x < w; ++x)
+        for (float v : {c[x].r, c[x].g, c[x].b}) {
+            long code = std::lround(linear_to_srgb(v * scale) * 65535.0f);
+            *dst++ = static_cast<unsigned char>(code >> 8);
+            *dst++ = static_cast<unsigned char>(code & 0xff);
+        }
+}
+
+static size_t row_bytes(const Film& film, int bit_depth) {
+    return size_t(film.width()) * 3 * (bit_depth / 8);
+}
+
+static std::vector<unsigned char> encode_rgb(const Film& film, float scale, int bit_depth) {
+    const size_t row = row_bytes(film, bit_depth);
+    std::vector<unsigned char> rgb(row * film.height());
+    for (int y = 0; y < film.height(); ++y) encode_row(film, y, scale, bit_depth, rgb.data() + row * y);
     return rgb;
 }
+
 static void put_u32(std::vector<unsigned char>& out, uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
 }
@@ -108,55 +130,99 @@ static void put_chunk(std::vector<unsigned char>& out, const char* type, const u
     put_u32(out, static_cast<uint32_t>(crc));
 }
 
-// 16-bit sRGB codes, big-endian as PNG and PPM store them.
-static std::vector<unsigned char> encode_16bit(const Film& film, float scale) {
-    std::vector<unsigned char> rgb;
-    rgb.reserve(size_t(film.width()) * film.height() * 6);
-    for (const Color& c : film.pixels())
-        for (float v : {c.r, c.g, c.b}) {
-            long code = std::lround(linear_to_srgb(v * scale) * 65535.0f);
-            rgb.push_back(static_cast<unsigned char>(code >> 8));
-            rgb.push_back(static_cast<unsigned char>(code & 0xff));
-        }
-    return rgb;
+// The PNG's zlib stream is deflated in strips of about 256 KiB of filtered rows, on all cores,
+// as pigz does: each strip but the last ends with a sync flush (so the pieces concatenate into
+// one stream) and starts primed with the 32 KiB before it, so the file barely grows. The strip
+// size depends on the width only: the bytes are the same at any thread count.
+constexpr size_t kPngStripBytes = size_t(256) << 10;
+constexpr int kPngLevel = 3;  // zlib's fast levels: rendered images gain little from more
+
+static std::vector<unsigned char> deflate_strip(const unsigned char* data, size_t begin,
+                                                size_t end, bool last, uLong* adler) {
+    z_stream z{};
+    if (deflateInit2(&z, kPngLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+        throw Error("PNG compression failed (zlib)");
+    const size_t dictionary = std::min<size_t>(begin, 32768);
+    if (dictionary > 0)
+        deflateSetDictionary(&z, data + begin - dictionary, static_cast<uInt>(dictionary));
+    std::vector<unsigned char> out(deflateBound(&z, static_cast<uLong>(end - begin)) + 64);
+    z.next_in = const_cast<unsigned char*>(data + begin);
+    z.avail_in = static_cast<uInt>(end - begin);
+    z.next_out = out.data();
+    z.avail_out = static_cast<uInt>(out.size());
+    const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
+    const bool ok = z.avail_in == 0 && rc == (last ? Z_STREAM_END : Z_OK);
+    out.resize(out.size() - z.avail_out);
+    deflateEnd(&z);
+    if (!ok) throw Error("PNG compression failed (zlib)");
+    *adler = adler32(1L, data + begin, static_cast<uInt>(end - begin));
+    return out;
 }
 
 // PNG (RFC 2083) with zlib at a fast level and the "up" filter on every row: a quarter of the
 // time of stb's encoder on rendered images, for files of about the same size. The filters work
-// on bytes, so 16-bit samples take the same path with twice the bytes per row.
-static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& rgb, int w, int h,
-                                             int bit_depth) {
-    size_t row = size_t(w) * 3 * (bit_depth / 8);
+// on bytes, so 16-bit samples take the same path with twice the bytes per row. Rows are
+// encoded, filtered and deflated in parallel strips.
+static std::vector<unsigned char> encode_png(const Film& film, float scale, int bit_depth) {
+    const int w = film.width(), h = film.height();
+    const size_t row = row_bytes(film, bit_depth);
+    const int strip_rows = static_cast<int>(std::max<size_t>(1, kPngStripBytes / (row + 1)));
+    const int strips = (h + strip_rows - 1) / strip_rows;
+    const int threads = std::min(strips, hardware_threads());
     std::vector<unsigned char> filtered((row + 1) * h);
-    for (int y = 0; y < h; ++y) {
-        unsigned char* dst = filtered.data() + (row + 1) * y;
-        const unsigned char* cur = rgb.data() + row * y;
-        dst[0] = y == 0 ? 0 : 2;  // none for the first row, then "up"
-        if (y == 0) {
-            std::memcpy(dst + 1, cur, row);
-        } else {
-            const unsigned char* prev = cur - row;
-            for (size_t i = 0; i < row; ++i) dst[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
+    // Each strip encodes the row above its first too, for the "up" filter.
+    parallel_for(strips, threads, [&](int s, int) {
+        const int y0 = s * strip_rows, y1 = std::min(h, y0 + strip_rows);
+        std::vector<unsigned char> prev(row), cur(row);
+        if (y0 > 0) encode_row(film, y0 - 1, scale, bit_depth, prev.data());
+        for (int y = y0; y < y1; ++y) {
+            encode_row(film, y, scale, bit_depth, cur.data());
+            unsigned char* dst = filtered.data() + (row + 1) * y;
+            dst[0] = y == 0 ? 0 : 2;  // none for the first row, then "up"
+            if (y == 0)
+                std::memcpy(dst + 1, cur.data(), row);
+            else
+                for (size_t i = 0; i < row; ++i)
+                    dst[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
+            std::swap(prev, cur);
+        }
+    });
+    std::vector<std::vector<unsigned char>> pieces(strips);
+    std::vector<uLong> adlers(strips);
+    parallel_for(strips, threads, [&](int s, int) {
+        const size_t begin = (row + 1) * size_t(s) * strip_rows;
+        const size_t end = std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows));
+        pieces[s] = deflate_strip(filtered.data(), begin, end, s == strips - 1, &adlers[s]);
+    });
+    // The zlib wrapper (RFC 1950): the header zlib writes at this level, the strips, and the
+    // Adler-32 of all filtered bytes, combined from the strips'.
+    uint32_t zlib_header = (Z_DEFLATED + (7 << 4)) << 8 | (kPngLevel < 6 ? 1 : 2) << 6;
+    zlib_header += 31 - zlib_header % 31;
+    std::vector<unsigned char> packed = {static_cast<unsigned char>(zlib_header >> 8),
+                                         static_cast<unsigned char>(zlib_header & 0xff)};
+    uLong adler = adlers[0];
+    for (int s = 0; s < strips; ++s) {
+        packed.insert(packed.end(), pieces[s].begin(), pieces[s].end());
+        if (s > 0) {
+            const size_t begin = (row + 1) * size_t(s) * strip_rows;
+            const size_t length = std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows)) - begin;
+            adler = adler32_combine(adler, adlers[s], static_cast<z_off_t>(length));
         }
     }
-    uLongf packed_size = compressBound(static_cast<uLong>(filtered.size()));
-    std::vector<unsigned char> packed(packed_size);
-    if (compress2(packed.data(), &packed_size, filtered.data(), static_cast<uLong>(filtered.size()),
-                  3) != Z_OK)
-        throw Error("PNG compression failed");
+    put_u32(packed, static_cast<uint32_t>(adler));
     std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     auto be32 = [](unsigned char* at, uint32_t v) {
         for (int b = 0; b < 4; ++b) at[b] = static_cast<unsigned char>(v >> (24 - 8 * b));
     };
-    unsigned char header[13];
-    be32(header, static_cast<uint32_t>(w));
-    be32(header + 4, static_cast<uint32_t>(h));
-    header[8] = static_cast<unsigned char>(bit_depth);  // bits per channel
-    header[9] = 2;   // RGB
-    header[10] = 0;  // deflate
-    header[11] = 0;  // adaptive filtering, per row
-    header[12] = 0;  // not interlaced
-    put_chunk(out, "IHDR", header, sizeof header);
+    unsigned char ihdr[13];
+    be32(ihdr, static_cast<uint32_t>(w));
+    be32(ihdr + 4, static_cast<uint32_t>(h));
+    ihdr[8] = static_cast<unsigned char>(bit_depth);  // bits per channel
+    ihdr[9] = 2;   // RGB
+    ihdr[10] = 0;  // deflate
+    ihdr[11] = 0;  // adaptive filtering, per row
+    ihdr[12] = 0;  // not interlaced
+    put_chunk(out, "IHDR", ihdr, sizeof ihdr);
     // The colour space: sRGB (perceptual intent), and for readers that do not know the sRGB
     // chunk, the gAMA and cHRM values the PNG specification (11.3.3.5) pairs with it.
     const unsigned char intent = 0;
@@ -168,7 +234,7 @@ static std::vector<unsigned char> encode_png(const std::vector<unsigned char>& r
     unsigned char chrm[32];
     for (int i = 0; i < 8; ++i) be32(chrm + 4 * i, chromaticities[i]);
     put_chunk(out, "cHRM", chrm, sizeof chrm);
-    put_chunk(out, "IDAT", packed.data(), packed_size);
+    put_chunk(out, "IDAT", packed.data(), packed.size());
     put_chunk(out, "IEND", nullptr, 0);
     return out;
 }
@@ -194,17 +260,16 @@ static std::vector<unsigned char> encode(const Film& film, ImageFormat format, f
     int w = film.width(), h = film.height();
     switch (format) {
         case ImageFormat::Png:
-            out = encode_png(deep ? encode_16bit(film, scale) : encode_8bit(film, scale), w, h,
-                             deep ? 16 : 8);
+            out = encode_png(film, scale, deep ? 16 : 8);
             break;
         case ImageFormat::Jpeg:
-            out = encode_jpeg(encode_8bit(film, scale), w, h, encoding.jpeg_quality);
+            out = encode_jpeg(encode_rgb(film, scale, 8), w, h, encoding.jpeg_quality);
             break;
         case ImageFormat::Ppm: {
             std::string header = "P6\n" + std::to_string(w) + " " + std::to_string(h) +
                                  (deep ? "\n65535\n" : "\n255\n");
             out.assign(header.begin(), header.end());
-            std::vector<unsigned char> rgb = deep ? encode_16bit(film, scale) : encode_8bit(film, scale);
+            std::vector<unsigned char> rgb = encode_rgb(film, scale, deep ? 16 : 8);
             out.insert(out.end(), rgb.begin(), rgb.end());
             break;
         }

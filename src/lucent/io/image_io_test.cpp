@@ -7,6 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <string>
+
+#include <zlib.h>
 
 #include "lucent/core/error.h"
 
@@ -94,6 +97,82 @@ TEST(ImageIo, PngAndPpmRoundTripWithinQuantisation) {
                 // Half a step of 8-bit sRGB, converted back to linear, is below 0.005.
                 EXPECT_NEAR(back.at(x, y).r, film.at(x, y).r, 0.005f) << name;
                 EXPECT_NEAR(back.at(x, y).g, film.at(x, y).g, 0.005f) << name;
+            }
+    }
+}
+
+std::string read_bytes(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The samples of a PNG that Lucent wrote, decoded here with zlib's inflate (which checks the
+// stream's Adler-32) after checking every chunk's CRC; Lucent writes filters none and up only.
+std::string png_samples(const std::string& path, size_t row) {
+    std::string d = read_bytes(path), idat;
+    auto be32 = [&](size_t at) {
+        return uint32_t(uint8_t(d[at])) << 24 | uint32_t(uint8_t(d[at + 1])) << 16 |
+               uint32_t(uint8_t(d[at + 2])) << 8 | uint32_t(uint8_t(d[at + 3]));
+    };
+    for (size_t at = 8; at + 12 <= d.size();) {
+        uint32_t n = be32(at);
+        std::string type = d.substr(at + 4, 4);
+        EXPECT_EQ(be32(at + 8 + n), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(d.data() + at + 4), n + 4)))
+            << type;
+        if (type == "IDAT") idat += d.substr(at + 8, n);
+        at += 12 + n;
+    }
+    std::string raw(d.size() * 64 + (row + 1) * 4096, '\0');
+    uLongf size = raw.size();
+    EXPECT_EQ(uncompress(reinterpret_cast<Bytef*>(raw.data()), &size,
+                         reinterpret_cast<const Bytef*>(idat.data()), idat.size()), Z_OK);
+    raw.resize(size);
+    std::string out;
+    for (size_t y = 0; y * (row + 1) < raw.size(); ++y) {
+        std::string cur = raw.substr(y * (row + 1) + 1, row);
+        int filter = raw[y * (row + 1)];
+        EXPECT_TRUE(filter == 0 || filter == 2);
+        if (filter == 2)
+            for (size_t i = 0; i < row; ++i) cur[i] = char(uint8_t(cur[i]) + uint8_t(out[out.size() - row + i]));
+        out += cur;
+    }
+    return out;
+}
+
+// The PNG encoder deflates strips of about 256 KiB on several threads and joins them into one
+// zlib stream. An image of several strips, with rows unlike their neighbours, must decode to
+// exactly the codes the PPM writer stores: through zlib here, and at 8 bits through stb_image.
+TEST(ImageIo, PngOfManyStripsDecodesToThePpmCodes) {
+    fs::path dir = fresh_dir("png-strips");
+    const int w = 700, h = 500;  // 2101 bytes a row at 8 bits: 124 rows a strip, 5 strips
+    Film film(w, h);
+    uint32_t state = 12345;
+    for (int y = 0; y < h; ++y)
+        for (int x = 0; x < w; ++x) {
+            state = state * 1664525u + 1013904223u;
+            float noise = float(state >> 8) / float(1 << 24);
+            film.at(x, y) = Color(x / float(w), noise, (y % 7) / 6.0f);
+        }
+    for (int bits : {8, 16}) {
+        ImageEncoding encoding;
+        encoding.bit_depth = bits;
+        std::string png = (dir / "a.png").string(), ppm = (dir / "a.ppm").string();
+        write_image(film, png, 0, encoding);
+        write_image(film, ppm, 0, encoding);
+        const size_t bytes = size_t(w) * h * 3 * (bits / 8);
+        std::string codes = read_bytes(ppm);
+        codes = codes.substr(codes.size() - bytes);
+        ASSERT_EQ(png_samples(png, size_t(w) * 3 * (bits / 8)), codes) << bits << " bits";
+        if (bits != 8) continue;
+        Film back = read_image(png);
+        ASSERT_EQ(back.width(), w);
+        ASSERT_EQ(back.height(), h);
+        for (int y = 0; y < h; ++y)
+            for (int x = 0; x < w; ++x) {
+                const unsigned char* c = reinterpret_cast<const unsigned char*>(codes.data()) + (size_t(y) * w + x) * 3;
+                ASSERT_EQ(back.at(x, y).r, srgb_to_linear(c[0] / 255.0f));
+                ASSERT_EQ(back.at(x, y).g, srgb_to_linear(c[1] / 255.0f));
+                ASSERT_EQ(back.at(x, y).b, srgb_to_linear(c[2] / 255.0f));
             }
     }
 }

@@ -158,7 +158,7 @@ int filter_reach(const FilterTable& filter) {
 template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
                        int reach, int batch, int32_t sample_end, SampleFilm& film,
-                       std::vector<PixelProgress>& pixels, const std::vector<int>& list,
+                       ZeroedVector<PixelProgress>& pixels, const std::vector<int>& list,
                        int tiles_x, int threads, std::vector<RayStats>& per_thread,
                        TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();

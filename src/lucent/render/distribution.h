@@ -57,7 +57,7 @@ struct PixelProgress {
 struct RenderState {
     RenderState(int width, int height) : film(width, height), pixels(size_t(width) * height) {}
     SampleFilm film;
-    std::vector<PixelProgress> pixels;
+    ZeroedVector<PixelProgress> pixels;
     int passes = 0;
     /// > 0: no pixel takes samples from this index on (a sample range of a farm part, which
     /// starts its pixels' `taken` at the range's first index).

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "lucent/core/color.h"
+#include "lucent/core/zeroed_allocator.h"
 
 namespace lucent {
 
@@ -92,7 +93,7 @@ public:
     int height() const { return m_height; }
     PixelSum& at(int x, int y) { return m_pixels[size_t(y) * m_width + x]; }
     const PixelSum& at(int x, int y) const { return m_pixels[size_t(y) * m_width + x]; }
-    const std::vector<PixelSum>& pixels() const { return m_pixels; }
+    const ZeroedVector<PixelSum>& pixels() const { return m_pixels; }
 
     /// Adds another film's sums pixel by pixel (the films must have the same size).
     void merge(const SampleFilm& other);
@@ -101,7 +102,7 @@ public:
 
 private:
     int m_width, m_height;
-    std::vector<PixelSum> m_pixels;
+    ZeroedVector<PixelSum> m_pixels;
 };
 
 class Film {
@@ -112,14 +113,14 @@ public:
     int height() const { return m_height; }
     Color& at(int x, int y) { return m_pixels[size_t(y) * m_width + x]; }
     const Color& at(int x, int y) const { return m_pixels[size_t(y) * m_width + x]; }
-    const std::vector<Color>& pixels() const { return m_pixels; }
+    const ZeroedVector<Color>& pixels() const { return m_pixels; }
 
     /// FNV-1a hash of the pixel values' bits: equal hashes mean identical images.
     uint64_t hash() const;
 
 private:
     int m_width, m_height;
-    std::vector<Color> m_pixels;
+    ZeroedVector<Color> m_pixels;
 };
 
 }  // namespace lucent
