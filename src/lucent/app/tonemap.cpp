@@ -37,9 +37,17 @@ bool is_display_path(const std::string& path) {
 
 void write_developed_image(const Film& film, const std::string& path,
                            const ToneMapSettings& settings, const ImageEncoding& encoding) {
-    if (is_display_path(path))
-        write_image(tone_map(film, settings), path, 0, encoding);
-    else
+    if (is_display_path(path)) {
+        // Clamping is what the display encoders do to every value, so the clamp operator needs
+        // no developed copy of the image: the encoder scales by the exposure as tone_map does.
+        if (settings.op == "clamp") {
+            const float exposure =
+                settings.auto_exposure ? auto_exposure(film, settings.key) : settings.exposure;
+            write_image(film, path, exposure, encoding);
+        } else {
+            write_image(tone_map(film, settings), path, 0, encoding);
+        }
+    } else
         write_image(film, path, settings.exposure);
 }
 

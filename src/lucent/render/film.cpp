@@ -2,7 +2,10 @@
 // Film helpers.
 #include "lucent/render/film.h"
 
+#include <algorithm>
 #include <cstring>
+
+#include "lucent/core/parallel.h"
 
 namespace lucent {
 
@@ -11,9 +14,14 @@ void SampleFilm::merge(const SampleFilm& other) {
 }
 
 Film SampleFilm::develop() const {
+    // Rows on all cores: each pixel's value depends on its own sums only, and the image's first
+    // touch of its memory is spread over the threads too.
     Film film(m_width, m_height);
-    for (int y = 0; y < m_height; ++y)
-        for (int x = 0; x < m_width; ++x) film.at(x, y) = at(x, y).value();
+    constexpr int kRows = 16;
+    parallel_for((m_height + kRows - 1) / kRows, hardware_threads(), [&](int band, int) {
+        for (int y = band * kRows; y < std::min(m_height, (band + 1) * kRows); ++y)
+            for (int x = 0; x < m_width; ++x) film.at(x, y) = at(x, y).value();
+    });
     return film;
 }
 

@@ -338,17 +338,21 @@ TEST(ToneMap, ClampWritesTheSameBytesAsTheOldWritePath) {
     const auto dir = std::filesystem::temp_directory_path() /
                      ("lucent-tonemap-clamp-" + std::to_string(::getpid()));
     std::filesystem::create_directories(dir);
+    // The render's write path (write_developed_image) relies on this to skip the copy.
     for (float exposure : {0.0f, 0.7f, -1.5f})
-        for (const char* ext : {".png", ".ppm"}) {
-            std::string old_path = (dir / (std::string("old") + ext)).string();
-            std::string new_path = (dir / (std::string("new") + ext)).string();
-            write_image(film, old_path, exposure);
-            ToneMapSettings s;
-            s.exposure = exposure;
-            write_image(tone_map(film, s), new_path);
-            EXPECT_TRUE(testing::read_file(old_path) == testing::read_file(new_path))
-                << ext << " exposure " << exposure;
-        }
+        for (const char* ext : {".png", ".ppm"})
+            for (int bits : {8, 16}) {
+                ImageEncoding encoding;
+                encoding.bit_depth = bits;
+                std::string old_path = (dir / (std::string("old") + ext)).string();
+                std::string new_path = (dir / (std::string("new") + ext)).string();
+                write_image(film, old_path, exposure, encoding);
+                ToneMapSettings s;
+                s.exposure = exposure;
+                write_image(tone_map(film, s), new_path, 0, encoding);
+                EXPECT_TRUE(testing::read_file(old_path) == testing::read_file(new_path))
+                    << ext << " exposure " << exposure << ", " << bits << " bits";
+            }
     std::filesystem::remove_all(dir);
 }
 
