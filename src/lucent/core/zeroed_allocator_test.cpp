@@ -26,6 +26,7 @@ bool is_zero_bits(const T& value) {
 TEST(ZeroedAllocator, PixelTypesDefaultToZeroBits) {
     EXPECT_TRUE(is_zero_bits(PixelSum()));
     EXPECT_TRUE(is_zero_bits(PixelProgress()));
+    EXPECT_TRUE(is_zero_bits(PixelSpread()));
     EXPECT_TRUE(is_zero_bits(Color()));
 }
 

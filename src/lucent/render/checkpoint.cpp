@@ -98,12 +98,13 @@ void write_checkpoint(const std::string& path, const RenderState& state, const C
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         const PixelSum& s = state.film.pixels()[i];
         const PixelProgress& p = state.pixels[i];
+        const PixelSpread spread = state.spread.empty() ? PixelSpread() : state.spread[i];
         for (int c = 0; c < 3; ++c) w.put(s.sum[c]);
         w.put(s.weight);
         w.put(p.taken);
-        w.put(p.n);
-        w.put(p.mean);
-        w.put(p.m2);
+        w.put(spread.n);
+        w.put(spread.mean);
+        w.put(spread.m2);
         w.put(p.done);
     }
     w.put(fnv1a(w.bytes.data(), w.bytes.size()));
@@ -140,15 +141,18 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
     RenderState state(width, height);
     state.passes = r.get<int32_t>();
     state.sample_end = r.get<int32_t>();
+    // The spreads are read for every render; one that is not adaptive drops them.
+    state.spread = ZeroedVector<PixelSpread>(state.pixels.size());
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         PixelSum& s = state.film.at(int(i % width), int(i / width));
         PixelProgress& p = state.pixels[i];
+        PixelSpread& spread = state.spread[i];
         for (int c = 0; c < 3; ++c) s.sum[c] = r.get<Fixed128>();
         s.weight = r.get<Fixed128>();
         p.taken = r.get<int32_t>();
-        p.n = r.get<int32_t>();
-        p.mean = r.get<double>();
-        p.m2 = r.get<double>();
+        spread.n = r.get<int32_t>();
+        spread.mean = r.get<double>();
+        spread.m2 = r.get<double>();
         p.done = r.get<int32_t>();
     }
     return state;

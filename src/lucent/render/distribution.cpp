@@ -121,8 +121,8 @@ namespace {
 // counted in stats with their pixel and dropped; negative ones are counted and kept.
 template <typename Splat>
 void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_t sample_end,
-                 Sampler& sampler, int x, int y, PixelProgress& pixel, RayStats& stats,
-                 Splat&& splat) {
+                 Sampler& sampler, int x, int y, PixelProgress& pixel, PixelSpread* spread,
+                 RayStats& stats, Splat&& splat) {
     if (pixel.done) return;
     int n = std::min(batch, plan.spp - pixel.taken % plan.spp);
     if (sample_end > 0) n = std::min(n, sample_end - pixel.taken);
@@ -136,14 +136,14 @@ void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_
         }
         if (L.r < 0 || L.g < 0 || L.b < 0) stats.note_sample_problem(SampleProblem::Negative, x, y);
         splat(p, L);
-        if (plan.adaptive_threshold > 0) pixel.add(luminance(L));
+        if (spread) spread->add(luminance(L));
     }
     pixel.taken += n;
     if (sample_end > 0 && pixel.taken >= sample_end)
         pixel.done = 1;
     else if (pixel.taken % plan.spp == 0)
-        pixel.done = !(plan.adaptive_threshold > 0 && pixel.taken + plan.spp <= plan.max_spp &&
-                       pixel.relative_error() > plan.adaptive_threshold);
+        pixel.done = !(spread && pixel.taken + plan.spp <= plan.max_spp &&
+                       spread->relative_error() > plan.adaptive_threshold);
 }
 
 // How many pixels beyond its own a sample can reach.
@@ -158,7 +158,8 @@ int filter_reach(const FilterTable& filter) {
 template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
                        int reach, int batch, int32_t sample_end, SampleFilm& film,
-                       ZeroedVector<PixelProgress>& pixels, const std::vector<int>& list,
+                       ZeroedVector<PixelProgress>& pixels, ZeroedVector<PixelSpread>& spread,
+                       const std::vector<int>& list,
                        int tiles_x, int threads, std::vector<RayStats>& per_thread,
                        TileActive&& tile_active, ProgressBar& progress) {
     const int width = film.width(), height = film.height();
@@ -210,7 +211,9 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
             for (int y = t.y0; y < t.y1; ++y)
                 for (int x = t.x0; x < t.x1; ++x)
                     sample_pass(scene, plan, batch, sample_end, sampler, x, y,
-                                pixels[size_t(y) * width + x], local, splat);
+                                pixels[size_t(y) * width + x],
+                                spread.empty() ? nullptr : &spread[size_t(y) * width + x], local,
+                                splat);
             merge(b);
         }
         progress.tick();
@@ -219,7 +222,7 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
 
 }  // namespace
 
-double PixelProgress::relative_error() const {
+double PixelSpread::relative_error() const {
     if (n < 2) return 0;
     double variance = m2 / (n - 1);
     return std::sqrt(variance / n) / std::max(mean, 0.05);
@@ -248,12 +251,16 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
     // neither the render's tiles nor its passes need to be followed.
     PixelSum total;
     for (int y = std::max(0, py - reach); y <= std::min(height - 1, py + reach); ++y)
-        for (int x = std::max(0, px - reach); x <= std::min(width - 1, px + reach); ++x)
-            for (PixelProgress progress; !progress.done;)
-                sample_pass(scene, plan, batch, 0, sampler, x, y, progress, stats,
+        for (int x = std::max(0, px - reach); x <= std::min(width - 1, px + reach); ++x) {
+            PixelProgress progress;
+            PixelSpread spread;
+            while (!progress.done)
+                sample_pass(scene, plan, batch, 0, sampler, x, y, progress,
+                            plan.adaptive_threshold > 0 ? &spread : nullptr, stats,
                             [&](Point2f p, const Color& L) {
                                 add_sample(total, filter, px, py, p, L);
                             });
+        }
     return total.value();
 }
 
@@ -294,6 +301,11 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
         for (int t = 0; t < tiles; ++t) list.push_back(t);
     const int listed = int(list.size());
 
+    // Only adaptive renders keep each pixel's spread (made here, zero, on the first pass).
+    const bool adaptive = plan.adaptive_threshold > 0;
+    if (adaptive && state.spread.size() != state.pixels.size())
+        state.spread = ZeroedVector<PixelSpread>(state.pixels.size());
+    if (!adaptive) state.spread = ZeroedVector<PixelSpread>();
     std::vector<RayStats> per_thread(threads);
     ProgressBar progress(listed * std::max(1, passes - state.passes), options.progress);
     auto progress_of = [&](int x, int y) -> PixelProgress& {
@@ -324,7 +336,9 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
                     for (int x = t.x0; x < t.x1; ++x) {
                         PixelSum& a = film.at(x, y);
                         sample_pass(scene, plan, batch, state.sample_end, sampler, x, y,
-                                    progress_of(x, y), local,
+                                    progress_of(x, y),
+                                    adaptive ? &state.spread[size_t(y) * width + x] : nullptr,
+                                    local,
                                     [&](Point2f p, const Color& L) {
                                         add_sample(a, filter, x, y, p, L);
                                     });
@@ -333,7 +347,7 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
             });
         } else {
             run_filtered_pass(scene, plan, filter, reach, batch, state.sample_end, film,
-                              state.pixels, list, tiles_x, threads, per_thread, tile_active,
+                              state.pixels, state.spread, list, tiles_x, threads, per_thread, tile_active,
                               progress);
         }
         ++state.passes;

@@ -33,13 +33,18 @@ struct SamplingPlan {
 /// integrator.
 SamplingPlan make_sampling_plan(const RenderSettings& settings);
 
-/// How far one pixel has come: the samples it has taken and the running mean and variance of
-/// their luminance (Welford), which adaptive refinement reads; done once it needs no more.
+/// How far one pixel has come: the samples it has taken, and done once it needs no more.
 struct PixelProgress {
     int32_t taken = 0;
-    int32_t n = 0;  ///< Samples in the spread (adaptive renders only).
-    double mean = 0, m2 = 0;
     int32_t done = 0;
+};
+
+/// The running mean and variance (Welford) of an adaptive pixel's sample luminances, which
+/// adaptive refinement reads. Kept apart from PixelProgress so that the renders that are not
+/// adaptive (most) do not carry 24 bytes a pixel they never use.
+struct PixelSpread {
+    int32_t n = 0;
+    double mean = 0, m2 = 0;
 
     void add(double v) {
         ++n;
@@ -58,6 +63,8 @@ struct RenderState {
     RenderState(int width, int height) : film(width, height), pixels(size_t(width) * height) {}
     SampleFilm film;
     ZeroedVector<PixelProgress> pixels;
+    /// Each pixel's spread in an adaptive render (made by its first pass); empty otherwise.
+    ZeroedVector<PixelSpread> spread;
     int passes = 0;
     /// > 0: no pixel takes samples from this index on (a sample range of a farm part, which
     /// starts its pixels' `taken` at the range's first index).

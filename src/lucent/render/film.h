@@ -73,8 +73,9 @@ class Film;
 
 /// Bytes a render of width x height pixels holds at its peak, for the memory check.
 /// Counted from the structures (and measured, before the sums became 64-byte fixed point, at 40
-/// to 48 bytes a pixel with 16-byte sums): the sums (PixelSum, 64), each pixel's progress
-/// (PixelProgress, 32), the developed Film (Color, 12), and the tone-mapped or output copy (12).
+/// to 48 bytes a pixel with 16-byte sums), at most: the sums (PixelSum, 64), each pixel's
+/// progress (PixelProgress, 8) and, when adaptive, its spread (PixelSpread, 24), the developed
+/// Film (Color, 12), and the tone-mapped copy that operators other than clamp make (12).
 inline constexpr uint64_t kFilmBytesPerPixel = 120;
 
 inline uint64_t film_bytes(int width, int height) {
