@@ -375,6 +375,10 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
     });
 }
 
+// Up to this many bottom-level trees are tested one after the other, without the top level:
+// SPD's balls (spheres, and the floor polygon) spent 14% of a render in a top-level node.
+constexpr size_t kFewInstances = 4;
+
 template <bool kCount>
 inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
     // The renderer's path calls the flattened intersect_instance; counting, its twin.
@@ -389,7 +393,11 @@ inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nod
     for (PrimRef ref : m_unbounded) found |= m_shapes.intersect(ref, ray, hit);
     if (m_instances.empty()) return found;
     ShearedRay sheared(ray);
-    if (m_instances.size() == 1) return instance_hit(m_instances[0], sheared) || found;
+    if (m_instances.size() <= kFewInstances) {
+        // Each tree's root node culls the ray as well as a top level would, for less.
+        for (uint32_t instance : m_instances) found |= instance_hit(instance, sheared);
+        return found;
+    }
     traverse_closest(m_top, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
         for (uint32_t i = 0; i < count; ++i) {
             hit->t = t_far;
@@ -418,7 +426,11 @@ bool BvhAccel::occluded(const Ray& ray) const {
         if (m_shapes.intersect(ref, ray, &hit)) return true;
     if (m_instances.empty()) return false;
     ShearedRay sheared(ray);
-    if (m_instances.size() == 1) return occluded_instance(m_instances[0], ray, sheared);
+    if (m_instances.size() <= kFewInstances) {
+        for (uint32_t instance : m_instances)
+            if (occluded_instance(instance, ray, sheared)) return true;
+        return false;
+    }
     return traverse_any(m_top, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float) {
         for (uint32_t i = 0; i < count; ++i)
             if (occluded_instance(m_instances[offset + i], ray, sheared)) return true;
