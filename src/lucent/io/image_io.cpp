@@ -21,6 +21,7 @@
 #include "lucent/core/error.h"
 #include "lucent/core/math.h"
 #include "lucent/core/parallel.h"
+#include "lucent/core/zeroed_allocator.h"
 #include "lucent/io/exr_io.h"
 #include "lucent/io/file_io.h"
 
@@ -137,15 +138,15 @@ static void put_chunk(std::vector<unsigned char>& out, const char* type, const u
 constexpr size_t kPngStripBytes = size_t(256) << 10;
 constexpr int kPngLevel = 3;  // zlib's fast levels: rendered images gain little from more
 
-static std::vector<unsigned char> deflate_strip(const unsigned char* data, size_t begin,
-                                                size_t end, bool last, uLong* adler) {
+static ZeroedVector<unsigned char> deflate_strip(const unsigned char* data, size_t begin,
+                                                 size_t end, bool last, uLong* adler) {
     z_stream z{};
     if (deflateInit2(&z, kPngLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
         throw Error("PNG compression failed (zlib)");
     const size_t dictionary = std::min<size_t>(begin, 32768);
     if (dictionary > 0)
         deflateSetDictionary(&z, data + begin - dictionary, static_cast<uInt>(dictionary));
-    std::vector<unsigned char> out(deflateBound(&z, static_cast<uLong>(end - begin)) + 64);
+    ZeroedVector<unsigned char> out(deflateBound(&z, static_cast<uLong>(end - begin)) + 64);
     z.next_in = const_cast<unsigned char*>(data + begin);
     z.avail_in = static_cast<uInt>(end - begin);
     z.next_out = out.data();
@@ -169,7 +170,7 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     const int strip_rows = static_cast<int>(std::max<size_t>(1, kPngStripBytes / (row + 1)));
     const int strips = (h + strip_rows - 1) / strip_rows;
     const int threads = std::min(strips, hardware_threads());
-    std::vector<unsigned char> filtered((row + 1) * h);
+    ZeroedVector<unsigned char> filtered((row + 1) * h);  // every byte is written below
     // Each strip encodes the row above its first too, for the "up" filter.
     parallel_for(strips, threads, [&](int s, int) {
         const int y0 = s * strip_rows, y1 = std::min(h, y0 + strip_rows);
@@ -187,7 +188,7 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
             std::swap(prev, cur);
         }
     });
-    std::vector<std::vector<unsigned char>> pieces(strips);
+    std::vector<ZeroedVector<unsigned char>> pieces(strips);
     std::vector<uLong> adlers(strips);
     parallel_for(strips, threads, [&](int s, int) {
         const size_t begin = (row + 1) * size_t(s) * strip_rows;
