@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Peak memory per triangle and NFF reading speed: SPD's mountain at size 8 (131072 triangles,
-# written by bench/mount_nff.py, flat and as smooth patches) and the Stanford bunny (OBJ).
+# written by bench/mount_nff.py, flat and as smooth patches) and the Stanford bunny (OBJ); then
+# the reading speed of NFF spheres (SPD's balls and shells).
 # Peak RSS (/usr/bin/time -v) of `lucent info` and of a 64x64 render, less that of a 16-triangle
 # scene (the process's base), per triangle; load rate = primitives / the report's load time.
 # Medians of RUNS runs (default 5). Usage: bench/memory.sh [BUILD] [SIZE]
@@ -47,3 +48,18 @@ for scene in "$tmp/mount.nff" "$tmp/mount-patches.nff" "$shared/scenes/meshes/st
         "$(printf '%s\n' "${rates[@]}" | median)"
 done
 echo "base: info ${base_info} KiB, render ${base_render} KiB (tetra-s2.nff)"
+
+# NFF spheres (SPD's balls and shells): the reading rate, as above.
+echo
+printf '%-22s %10s %14s\n' scene primitives load_Mprim/s
+for scene in "$shared/scenes/spd/balls-s4.nff" "$shared/scenes/spd/extra/shells-s5.nff"; do
+    [ -f "$scene" ] || continue
+    rates=()
+    for ((i = 0; i < runs; i++)); do
+        "$build/lucent" $(render_args "$scene") 2>"$tmp/report.txt"
+        prims=$(grep -o '"primitives": [0-9]*' "$tmp/stats.json" | cut -d' ' -f2)
+        load=$(grep -o 'load [0-9.]* s' "$tmp/report.txt" | head -1 | cut -d' ' -f2)
+        rates+=("$(awk "BEGIN { print $prims / $load / 1e6 }")")
+    done
+    printf '%-22s %10d %14.2f\n' "$(basename "$scene")" "$prims" "$(printf '%s\n' "${rates[@]}" | median)"
+done

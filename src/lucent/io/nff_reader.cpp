@@ -359,12 +359,23 @@ private:
         return s;
     }
 
+    // Spheres go to the compact list too (SPD's balls and shells are thousands of them).
     void parse_sphere() {
-        ShapeDesc s = begin_shape(ShapeDesc::Kind::Sphere);
-        s.center = read_point("sphere centre");
-        s.radius = read_float("sphere radius");
-        if (s.radius == 0) fail(m_cmd, "sphere has zero radius");
-        m_desc.shapes.push_back(std::move(s));
+        PolygonListDesc::Entry e;
+        e.material = current_material();
+        PolygonListDesc::Sphere sphere;
+        sphere.center = read_point("sphere centre");
+        sphere.radius = read_float("sphere radius");
+        if (sphere.radius == 0) fail(m_cmd, "sphere has zero radius");
+        PolygonListDesc& list = m_desc.polygons;
+        if (list.spheres.size() >= UINT32_MAX) fail(m_cmd, "more than 2^32 spheres in one file");
+        e.first = static_cast<uint32_t>(list.spheres.size());
+        e.count = 1;
+        e.sphere = 1;
+        e.line = m_cmd.line;
+        e.shapes_before = static_cast<uint32_t>(m_desc.shapes.size());
+        list.spheres.push_back(sphere);
+        list.entries.push_back(e);
     }
 
     void parse_cone() {

@@ -44,6 +44,26 @@ Error build_error(const std::string& text) {
 using testing::expect_color;
 using testing::expect_point;
 
+// The shapes a file describes, in its order, as ShapeDescs: desc.shapes with the spheres of the
+// compact list put back in their places (polygons and patches stay in the list).
+std::vector<ShapeDesc> shapes_of(const SceneDesc& d) {
+    std::vector<ShapeDesc> out;
+    size_t next = 0;
+    for (const PolygonListDesc::Entry& e : d.polygons.entries) {
+        if (!e.sphere) continue;
+        while (next < e.shapes_before) out.push_back(d.shapes[next++]);
+        ShapeDesc s;
+        s.kind = ShapeDesc::Kind::Sphere;
+        s.center = d.polygons.spheres[e.first].center;
+        s.radius = d.polygons.spheres[e.first].radius;
+        s.material = d.materials[e.material].name;
+        s.loc = SourceLoc{d.source, e.line, 0};
+        out.push_back(s);
+    }
+    while (next < d.shapes.size()) out.push_back(d.shapes[next++]);
+    return out;
+}
+
 TEST(NffReader, ViewBlockSetsTheCamera) {
     SceneDesc d = parse_nff(
         "v\nfrom 2.1 1.3 1.7\nat 0.5 -0.25 0\nup 0 0 1\nangle 45\nhither 0.01\n"
@@ -134,16 +154,18 @@ TEST(NffReader, MixedLightsScaleOnlyTheUncoloured) {
 TEST(NffReader, UncolouredLightBeforeAShapeLeavesTheShapeIntact) {
     // The optional colour must not swallow the next command.
     SceneDesc d = parse_nff(kView + "l 1 2 3\ns 4 5 6 7\n", "t.nff");
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
     ASSERT_EQ(d.lights.size(), 1u);
     expect_point(d.lights[0].position, 1, 2, 3);
-    ASSERT_EQ(d.shapes.size(), 1u);
-    expect_point(d.shapes[0].center, 4, 5, 6);
-    EXPECT_FLOAT_EQ(d.shapes[0].radius, 7);
+    ASSERT_EQ(shapes.size(), 1u);
+    expect_point(shapes[0].center, 4, 5, 6);
+    EXPECT_FLOAT_EQ(shapes[0].radius, 7);
 }
 
 TEST(NffReader, OpaqueMaterialMapsToWhittedWeights) {
     SceneDesc d = parse_nff(kView + "f 0.9 0.8 0.7 0.6 0.3 20 0 1.5\ns 0 0 0 1\n", "t.nff",
                             NffColors::Linear);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
     ASSERT_EQ(d.materials.size(), 1u);
     const MaterialDesc& m = d.materials[0];
     expect_color(m.color, 0.9f, 0.8f, 0.7f);
@@ -157,8 +179,8 @@ TEST(NffReader, OpaqueMaterialMapsToWhittedWeights) {
     EXPECT_FALSE(m.two_sided);
     EXPECT_TRUE(m.texture.empty());
     EXPECT_EQ(m.loc.line, 8);
-    ASSERT_EQ(d.shapes.size(), 1u);
-    EXPECT_EQ(d.shapes[0].material, m.name);
+    ASSERT_EQ(shapes.size(), 1u);
+    EXPECT_EQ(shapes[0].material, m.name);
 }
 
 TEST(NffReader, TransmittingMaterialIsTwoSided) {
@@ -197,12 +219,13 @@ TEST(NffReader, EachShapeTakesTheLatestMaterial) {
                        "s 3 0 0 1\n"
                        "s 6 0 0 1\n";
     SceneDesc d = parse_nff(text, "t.nff");
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
     ASSERT_EQ(d.materials.size(), 2u);
-    ASSERT_EQ(d.shapes.size(), 3u);
+    ASSERT_EQ(shapes.size(), 3u);
     EXPECT_NE(d.materials[0].name, d.materials[1].name);
-    EXPECT_EQ(d.shapes[0].material, d.materials[0].name);
-    EXPECT_EQ(d.shapes[1].material, d.materials[1].name);
-    EXPECT_EQ(d.shapes[2].material, d.materials[1].name);
+    EXPECT_EQ(shapes[0].material, d.materials[0].name);
+    EXPECT_EQ(shapes[1].material, d.materials[1].name);
+    EXPECT_EQ(shapes[2].material, d.materials[1].name);
     auto scene = build_scene(d);
     ASSERT_EQ(scene->shapes.spheres.size(), 3u);
     EXPECT_EQ(scene->shapes.spheres[0].material, 0);
@@ -211,9 +234,10 @@ TEST(NffReader, EachShapeTakesTheLatestMaterial) {
 
 TEST(NffReader, ShapeBeforeAnyMaterialGetsWhiteDiffuse) {
     SceneDesc d = parse_nff(kView + "s 0 0 0 1\n", "t.nff");
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
     ASSERT_EQ(d.materials.size(), 1u);
-    ASSERT_EQ(d.shapes.size(), 1u);
-    EXPECT_EQ(d.shapes[0].material, d.materials[0].name);
+    ASSERT_EQ(shapes.size(), 1u);
+    EXPECT_EQ(shapes[0].material, d.materials[0].name);
     expect_color(d.materials[0].color, 1, 1, 1);
     EXPECT_TRUE(d.materials[0].transmission.is_black());
     EXPECT_NO_THROW(build_scene(d));
@@ -221,14 +245,15 @@ TEST(NffReader, ShapeBeforeAnyMaterialGetsWhiteDiffuse) {
 
 TEST(NffReader, Sphere) {
     SceneDesc d = parse_nff(kView + "s 1 -2 3.5 0.25\ns 0 0 0 -2\n", "t.nff");
-    ASSERT_EQ(d.shapes.size(), 2u);
-    EXPECT_EQ(d.shapes[0].kind, ShapeDesc::Kind::Sphere);
-    expect_point(d.shapes[0].center, 1, -2, 3.5f);
-    EXPECT_FLOAT_EQ(d.shapes[0].radius, 0.25f);
-    EXPECT_EQ(d.shapes[0].loc.line, 8);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_EQ(shapes[0].kind, ShapeDesc::Kind::Sphere);
+    expect_point(shapes[0].center, 1, -2, 3.5f);
+    EXPECT_FLOAT_EQ(shapes[0].radius, 0.25f);
+    EXPECT_EQ(shapes[0].loc.line, 8);
     // A negative radius (seen from inside only) is kept for build_scene.
-    EXPECT_FLOAT_EQ(d.shapes[1].radius, -2);
-    EXPECT_EQ(d.shapes[1].loc.line, 9);
+    EXPECT_FLOAT_EQ(shapes[1].radius, -2);
+    EXPECT_EQ(shapes[1].loc.line, 9);
 }
 
 TEST(NffReader, Cone) {
@@ -247,13 +272,14 @@ TEST(NffReader, Cone) {
 TEST(NffReader, CommandSpreadOverLines) {
     // The spec draws 'c' over three lines; SPD writes it on one.
     SceneDesc d = parse_nff(kView + "c\n0 0 0 1\n0 0 2 0.5\ns\n1\n2\n3\n4\n", "t.nff");
-    ASSERT_EQ(d.shapes.size(), 2u);
-    expect_point(d.shapes[0].apex, 0, 0, 2);
-    EXPECT_FLOAT_EQ(d.shapes[0].apex_radius, 0.5f);
-    EXPECT_EQ(d.shapes[0].loc.line, 8);
-    expect_point(d.shapes[1].center, 1, 2, 3);
-    EXPECT_FLOAT_EQ(d.shapes[1].radius, 4);
-    EXPECT_EQ(d.shapes[1].loc.line, 11);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 2u);
+    expect_point(shapes[0].apex, 0, 0, 2);
+    EXPECT_FLOAT_EQ(shapes[0].apex_radius, 0.5f);
+    EXPECT_EQ(shapes[0].loc.line, 8);
+    expect_point(shapes[1].center, 1, 2, 3);
+    EXPECT_FLOAT_EQ(shapes[1].radius, 4);
+    EXPECT_EQ(shapes[1].loc.line, 11);
 }
 
 TEST(NffReader, PolygonOfThreeVerticesBecomesATriangle) {
@@ -304,8 +330,8 @@ TEST(NffReader, PatchHasANormalPerVertex) {
     EXPECT_EQ(scene->shapes.triangle_count(), 1u);
 }
 
-// The compact list against the ShapeDescs it replaces: the same triangles, normals, materials
-// and shape order (which explain and the object-id image number by), and the same lines.
+// The compact list against the ShapeDescs it replaces: the same triangles, normals, spheres,
+// materials and shape order (which explain and the object-id image number by), and the same lines.
 TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
     const std::string text = kView +
                              "f 1 0 0 1 0 1 0 0\n"
@@ -316,8 +342,8 @@ TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
                              "p 4 -3 -3 -7 3 -3 -7 3 3 -7 -3 3 -7\n"        // line 13
                              "p 3 0 0 -4 -1 0 -4 0 -1 -4\n";                // line 14
     SceneDesc compact = parse_nff(text, "t.nff");
-    ASSERT_EQ(compact.polygons.size(), 4u);
-    ASSERT_EQ(compact.shapes.size(), 1u);
+    ASSERT_EQ(compact.polygons.size(), 5u);  // the sphere too
+    ASSERT_EQ(compact.shapes.size(), 0u);
     // The same scene written as one ShapeDesc per polygon, in the file's order.
     SceneDesc loose = compact;
     loose.polygons = {};
@@ -327,9 +353,16 @@ TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
     for (const PolygonListDesc::Entry& e : list.entries) {
         while (shapes < e.shapes_before) loose.shapes.push_back(compact.shapes[shapes++]);
         ShapeDesc s;
-        s.kind = e.patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon;
+        s.kind = e.sphere ? ShapeDesc::Kind::Sphere
+                          : (e.patch ? ShapeDesc::Kind::Patch : ShapeDesc::Kind::Polygon);
         s.material = compact.materials[e.material].name;
         s.loc = SourceLoc{"t.nff", e.line, 0};
+        if (e.sphere) {
+            s.center = list.spheres[e.first].center;
+            s.radius = list.spheres[e.first].radius;
+            loose.shapes.push_back(s);
+            continue;
+        }
         s.points.assign(list.points.begin() + e.first, list.points.begin() + e.first + e.count);
         if (e.patch)
             s.normals.assign(list.normals.begin() + e.first,
@@ -338,8 +371,10 @@ TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
     }
     while (shapes < compact.shapes.size()) loose.shapes.push_back(compact.shapes[shapes++]);
     EXPECT_EQ(list.entries[0].line, 9);
-    EXPECT_EQ(list.entries[2].line, 13);
-    EXPECT_EQ(list.entries[3].material, 1);
+    EXPECT_EQ(list.entries[1].line, 10);
+    EXPECT_TRUE(list.entries[1].sphere);
+    EXPECT_EQ(list.entries[3].line, 13);
+    EXPECT_EQ(list.entries[4].material, 1);
     auto a = build_scene(compact), b = build_scene(loose);
     const ShapeSet &sa = a->shapes, &sb = b->shapes;
     ASSERT_EQ(sa.meshes.size(), sb.meshes.size());
@@ -362,6 +397,11 @@ TEST(NffReader, PolygonListBuildsAsShapeDescsWould) {
     ASSERT_EQ(sa.polygons.size(), 1u);
     EXPECT_EQ(sa.polygons[0].material, sb.polygons[0].material);
     EXPECT_EQ(sa.polygon_vertices, sb.polygon_vertices);
+    ASSERT_EQ(sa.spheres.size(), 1u);
+    ASSERT_EQ(sb.spheres.size(), 1u);
+    EXPECT_EQ(sa.spheres[0].center, sb.spheres[0].center);
+    EXPECT_EQ(sa.spheres[0].radius, sb.spheres[0].radius);
+    EXPECT_EQ(sa.spheres[0].material, sb.spheres[0].material);
     EXPECT_EQ(a->origins.spheres, b->origins.spheres);
     EXPECT_EQ(a->origins.polygons, b->origins.polygons);
     ASSERT_EQ(a->shape_info.size(), 5u);
@@ -422,23 +462,25 @@ TEST(NffReader, CommentsAreIgnored) {
                        "   # indented comment\n"
                        "s 5 6 7 8# no space before the hash\n";
     SceneDesc d = parse_nff(text, "t.nff");
-    ASSERT_EQ(d.shapes.size(), 2u);
-    EXPECT_FLOAT_EQ(d.shapes[0].radius, 4);
-    EXPECT_EQ(d.shapes[0].loc.line, line_of(text, "s 1 2 3 4"));
-    EXPECT_FLOAT_EQ(d.shapes[1].radius, 8);
-    EXPECT_EQ(d.shapes[1].loc.line, line_of(text, "s 5 6 7 8"));
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_FLOAT_EQ(shapes[0].radius, 4);
+    EXPECT_EQ(shapes[0].loc.line, line_of(text, "s 1 2 3 4"));
+    EXPECT_FLOAT_EQ(shapes[1].radius, 8);
+    EXPECT_EQ(shapes[1].loc.line, line_of(text, "s 5 6 7 8"));
 }
 
 TEST(NffReader, PrintfStyleNumbers) {
     SceneDesc d = parse_nff(kView + "s 1.11022e-16 -0 100000 5E-1\ns +2 .5 1e+02 3.\n", "t.nff");
-    ASSERT_EQ(d.shapes.size(), 2u);
-    EXPECT_FLOAT_EQ(d.shapes[0].center.x, 1.11022e-16f);
-    EXPECT_EQ(d.shapes[0].center.y, 0);
-    EXPECT_TRUE(std::signbit(d.shapes[0].center.y));
-    EXPECT_FLOAT_EQ(d.shapes[0].center.z, 100000);
-    EXPECT_FLOAT_EQ(d.shapes[0].radius, 0.5f);
-    expect_point(d.shapes[1].center, 2, 0.5f, 100);
-    EXPECT_FLOAT_EQ(d.shapes[1].radius, 3);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_FLOAT_EQ(shapes[0].center.x, 1.11022e-16f);
+    EXPECT_EQ(shapes[0].center.y, 0);
+    EXPECT_TRUE(std::signbit(shapes[0].center.y));
+    EXPECT_FLOAT_EQ(shapes[0].center.z, 100000);
+    EXPECT_FLOAT_EQ(shapes[0].radius, 0.5f);
+    expect_point(shapes[1].center, 2, 0.5f, 100);
+    EXPECT_FLOAT_EQ(shapes[1].radius, 3);
 }
 
 TEST(NffReader, WindowsLineEndingsKeepLineNumbers) {
@@ -447,18 +489,20 @@ TEST(NffReader, WindowsLineEndingsKeepLineNumbers) {
         "s 0 0 0 1\r\ns 0 0 0 zz\r\n";
     EXPECT_EQ(parse_error(text).loc().line, 9);
     SceneDesc d = parse_nff(text.substr(0, text.find("s 0 0 0 zz")), "t.nff");
-    ASSERT_EQ(d.shapes.size(), 1u);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 1u);
     EXPECT_EQ(d.camera.width, 8);
 }
 
 TEST(NffReader, ReadsBallsS2) {
     std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/spd/balls-s2.nff";
     SceneDesc d = read_nff(path, NffColors::Linear);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
     size_t spheres = 0;
-    for (const ShapeDesc& s : d.shapes) spheres += s.kind == ShapeDesc::Kind::Sphere;
+    for (const ShapeDesc& s : shapes) spheres += s.kind == ShapeDesc::Kind::Sphere;
     EXPECT_EQ(spheres, 91u);
-    EXPECT_EQ(d.polygons.size(), 1u);
-    EXPECT_EQ(d.shapes.size(), 91u);
+    EXPECT_EQ(d.polygons.size(), 92u);  // the spheres and the floor
+    EXPECT_EQ(shapes.size(), 91u);
     EXPECT_EQ(d.lights.size(), 3u);
     EXPECT_EQ(d.camera.width, 512);
     EXPECT_FLOAT_EQ(d.camera.fov, 45);
@@ -485,13 +529,14 @@ TEST(NffReader, FileReadInPiecesGivesTheSceneOfTheWholeText) {
         std::string good = text.substr(0, text.size() - 11);
         std::ofstream(path, std::ios::binary) << good;
         SceneDesc whole = parse_nff(good, path), pieces = read_nff(path);
-        ASSERT_EQ(pieces.polygons.size(), 2u) << pad;
+        ASSERT_EQ(pieces.polygons.size(), 3u) << pad;  // two polygons and the sphere
         EXPECT_EQ(pieces.polygons.points, whole.polygons.points) << pad;
         EXPECT_EQ(pieces.polygons.entries[0].line, whole.polygons.entries[0].line) << pad;
         EXPECT_EQ(pieces.polygons.entries[1].line, 10) << pad;
-        ASSERT_EQ(pieces.shapes.size(), 1u) << pad;
-        EXPECT_EQ(pieces.shapes[0].loc.line, 11) << pad;
-        EXPECT_FLOAT_EQ(pieces.shapes[0].radius, 4) << pad;
+        const std::vector<ShapeDesc> shapes = shapes_of(pieces);
+        ASSERT_EQ(shapes.size(), 1u) << pad;
+        EXPECT_EQ(shapes[0].loc.line, 11) << pad;
+        EXPECT_FLOAT_EQ(shapes[0].radius, 4) << pad;
         std::ofstream(path, std::ios::binary) << text;
         try {
             read_nff(path);
@@ -557,7 +602,9 @@ TEST(NffReader, SeveralMaterialsOnOneLineStayDistinct) {
                             "t.nff");
     ASSERT_EQ(d.materials.size(), 2u);
     EXPECT_NE(d.materials[0].name, d.materials[1].name);
-    EXPECT_EQ(d.shapes[1].material, d.materials[1].name);
+    const std::vector<ShapeDesc> shapes = shapes_of(d);
+    ASSERT_EQ(shapes.size(), 2u);
+    EXPECT_EQ(shapes[1].material, d.materials[1].name);
     EXPECT_NO_THROW(build_scene(d));
 }
 

@@ -619,6 +619,7 @@ struct LooseTriangles {
     void reserve(const PolygonListDesc& list) {
         size_t flat_triangles = 0, smooth_triangles = 0;
         for (const PolygonListDesc::Entry& e : list.entries) {
+            if (e.sphere) continue;
             if (e.patch) smooth_triangles += e.count - 2;
             else if (e.count == 3) ++flat_triangles;
         }
@@ -1110,6 +1111,17 @@ std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel
             list_loc.line = e.line;
             check(e.material >= 0 && size_t(e.material) < desc.materials.size(), list_loc,
                   fmt::format("unknown material #{}", e.material));
+            if (e.sphere) {
+                check(e.first < list.spheres.size(), list_loc, "sphere is missing");
+                const PolygonListDesc::Sphere& sp = list.spheres[e.first];
+                check(finite(sp.center) && std::isfinite(sp.radius), list_loc,
+                      "sphere centre and radius must be finite numbers");
+                check(sp.radius != 0, list_loc, "sphere has zero radius");
+                scene->shapes.spheres.push_back(
+                    Sphere{sp.center, std::fabs(sp.radius), e.material, sp.radius < 0});
+                record(ShapeDesc::Kind::Sphere, false, list_file, e.line, -1);
+                continue;
+            }
             check(e.count >= 3 && size_t(e.first) + e.count <= list.points.size() &&
                       (!e.patch || list.normals.size() == list.points.size()),
                   list_loc, "polygon's vertices are missing");

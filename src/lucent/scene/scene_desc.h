@@ -157,20 +157,28 @@ struct ShapeDesc {
     SourceLoc loc;
 };
 
-/// Polygons and patches read one by one (NFF's p and pp), kept as compactly as a mesh: a
-/// ShapeDesc each would cost a kilobyte. build_scene checks and places them in the file's
-/// order: each one before desc.shapes[shapes_before].
+/// Polygons, patches and spheres read one by one (NFF's p, pp and s), kept as compactly as a
+/// mesh: a ShapeDesc each would cost a kilobyte, and reading SPD's balls spent most of its time
+/// making them. build_scene checks and places them in the file's order: each one before
+/// desc.shapes[shapes_before].
 struct PolygonListDesc {
     struct Entry {
-        uint32_t first = 0;          ///< Its first point in `points`.
-        uint32_t count : 31 = 0;     ///< Its points.
+        uint32_t first = 0;          ///< Its first point in `points`; a sphere's index in `spheres`.
+        uint32_t count : 30 = 0;     ///< Its points (a sphere: 1).
         uint32_t patch : 1 = 0;      ///< Smooth: normals[first, first + count) are its normals.
+        uint32_t sphere : 1 = 0;     ///< The sphere spheres[first].
         int material = 0;            ///< Index into SceneDesc::materials.
         int line = 0;                ///< Its command's line in SceneDesc::source.
         uint32_t shapes_before = 0;  ///< How many ShapeDescs were read before it.
     };
+    /// A sphere's centre and radius (negative: visible from inside only).
+    struct Sphere {
+        Point3f center;
+        float radius = 0;
+    };
     std::vector<Entry> entries;
     std::vector<Point3f> points;
+    std::vector<Sphere> spheres;
     /// Empty while there are no patches, then one per point (zero for flat polygons' points).
     std::vector<Normal3f> normals;
 
