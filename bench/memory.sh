@@ -22,6 +22,17 @@ peak() {
 }
 median_peak() { for ((i = 0; i < runs; i++)); do peak "$@"; done | median; }
 render_args() { echo render "$1" --width 64 --height 64 -o "$tmp/out.png" --stats "$tmp/stats.json"; }
+# Primitives read per second (millions), median of RUNS renders: primitives / the report's load time.
+load_rate() {
+    local i prims load rates=()
+    for ((i = 0; i < runs; i++)); do
+        "$build/lucent" $(render_args "$1") 2>"$tmp/report.txt"
+        prims=$(grep -o '"primitives": [0-9]*' "$tmp/stats.json" | cut -d' ' -f2)
+        load=$(grep -o 'load [0-9.]* s' "$tmp/report.txt" | head -1 | cut -d' ' -f2)
+        rates+=("$(awk "BEGIN { print $prims / $load / 1e6 }")")
+    done
+    printf '%s\n' "${rates[@]}" | median
+}
 
 python3 "$here/mount_nff.py" "$size" >"$tmp/mount.nff"
 python3 "$here/mount_nff.py" "$size" --patches >"$tmp/mount-patches.nff"
@@ -34,18 +45,11 @@ for scene in "$tmp/mount.nff" "$tmp/mount-patches.nff" "$shared/scenes/meshes/st
     [ -f "$scene" ] || continue
     info=$(median_peak info "$scene")
     render=$(median_peak $(render_args "$scene"))
-    rates=()
-    for ((i = 0; i < runs; i++)); do
-        "$build/lucent" $(render_args "$scene") 2>"$tmp/report.txt"
-        prims=$(grep -o '"primitives": [0-9]*' "$tmp/stats.json" | cut -d' ' -f2)
-        load=$(grep -o 'load [0-9.]* s' "$tmp/report.txt" | head -1 | cut -d' ' -f2)
-        rates+=("$(awk "BEGIN { print $prims / $load / 1e6 }")")
-    done
     tris=$("$build/lucent" info "$scene" | awk '/^shapes/ {print $(NF-1)}')
     printf '%-22s %10d %12.0f %12.0f %14.2f\n' "$(basename "$scene")" "$tris" \
         "$(awk "BEGIN { print ($info - $base_info) * 1024 / $tris }")" \
         "$(awk "BEGIN { print ($render - $base_render) * 1024 / $tris }")" \
-        "$(printf '%s\n' "${rates[@]}" | median)"
+        "$(load_rate "$scene")"
 done
 echo "base: info ${base_info} KiB, render ${base_render} KiB (tetra-s2.nff)"
 
@@ -54,12 +58,7 @@ echo
 printf '%-22s %10s %14s\n' scene primitives load_Mprim/s
 for scene in "$shared/scenes/spd/balls-s4.nff" "$shared/scenes/spd/extra/shells-s5.nff"; do
     [ -f "$scene" ] || continue
-    rates=()
-    for ((i = 0; i < runs; i++)); do
-        "$build/lucent" $(render_args "$scene") 2>"$tmp/report.txt"
-        prims=$(grep -o '"primitives": [0-9]*' "$tmp/stats.json" | cut -d' ' -f2)
-        load=$(grep -o 'load [0-9.]* s' "$tmp/report.txt" | head -1 | cut -d' ' -f2)
-        rates+=("$(awk "BEGIN { print $prims / $load / 1e6 }")")
-    done
-    printf '%-22s %10d %14.2f\n' "$(basename "$scene")" "$prims" "$(printf '%s\n' "${rates[@]}" | median)"
+    rate=$(load_rate "$scene")
+    prims=$(grep -o '"primitives": [0-9]*' "$tmp/stats.json" | cut -d' ' -f2)
+    printf '%-22s %10d %14.2f\n' "$(basename "$scene")" "$prims" "$rate"
 done
