@@ -107,6 +107,41 @@ TEST(BvhAccel, ClosestHitMatchesBruteForce) {
     EXPECT_GT(hits, 5000);
 }
 
+// Up to four trees are tested one after the other, without the top level (SPD's balls: the
+// spheres and the floor polygon): the same hits as the scan, closest and any.
+TEST(BvhAccel, FewTreesWithoutATopLevelMatchBruteForce) {
+    std::mt19937 rng(4242);
+    ShapeSet all = random_shapes(rng, 400);
+    for (int trees = 1; trees <= 4; ++trees) {
+        ShapeSet s;
+        s.spheres = all.spheres;  // tree 1
+        if (trees >= 2) {
+            s.polygon_vertices = all.polygon_vertices;
+            s.polygons = all.polygons;
+        }
+        if (trees >= 3) s.cones = all.cones;
+        if (trees >= 4) {
+            s.meshes.push_back(all.meshes[1]);
+            s.add_instance(0);
+        }
+        s.planes = all.planes;  // unbounded: outside every tree
+        BvhAccel bvh(s);
+        LinearAccel brute(s);
+        std::uniform_real_distribution<float> pos(-14, 14);
+        for (int i = 0; i < 4000; ++i) {
+            Ray ray{Point3f(pos(rng), pos(rng), pos(rng)), random_direction(rng, i % 5 == 0)};
+            PrimHit a, b;
+            bool ha = bvh.intersect(ray, &a), hb = brute.intersect(ray, &b);
+            ASSERT_EQ(ha, hb) << trees << " trees, ray " << i;
+            EXPECT_EQ(bvh.occluded(ray), hb);
+            if (!ha) continue;
+            EXPECT_EQ(a.t, b.t);
+            EXPECT_EQ(a.prim.kind, b.prim.kind);
+            EXPECT_EQ(a.prim.index, b.prim.index);
+        }
+    }
+}
+
 TEST(BvhAccel, RespectsTheRayInterval) {
     std::mt19937 rng(7);
     ShapeSet shapes = random_shapes(rng, 200);
