@@ -218,6 +218,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/accel/motion_test.cpp
         src/lucent/accel/bvh_accel_test.cpp
         src/lucent/accel/cone4_test.cpp
+        src/lucent/accel/triangle_packet_test.cpp
         src/lucent/accel/disk4_test.cpp
         src/lucent/render/whitted_test.cpp
         src/lucent/render/sampler_test.cpp

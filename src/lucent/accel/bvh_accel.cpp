@@ -30,14 +30,14 @@ Bounds3f disc_bounds(const Point3f& c, const Vector3f& axis, float r) {
     return b;
 }
 
-// Packs a binary leaf's triangles into Triangle4 blocks; the leaf references the blocks.
+// Packs a binary leaf's triangles into packets; the leaf references the packets.
 template <typename Packets>
 NodeRef pack_triangles(const TriangleMesh& mesh, const BuildPrims& prims, uint32_t first,
                        uint32_t count, Packets& packets) {
     auto offset = static_cast<uint32_t>(packets.size());
-    for (uint32_t i = 0; i < count; i += 4) {
-        Triangle4 block{};
-        for (int lane = 0; lane < 4; ++lane) {
+    for (uint32_t i = 0; i < count; i += kTriangleLanes) {
+        MeshPacket block{};
+        for (int lane = 0; lane < kTriangleLanes; ++lane) {
             if (i + lane < count) {
                 uint32_t tri = prims[first + i + lane].id;
                 for (int k = 0; k < 3; ++k) {
@@ -204,7 +204,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
         });
     }
 
-    // Bottom level, meshes: Triangle4 leaves of up to 8 triangles (two blocks).
+    // Bottom level, meshes: leaves of up to two triangle packets (MeshPacket: 8 lanes with AVX).
     m_meshes.resize(shapes.meshes.size());
     for (size_t m = 0; m < shapes.meshes.size(); ++m) {
         const TriangleMesh& mesh = shapes.meshes[m];
@@ -215,11 +215,13 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
             for (int k = 0; k < 3; ++k) b.extend(mesh.vertex(t, k));
             prims.push_back(BuildPrim(b, t));
         }
-        settings.max_leaf_size = 8;
-        settings.leaf_block = 4;
+        // Two packets a leaf at most: for eight lanes, measured on the bunny against leaves of 8,
+        // 24 and 32 (docs/performance.md), 16 was as fast as any and 10% smaller than 8.
+        settings.max_leaf_size = 2 * kTriangleLanes;
+        settings.leaf_block = kTriangleLanes;
         std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
         MeshTree& tree = m_meshes[m];
-        tree.packets.reserve(mesh.triangle_count() / 3 + 1);
+        tree.packets.reserve(mesh.triangle_count() / (kTriangleLanes - 1) + 1);
         tree.bvh = collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
             return pack_triangles(mesh, prims, first, count, tree.packets);
         });
@@ -296,7 +298,7 @@ inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& r
     });
 }
 
-// flatten: inline the traversal loop, the leaf lambda and the Triangle4 test into one body.
+// flatten: inline the traversal loop, the leaf lambda and the triangle packet test into one body.
 LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                                   PrimHit* hit) const {
     return intersect_instance_with<false>(instance, ray, sheared, hit, nullptr);
@@ -443,7 +445,7 @@ size_t BvhAccel::bytes() const {
                m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(Sphere4) +
                m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
                m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
-    for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(Triangle4);
+    for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(MeshPacket);
     return b;
 }
 

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Four triangles packed for SIMD (Embree's TriangleM idea), tested with the same watertight
-// algorithm as the scalar intersect_triangle, operation for operation, so both give the same t.
+// Four or eight triangles packed for SIMD (Embree's TriangleM idea), tested with the same
+// watertight algorithm as the scalar intersect_triangle, operation for operation, so both give
+// the same t.
 #pragma once
 
 #include <cstdint>
@@ -15,11 +16,24 @@
 
 namespace lucent {
 
-/// Vertices of four triangles as [vertex][axis][lane]; unused lanes are degenerate (never hit).
-struct alignas(16) Triangle4 {
-    float v[3][3][4];
-    uint32_t prim[4];  ///< Triangle index within its mesh; kInvalidPrim for unused lanes.
+/// Vertices of W triangles (4 or 8) as [vertex][axis][lane]; unused lanes are degenerate (never
+/// hit). Triangle4 is tested with SSE, Triangle8 with AVX where the build has it.
+template <int W>
+struct alignas(4 * W) TrianglePacket {
+    float v[3][3][W];
+    uint32_t prim[W];  ///< Triangle index within its mesh; kInvalidPrim for unused lanes.
 };
+using Triangle4 = TrianglePacket<4>;
+using Triangle8 = TrianglePacket<8>;
+
+/// The packet the meshes' trees use: eight lanes where the build has AVX (chosen by measurement,
+/// bench/run.sh), four with SSE otherwise.
+#if defined(__AVX__)
+inline constexpr int kTriangleLanes = 8;
+#else
+inline constexpr int kTriangleLanes = 4;
+#endif
+using MeshPacket = TrianglePacket<kTriangleLanes>;
 
 /// Per-ray constants of the watertight test: the permutation and shear (Woop et al. 2013).
 struct ShearedRay {
@@ -44,8 +58,9 @@ struct ShearedRay {
 };
 
 /// One lane through the scalar test (which falls back to double precision on a zero edge).
-inline bool intersect_lane(const Triangle4& tri, int i, const Ray& ray, float& t_far, uint32_t* prim,
-                           float* b1, float* b2) {
+template <int W>
+inline bool intersect_lane(const TrianglePacket<W>& tri, int i, const Ray& ray, float& t_far,
+                           uint32_t* prim, float* b1, float* b2) {
     if (tri.prim[i] == kInvalidPrim) return false;
     Point3f p[3];
     for (int k = 0; k < 3; ++k) p[k] = Point3f(tri.v[k][0][i], tri.v[k][1][i], tri.v[k][2][i]);
@@ -58,76 +73,133 @@ inline bool intersect_lane(const Triangle4& tri, int i, const Ray& ray, float& t
     return true;
 }
 
-/// Closest hit among the four triangles with t in (t_min, t_far); lowers t_far and reports the
-/// lane's prim and barycentrics. The zero-edge case falls back to the scalar test, which
-/// recomputes in double precision exactly as intersect_triangle does.
-LUCENT_ALWAYS_INLINE bool intersect(const Triangle4& tri, const ShearedRay& r, const Ray& ray,
-                                    float& t_far, uint32_t* prim, float* b1, float* b2) {
 #if defined(__SSE2__)
-    const __m128 ox = _mm_set1_ps(r.o[r.kx]), oy = _mm_set1_ps(r.o[r.ky]), oz = _mm_set1_ps(r.o[r.kz]);
-    const __m128 sx = _mm_set1_ps(r.sx), sy = _mm_set1_ps(r.sy), sz = _mm_set1_ps(r.sz);
-    auto vertex = [&](int k, __m128& x, __m128& y, __m128& z) {
-        __m128 px = _mm_sub_ps(_mm_load_ps(tri.v[k][r.kx]), ox);
-        __m128 py = _mm_sub_ps(_mm_load_ps(tri.v[k][r.ky]), oy);
-        z = _mm_sub_ps(_mm_load_ps(tri.v[k][r.kz]), oz);
-        x = _mm_sub_ps(px, _mm_mul_ps(sx, z));
-        y = _mm_sub_ps(py, _mm_mul_ps(sy, z));
-    };
-    __m128 ax, ay, az, bx, by, bz, cx, cy, cz;
-    vertex(0, ax, ay, az);
-    vertex(1, bx, by, bz);
-    vertex(2, cx, cy, cz);
-    __m128 u = _mm_sub_ps(_mm_mul_ps(cx, by), _mm_mul_ps(cy, bx));
-    __m128 v = _mm_sub_ps(_mm_mul_ps(ax, cy), _mm_mul_ps(ay, cx));
-    __m128 w = _mm_sub_ps(_mm_mul_ps(bx, ay), _mm_mul_ps(by, ax));
-    const __m128 zero = _mm_setzero_ps();
-    int zero_lanes = _mm_movemask_ps(_mm_or_ps(_mm_or_ps(_mm_cmpeq_ps(u, zero), _mm_cmpeq_ps(v, zero)),
-                                               _mm_cmpeq_ps(w, zero)));
-    __m128 negative = _mm_or_ps(_mm_or_ps(_mm_cmplt_ps(u, zero), _mm_cmplt_ps(v, zero)), _mm_cmplt_ps(w, zero));
-    __m128 positive = _mm_or_ps(_mm_or_ps(_mm_cmpgt_ps(u, zero), _mm_cmpgt_ps(v, zero)), _mm_cmpgt_ps(w, zero));
-    __m128 det = _mm_add_ps(_mm_add_ps(u, v), w);
-    __m128 t_scaled = _mm_add_ps(_mm_add_ps(_mm_mul_ps(u, _mm_mul_ps(sz, az)), _mm_mul_ps(v, _mm_mul_ps(sz, bz))),
-                                 _mm_mul_ps(w, _mm_mul_ps(sz, cz)));
-    // t = t_scaled / det lies in (t_min, t_far): compare with the sign of det folded in.
-    const __m128 sign_mask = _mm_set1_ps(-0.0f);
-    __m128 det_sign = _mm_and_ps(det, sign_mask);
-    __m128 abs_det = _mm_andnot_ps(sign_mask, det);
-    __m128 t_signed = _mm_xor_ps(t_scaled, det_sign);
-    __m128 valid = _mm_andnot_ps(_mm_and_ps(negative, positive), _mm_cmpneq_ps(det, zero));
-    valid = _mm_and_ps(valid, _mm_cmpgt_ps(t_signed, _mm_mul_ps(_mm_set1_ps(r.t_min), abs_det)));
-    valid = _mm_and_ps(valid, _mm_cmplt_ps(t_signed, _mm_mul_ps(_mm_set1_ps(t_far), abs_det)));
-    int mask = _mm_movemask_ps(valid) & ~zero_lanes;
-    bool found = false;
-    if (mask) {
-        __m128 inv_det = _mm_div_ps(_mm_set1_ps(1.0f), det);
-        alignas(16) float t[4], bv[4], bw[4];
-        _mm_store_ps(t, _mm_mul_ps(t_scaled, inv_det));
-        _mm_store_ps(bv, _mm_mul_ps(v, inv_det));
-        _mm_store_ps(bw, _mm_mul_ps(w, inv_det));
-        while (mask) {
-            int i = __builtin_ctz(static_cast<unsigned>(mask));
-            mask &= mask - 1;
-            if (t[i] < t_far) {
-                t_far = t[i];
-                *prim = tri.prim[i];
-                *b1 = bv[i];
-                *b2 = bw[i];
-                found = true;
+/// The few lane operations the test needs, on 4 (SSE) or 8 (AVX) floats. The comparisons are
+/// SSE's (ordered, but not-equal unordered), so that both widths give the same lanes.
+template <int W>
+struct Lanes;
+
+template <>
+struct Lanes<4> {
+    using V = __m128;
+    static V load(const float* p) { return _mm_load_ps(p); }
+    static void store(float* p, V a) { _mm_store_ps(p, a); }
+    static V set1(float x) { return _mm_set1_ps(x); }
+    static V zero() { return _mm_setzero_ps(); }
+    static V add(V a, V b) { return _mm_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm_andnot_ps(a, b); }
+    static V eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
+    static V ne(V a, V b) { return _mm_cmpneq_ps(a, b); }
+    static V lt(V a, V b) { return _mm_cmplt_ps(a, b); }
+    static V gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+    static int mask(V a) { return _mm_movemask_ps(a); }
+};
+
+#if defined(__AVX__)
+template <>
+struct Lanes<8> {
+    using V = __m256;
+    static V load(const float* p) { return _mm256_load_ps(p); }
+    static void store(float* p, V a) { _mm256_store_ps(p, a); }
+    static V set1(float x) { return _mm256_set1_ps(x); }
+    static V zero() { return _mm256_setzero_ps(); }
+    static V add(V a, V b) { return _mm256_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm256_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm256_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm256_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm256_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm256_andnot_ps(a, b); }
+    static V eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+    static V ne(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
+    static V lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+    static V gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
+    static int mask(V a) { return _mm256_movemask_ps(a); }
+};
+#endif
+#endif
+
+/// Closest hit among the packet's triangles with t in (t_min, t_far); lowers t_far and reports
+/// the lane's prim and barycentrics. The zero-edge case falls back to the scalar test, which
+/// recomputes in double precision exactly as intersect_triangle does.
+template <int W>
+LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedRay& r,
+                                    const Ray& ray, float& t_far, uint32_t* prim, float* b1,
+                                    float* b2) {
+#if defined(__SSE2__)
+    if constexpr (W == 4 || kTriangleLanes == 8) {
+        using L = Lanes<W>;
+        using V = typename L::V;
+        const V ox = L::set1(r.o[r.kx]), oy = L::set1(r.o[r.ky]), oz = L::set1(r.o[r.kz]);
+        const V sx = L::set1(r.sx), sy = L::set1(r.sy), sz = L::set1(r.sz);
+        auto vertex = [&](int k, V& x, V& y, V& z) {
+            V px = L::sub(L::load(tri.v[k][r.kx]), ox);
+            V py = L::sub(L::load(tri.v[k][r.ky]), oy);
+            z = L::sub(L::load(tri.v[k][r.kz]), oz);
+            x = L::sub(px, L::mul(sx, z));
+            y = L::sub(py, L::mul(sy, z));
+        };
+        V ax, ay, az, bx, by, bz, cx, cy, cz;
+        vertex(0, ax, ay, az);
+        vertex(1, bx, by, bz);
+        vertex(2, cx, cy, cz);
+        V u = L::sub(L::mul(cx, by), L::mul(cy, bx));
+        V v = L::sub(L::mul(ax, cy), L::mul(ay, cx));
+        V w = L::sub(L::mul(bx, ay), L::mul(by, ax));
+        const V zero = L::zero();
+        int zero_lanes = L::mask(L::bit_or(L::bit_or(L::eq(u, zero), L::eq(v, zero)), L::eq(w, zero)));
+        V negative = L::bit_or(L::bit_or(L::lt(u, zero), L::lt(v, zero)), L::lt(w, zero));
+        V positive = L::bit_or(L::bit_or(L::gt(u, zero), L::gt(v, zero)), L::gt(w, zero));
+        V det = L::add(L::add(u, v), w);
+        V t_scaled = L::add(L::add(L::mul(u, L::mul(sz, az)), L::mul(v, L::mul(sz, bz))),
+                            L::mul(w, L::mul(sz, cz)));
+        // t = t_scaled / det lies in (t_min, t_far): compare with the sign of det folded in.
+        const V sign_mask = L::set1(-0.0f);
+        V det_sign = L::bit_and(det, sign_mask);
+        V abs_det = L::and_not(sign_mask, det);
+        V t_signed = L::bit_xor(t_scaled, det_sign);
+        V valid = L::and_not(L::bit_and(negative, positive), L::ne(det, zero));
+        valid = L::bit_and(valid, L::gt(t_signed, L::mul(L::set1(r.t_min), abs_det)));
+        valid = L::bit_and(valid, L::lt(t_signed, L::mul(L::set1(t_far), abs_det)));
+        int mask = L::mask(valid) & ~zero_lanes;
+        bool found = false;
+        if (mask) {
+            V inv_det = L::div(L::set1(1.0f), det);
+            alignas(32) float t[W], bv[W], bw[W];
+            L::store(t, L::mul(t_scaled, inv_det));
+            L::store(bv, L::mul(v, inv_det));
+            L::store(bw, L::mul(w, inv_det));
+            while (mask) {
+                int i = __builtin_ctz(static_cast<unsigned>(mask));
+                mask &= mask - 1;
+                if (t[i] < t_far) {
+                    t_far = t[i];
+                    *prim = tri.prim[i];
+                    *b1 = bv[i];
+                    *b2 = bw[i];
+                    found = true;
+                }
             }
         }
+        while (zero_lanes) {
+            int i = __builtin_ctz(static_cast<unsigned>(zero_lanes));
+            zero_lanes &= zero_lanes - 1;
+            found |= intersect_lane(tri, i, ray, t_far, prim, b1, b2);
+        }
+        return found;
     }
-    while (zero_lanes) {
-        int i = __builtin_ctz(static_cast<unsigned>(zero_lanes));
-        zero_lanes &= zero_lanes - 1;
-        found |= intersect_lane(tri, i, ray, t_far, prim, b1, b2);
-    }
-    return found;
-#else
+#endif
     bool found = false;
-    for (int i = 0; i < 4; ++i) found |= intersect_lane(tri, i, ray, t_far, prim, b1, b2);
+    for (int i = 0; i < W; ++i) found |= intersect_lane(tri, i, ray, t_far, prim, b1, b2);
     (void)r;
     return found;
-#endif
 }
 
 }  // namespace lucent
