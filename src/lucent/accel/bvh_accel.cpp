@@ -216,7 +216,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
             prims.push_back(BuildPrim(b, t));
         }
         // Two packets a leaf at most: for eight lanes, measured on the bunny against leaves of 8,
-        // 24 and 32 (docs/performance.md), 16 was as fast as any and 10% smaller than 8.
+        // 24 and 32 (lucent-bench), 16 was as fast as any and 10% smaller than 8.
         settings.max_leaf_size = 2 * kTriangleLanes;
         settings.leaf_block = kTriangleLanes;
         std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
