@@ -204,7 +204,8 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
         });
     }
 
-    // Bottom level, meshes: leaves of up to two triangle packets (MeshPacket: 8 lanes with AVX).
+    // Bottom level, meshes: leaves of up to two triangle packets (MeshPacket: 16 lanes with
+    // AVX-512, 8 with AVX).
     m_meshes.resize(shapes.meshes.size());
     for (size_t m = 0; m < shapes.meshes.size(); ++m) {
         const TriangleMesh& mesh = shapes.meshes[m];
@@ -215,13 +216,16 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
             for (int k = 0; k < 3; ++k) b.extend(mesh.vertex(t, k));
             prims.push_back(BuildPrim(b, t));
         }
-        // Two packets a leaf at most: for eight lanes, measured on the bunny against leaves of 8,
-        // 24 and 32 (lucent-bench), 16 was as fast as any and 10% smaller than 8.
+        // Two packets a leaf at most. Measured on the bunny (lucent-bench): with eight lanes, 16
+        // triangles were as fast as 8, 24 or 32, and 10% smaller than 8; with sixteen lanes, 32
+        // were within 3% of 16 and 7% smaller (46 bytes a triangle).
         settings.max_leaf_size = 2 * kTriangleLanes;
         settings.leaf_block = kTriangleLanes;
         std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
         MeshTree& tree = m_meshes[m];
-        tree.packets.reserve(mesh.triangle_count() / (kTriangleLanes - 1) + 1);
+        // Room for packets three quarters full (they are fuller: no regrowth, and what is not
+        // written is never touched).
+        tree.packets.reserve(4 * mesh.triangle_count() / (3 * kTriangleLanes) + 1);
         tree.bvh = collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
             return pack_triangles(mesh, prims, first, count, tree.packets);
         });

@@ -1,9 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
-// with packed triangle leaves (Triangle8 with AVX, Triangle4 without), the spheres, cones and
-// disks one each with Sphere4, Cone4 and Disk4 leaves, and the polygons and moving spheres one
-// with PrimRef leaves; a top-level tree over those instances joins them (up to four are tested
-// one after the other instead). Planes are unbounded and tested on their own.
+// with packed triangle leaves (Triangle16 with AVX-512, Triangle8 with AVX, else Triangle4),
+// the spheres, cones and disks one each with Sphere4, Cone4 and Disk4 leaves, and the polygons
+// and moving spheres one with PrimRef leaves; a top-level tree over those instances joins them
+// (up to four are tested one after the other instead). Planes are unbounded and tested on
+// their own.
 #pragma once
 
 #include <cstdint>
@@ -29,7 +30,7 @@ Bounds3f instance_bounds(const MeshInstance& instance, const Bounds3f& object_bo
 
 /// Bytes the BVH over `primitives` takes while it is built, the largest bottom-level tree
 /// (`largest` primitives, the biggest mesh) being built last. Kept: 64 a primitive, triangle
-/// packets (320 bytes per 8, reserved for one in 7; or 160 per 4, for one in 3), Sphere4 packets
+/// packets (at most 160 bytes per 4, reserved for one in 3 of 4 lanes), Sphere4 packets
 /// (160 bytes per 4, for one in 3) and 256-byte wide nodes. While a
 /// tree is built: its BuildPrims (48) and the binary nodes it touches. Measured: four meshes of
 /// 2 million triangles built one after another add 533 MB to the peak RSS, this estimate 640.

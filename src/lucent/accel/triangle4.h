@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Four or eight triangles packed for SIMD (Embree's TriangleM idea), tested with the same
-// watertight algorithm as the scalar intersect_triangle, operation for operation, so both give
+// Four, eight or sixteen triangles packed for SIMD (Embree's TriangleM idea), tested with the
+// same watertight algorithm as the scalar intersect_triangle, operation for operation, so both give
 // the same t.
 #pragma once
 
@@ -16,8 +16,9 @@
 
 namespace lucent {
 
-/// Vertices of W triangles (4 or 8) as [vertex][axis][lane]; unused lanes are degenerate (never
-/// hit). Triangle4 is tested with SSE, Triangle8 with AVX where the build has it.
+/// Vertices of W triangles (4, 8 or 16) as [vertex][axis][lane]; unused lanes are degenerate
+/// (never hit). Triangle4 is tested with SSE, Triangle8 with AVX and Triangle16 with AVX-512
+/// where the build has them; a wider packet than the build's falls back to the scalar test.
 template <int W>
 struct alignas(4 * W) TrianglePacket {
     float v[3][3][W];
@@ -25,10 +26,14 @@ struct alignas(4 * W) TrianglePacket {
 };
 using Triangle4 = TrianglePacket<4>;
 using Triangle8 = TrianglePacket<8>;
+using Triangle16 = TrianglePacket<16>;
 
-/// The packet the meshes' trees use: eight lanes where the build has AVX (chosen by measurement,
-/// bench/run.sh), four with SSE otherwise.
-#if defined(__AVX__)
+/// The packet the meshes' trees use, the widest the build's instructions test at once: sixteen
+/// lanes with AVX-512, eight with AVX, four with SSE (measured on the bunny and a million
+/// triangles with lucent-bench: each width was faster than the one below; docs/performance.md).
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+inline constexpr int kTriangleLanes = 16;
+#elif defined(__AVX__)
 inline constexpr int kTriangleLanes = 8;
 #else
 inline constexpr int kTriangleLanes = 4;
@@ -74,8 +79,9 @@ inline bool intersect_lane(const TrianglePacket<W>& tri, int i, const Ray& ray, 
 }
 
 #if defined(__SSE2__)
-/// The few lane operations the test needs, on 4 (SSE) or 8 (AVX) floats. The comparisons are
-/// SSE's (ordered, but not-equal unordered), so that both widths give the same lanes.
+/// The few lane operations the test needs, on 4 (SSE), 8 (AVX) or 16 (AVX-512) floats. The
+/// comparisons are SSE's (ordered, but not-equal unordered), so that every width gives the same
+/// lanes; AVX-512's comparison masks are widened to vectors to keep one code for all.
 template <int W>
 struct Lanes;
 
@@ -124,6 +130,30 @@ struct Lanes<8> {
     static int mask(V a) { return _mm256_movemask_ps(a); }
 };
 #endif
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+template <>
+struct Lanes<16> {
+    using V = __m512;
+    static V from(__mmask16 m) { return _mm512_castsi512_ps(_mm512_movm_epi32(m)); }
+    static V load(const float* p) { return _mm512_load_ps(p); }
+    static void store(float* p, V a) { _mm512_store_ps(p, a); }
+    static V set1(float x) { return _mm512_set1_ps(x); }
+    static V zero() { return _mm512_setzero_ps(); }
+    static V add(V a, V b) { return _mm512_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm512_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm512_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm512_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm512_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm512_andnot_ps(a, b); }
+    static V eq(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ)); }
+    static V ne(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ)); }
+    static V lt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_LT_OS)); }
+    static V gt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GT_OS)); }
+    static int mask(V a) { return _mm512_movepi32_mask(_mm512_castps_si512(a)); }
+};
+#endif
 #endif
 
 /// Closest hit among the packet's triangles with t in (t_min, t_far); lowers t_far and reports
@@ -134,7 +164,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
                                     const Ray& ray, float& t_far, uint32_t* prim, float* b1,
                                     float* b2) {
 #if defined(__SSE2__)
-    if constexpr (W == 4 || kTriangleLanes == 8) {
+    if constexpr (W == 4 || kTriangleLanes >= W) {
         using L = Lanes<W>;
         using V = typename L::V;
         const V ox = L::set1(r.o[r.kx]), oy = L::set1(r.o[r.ky]), oz = L::set1(r.o[r.kz]);
@@ -172,7 +202,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
         bool found = false;
         if (mask) {
             V inv_det = L::div(L::set1(1.0f), det);
-            alignas(32) float t[W], bv[W], bw[W];
+            alignas(64) float t[W], bv[W], bw[W];
             L::store(t, L::mul(t_scaled, inv_det));
             L::store(bv, L::mul(v, inv_det));
             L::store(bw, L::mul(w, inv_det));

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
-// The four- and eight-lane triangle packets against the scalar watertight test, lane by lane
-// and bit for bit: random triangles, rays from everywhere, rays through shared edges and
-// vertices of a grid (the zero-edge case that recomputes in double precision), degenerate
-// triangles and packets with unused lanes.
+// The four-, eight- and sixteen-lane triangle packets (in SIMD where the build has the
+// instructions, else lane by lane) against the scalar watertight test, bit for bit: random
+// triangles, rays from everywhere, rays through shared edges and vertices of a grid (the
+// zero-edge case that recomputes in double precision), degenerate triangles and unused lanes.
 #include "lucent/accel/triangle4.h"
 
 #include <gtest/gtest.h>
@@ -98,6 +98,7 @@ void random_triangles() {
 
 TEST(TrianglePacket, FourLanesAgreeWithTheScalarTestBitForBit) { random_triangles<4>(); }
 TEST(TrianglePacket, EightLanesAgreeWithTheScalarTestBitForBit) { random_triangles<8>(); }
+TEST(TrianglePacket, SixteenLanesAgreeWithTheScalarTestBitForBit) { random_triangles<16>(); }
 
 // A grid of unit squares split into triangles, and rays down the grid lines and through its
 // vertices: edge functions are exactly zero there, so the packets take the scalar test's
@@ -113,7 +114,7 @@ void grid_edges() {
             tris.push_back({p00, p11, p01});
         }
     int hits = 0;
-    for (int pass = 0; pass < (W == 8 ? 1 : 2); ++pass) {
+    for (int pass = 0; pass < (W >= 8 ? 1 : 2); ++pass) {
         std::vector<Tri> part(tris.begin() + pass * W, tris.begin() + std::min<size_t>(tris.size(), (pass + 1) * W));
         for (float x : {0.0f, 0.5f, 1.0f, 1.25f, 2.0f})
             for (float y : {0.0f, 0.5f, 1.0f, 1.5f, 2.0f})
@@ -128,6 +129,7 @@ void grid_edges() {
 
 TEST(TrianglePacket, FourLanesTakeTheScalarPathOnSharedEdges) { grid_edges<4>(); }
 TEST(TrianglePacket, EightLanesTakeTheScalarPathOnSharedEdges) { grid_edges<8>(); }
+TEST(TrianglePacket, SixteenLanesTakeTheScalarPathOnSharedEdges) { grid_edges<16>(); }
 
 }  // namespace
 }  // namespace lucent
