@@ -184,7 +184,8 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
         V v = L::sub(L::mul(ax, cy), L::mul(ay, cx));
         V w = L::sub(L::mul(bx, ay), L::mul(by, ax));
         const V zero = L::zero();
-        int zero_lanes = L::mask(L::bit_or(L::bit_or(L::eq(u, zero), L::eq(v, zero)), L::eq(w, zero)));
+        int zero_lanes =
+            L::mask(L::bit_or(L::bit_or(L::eq(u, zero), L::eq(v, zero)), L::eq(w, zero)));
         V negative = L::bit_or(L::bit_or(L::lt(u, zero), L::lt(v, zero)), L::lt(w, zero));
         V positive = L::bit_or(L::bit_or(L::gt(u, zero), L::gt(v, zero)), L::gt(w, zero));
         V det = L::add(L::add(u, v), w);

@@ -115,7 +115,8 @@ void grid_edges() {
         }
     int hits = 0;
     for (int pass = 0; pass < (W >= 8 ? 1 : 2); ++pass) {
-        std::vector<Tri> part(tris.begin() + pass * W, tris.begin() + std::min<size_t>(tris.size(), (pass + 1) * W));
+        std::vector<Tri> part(tris.begin() + pass * W,
+                              tris.begin() + std::min<size_t>(tris.size(), (pass + 1) * W));
         for (float x : {0.0f, 0.5f, 1.0f, 1.25f, 2.0f})
             for (float y : {0.0f, 0.5f, 1.0f, 1.5f, 2.0f})
                 for (Vector3f d : {Vector3f(0, 0, -1), normalize(Vector3f(0.3f, 0.0f, -1)),

@@ -38,7 +38,8 @@ struct ZeroedAllocator {
         size_t bytes = n * sizeof(T);
 #if defined(__linux__)
         if (bytes >= kLarge) {
-            void* p = mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+            void* p =
+                mmap(nullptr, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
             if (p == MAP_FAILED) throw std::bad_alloc();
 #if defined(MADV_HUGEPAGE)
             if (bytes >= kHugePage) madvise(p, bytes, MADV_HUGEPAGE);
@@ -60,9 +61,9 @@ struct ZeroedAllocator {
         std::free(p);
     }
     /// Value-initialisation writes nothing: freshly allocated memory is already zero, and the
-    /// element types that use this allocator are all zeros by default (checked in
-    /// zeroed_allocator_test). Growing a vector after shrinking it would therefore bring back
-    /// old values: these vectors are made at their size and never resized.
+    /// element types that use this allocator hold their default value in all-zero bytes
+    /// (checked in zeroed_allocator_test). Growing a vector after shrinking it would therefore
+    /// bring back old values: these vectors are made at their size and never resized.
     template <typename U>
     void construct(U*) noexcept {}
     template <typename U, typename... Args>

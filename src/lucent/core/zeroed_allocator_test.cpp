@@ -1,11 +1,12 @@
 // SPDX-License-Identifier: MIT
-// The zeroed allocator: the per-pixel types that use it are all zero bits by default, and its
-// vectors come out zero at every size, small (calloc) and large (mmap), even where the memory
-// was used before.
+// The zeroed allocator: all-zero bytes hold the default value of the per-pixel types that use it,
+// and its vectors come out zero at every size, small (calloc) and large (mmap), even where the
+// memory was used before.
 #include "lucent/core/zeroed_allocator.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
 
 #include "lucent/render/distribution.h"
@@ -23,11 +24,29 @@ bool is_zero_bits(const T& value) {
     return true;
 }
 
-TEST(ZeroedAllocator, PixelTypesDefaultToZeroBits) {
-    EXPECT_TRUE(is_zero_bits(PixelSum()));
-    EXPECT_TRUE(is_zero_bits(PixelProgress()));
-    EXPECT_TRUE(is_zero_bits(PixelSpread()));
-    EXPECT_TRUE(is_zero_bits(Color()));
+// An object whose bytes are all zero, as the allocator hands them out.
+template <typename T>
+T zero_bits() {
+    alignas(T) unsigned char bytes[sizeof(T)] = {};
+    T value;
+    std::memcpy(&value, bytes, sizeof(T));
+    return value;
+}
+
+// What the allocator relies on: all-zero bytes hold each type's default value (padding bytes,
+// which a default-constructed object leaves unset, do not matter).
+TEST(ZeroedAllocator, ZeroBitsHoldThePixelTypesDefaults) {
+    EXPECT_TRUE(zero_bits<PixelSum>() == PixelSum());
+    const PixelProgress p = zero_bits<PixelProgress>(), dp;
+    EXPECT_EQ(p.taken, dp.taken);
+    EXPECT_EQ(p.done, dp.done);
+    const PixelSpread s = zero_bits<PixelSpread>(), ds;
+    EXPECT_EQ(s.n, ds.n);
+    EXPECT_EQ(std::signbit(s.mean), std::signbit(ds.mean));
+    EXPECT_EQ(s.mean, ds.mean);
+    EXPECT_EQ(s.m2, ds.m2);
+    const Color c = zero_bits<Color>(), dc;
+    EXPECT_TRUE(c.r == dc.r && c.g == dc.g && c.b == dc.b);
 }
 
 TEST(ZeroedAllocator, VectorsAreZeroAtEverySize) {

@@ -113,7 +113,8 @@ static size_t row_bytes(const Film& film, int bit_depth) {
 static std::vector<unsigned char> encode_rgb(const Film& film, float scale, int bit_depth) {
     const size_t row = row_bytes(film, bit_depth);
     std::vector<unsigned char> rgb(row * film.height());
-    for (int y = 0; y < film.height(); ++y) encode_row(film, y, scale, bit_depth, rgb.data() + row * y);
+    for (int y = 0; y < film.height(); ++y)
+        encode_row(film, y, scale, bit_depth, rgb.data() + row * y);
     return rgb;
 }
 
@@ -206,7 +207,8 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
         packed.insert(packed.end(), pieces[s].begin(), pieces[s].end());
         if (s > 0) {
             const size_t begin = (row + 1) * size_t(s) * strip_rows;
-            const size_t length = std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows)) - begin;
+            const size_t length =
+                std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows)) - begin;
             adler = adler32_combine(adler, adlers[s], static_cast<z_off_t>(length));
         }
     }

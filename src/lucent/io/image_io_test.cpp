@@ -117,7 +117,8 @@ std::string png_samples(const std::string& path, size_t row) {
     for (size_t at = 8; at + 12 <= d.size();) {
         uint32_t n = be32(at);
         std::string type = d.substr(at + 4, 4);
-        EXPECT_EQ(be32(at + 8 + n), uint32_t(crc32(0, reinterpret_cast<const Bytef*>(d.data() + at + 4), n + 4)))
+        EXPECT_EQ(be32(at + 8 + n),
+                  uint32_t(crc32(0, reinterpret_cast<const Bytef*>(d.data() + at + 4), n + 4)))
             << type;
         if (type == "IDAT") idat += d.substr(at + 8, n);
         at += 12 + n;
@@ -133,7 +134,8 @@ std::string png_samples(const std::string& path, size_t row) {
         int filter = raw[y * (row + 1)];
         EXPECT_TRUE(filter == 0 || filter == 2);
         if (filter == 2)
-            for (size_t i = 0; i < row; ++i) cur[i] = char(uint8_t(cur[i]) + uint8_t(out[out.size() - row + i]));
+            for (size_t i = 0; i < row; ++i)
+                cur[i] = char(uint8_t(cur[i]) + uint8_t(out[out.size() - row + i]));
         out += cur;
     }
     return out;
@@ -169,7 +171,8 @@ TEST(ImageIo, PngOfManyStripsDecodesToThePpmCodes) {
         ASSERT_EQ(back.height(), h);
         for (int y = 0; y < h; ++y)
             for (int x = 0; x < w; ++x) {
-                const unsigned char* c = reinterpret_cast<const unsigned char*>(codes.data()) + (size_t(y) * w + x) * 3;
+                const unsigned char* c =
+                    reinterpret_cast<const unsigned char*>(codes.data()) + (size_t(y) * w + x) * 3;
                 ASSERT_EQ(back.at(x, y).r, srgb_to_linear(c[0] / 255.0f));
                 ASSERT_EQ(back.at(x, y).g, srgb_to_linear(c[1] / 255.0f));
                 ASSERT_EQ(back.at(x, y).b, srgb_to_linear(c[2] / 255.0f));

@@ -159,9 +159,9 @@ template <typename TileActive>
 void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const FilterTable& filter,
                        int reach, int batch, int32_t sample_end, SampleFilm& film,
                        ZeroedVector<PixelProgress>& pixels, ZeroedVector<PixelSpread>& spread,
-                       const std::vector<int>& list,
-                       int tiles_x, int threads, std::vector<RayStats>& per_thread,
-                       TileActive&& tile_active, ProgressBar& progress) {
+                       const std::vector<int>& list, int tiles_x, int threads,
+                       std::vector<RayStats>& per_thread, TileActive&& tile_active,
+                       ProgressBar& progress) {
     const int width = film.width(), height = film.height();
     const int tiles = int(list.size());
     std::mutex merge_mutex;
@@ -347,8 +347,8 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
             });
         } else {
             run_filtered_pass(scene, plan, filter, reach, batch, state.sample_end, film,
-                              state.pixels, state.spread, list, tiles_x, threads, per_thread, tile_active,
-                              progress);
+                              state.pixels, state.spread, list, tiles_x, threads, per_thread,
+                              tile_active, progress);
         }
         ++state.passes;
     }
