@@ -13,8 +13,9 @@ calc() { awk "BEGIN { print $1 }"; }
 wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; t1=$(date +%s.%N); calc "$t1 - $t0"; }
 
 printf '%-12s %10s %10s %8s\n' scene lucent_s povray_s speedup
+spd=$(cd "$(dirname "$0")/.." && pwd)/scenes/spd  # these four and their POV-Ray twins ship
 for scene in balls-s4 teapot-s2 mount-s2 tetra-s2; do
-    nff=$shared/scenes/spd/$scene.nff pov=$shared/scenes/spd/pov/$scene.pov
+    nff=$spd/$scene.nff pov=$spd/pov/$scene.pov
     [ -f "$nff" ] || continue
     l=() p=()
     for ((i = 0; i < runs; i++)); do
