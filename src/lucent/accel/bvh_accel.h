@@ -15,7 +15,7 @@
 #include "lucent/accel/cone4.h"
 #include "lucent/accel/disk4.h"
 #include "lucent/accel/sphere4.h"
-#include "lucent/accel/triangle4.h"
+#include "lucent/accel/triangle_packet.h"
 #include "lucent/core/bounds.h"
 
 namespace lucent {

@@ -22,20 +22,27 @@ inline constexpr uint32_t kInvalidPrim = 0xFFFFFFFFu;
 #endif
 
 /// The nearest of the lanes in `mask` whose ts[i] is below t_far, in lane order (the first of
-/// equal ones): lowers t_far and reports its prim. The common end of the packet tests.
-inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
-                         uint32_t* prim) {
-    bool found = false;
+/// equal ones): lowers t_far and returns the lane, or -1 when none is nearer.
+inline int closest_lane(int mask, const float* ts, float& t_far) {
+    int best = -1;
     while (mask) {
         int i = __builtin_ctz(static_cast<unsigned>(mask));
         mask &= mask - 1;
         if (ts[i] < t_far) {
             t_far = ts[i];
-            *prim = prims[i];
-            found = true;
+            best = i;
         }
     }
-    return found;
+    return best;
+}
+
+/// closest_lane, reporting the lane's prim: the common end of the packet tests.
+inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
+                         uint32_t* prim) {
+    int i = closest_lane(mask, ts, t_far);
+    if (i < 0) return false;
+    *prim = prims[i];
+    return true;
 }
 
 #if defined(__SSE2__)

@@ -3,7 +3,7 @@
 // instructions, else lane by lane) against the scalar watertight test, bit for bit: random
 // triangles, rays from everywhere, rays through shared edges and vertices of a grid (the
 // zero-edge case that recomputes in double precision), degenerate triangles and unused lanes.
-#include "lucent/accel/triangle4.h"
+#include "lucent/accel/triangle_packet.h"
 
 #include <gtest/gtest.h>
 

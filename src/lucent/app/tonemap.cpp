@@ -40,7 +40,8 @@ void write_developed_image(const Film& film, const std::string& path,
     if (is_display_path(path)) {
         // Clamping is what the display encoders do to every value, so the clamp operator needs
         // no developed copy of the image: the encoder scales by the exposure as tone_map does.
-        if (settings.op == "clamp") {
+        ToneOperator op;
+        if (parse_tone_operator(settings.op, &op) && op == ToneOperator::Clamp) {
             const float exposure =
                 settings.auto_exposure ? auto_exposure(film, settings.key) : settings.exposure;
             write_image(film, path, exposure, encoding);

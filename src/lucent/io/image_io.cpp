@@ -189,12 +189,15 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
             std::swap(prev, cur);
         }
     });
+    // Strip s holds the filtered bytes [strip_begin(s), strip_begin(s + 1)).
+    auto strip_begin = [&](int s) {
+        return std::min(filtered.size(), (row + 1) * size_t(s) * strip_rows);
+    };
     std::vector<ZeroedVector<unsigned char>> pieces(strips);
     std::vector<uLong> adlers(strips);
     parallel_for(strips, threads, [&](int s, int) {
-        const size_t begin = (row + 1) * size_t(s) * strip_rows;
-        const size_t end = std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows));
-        pieces[s] = deflate_strip(filtered.data(), begin, end, s == strips - 1, &adlers[s]);
+        pieces[s] = deflate_strip(filtered.data(), strip_begin(s), strip_begin(s + 1),
+                                  s == strips - 1, &adlers[s]);
     });
     // The zlib wrapper (RFC 1950): the header zlib writes at this level, the strips, and the
     // Adler-32 of all filtered bytes, combined from the strips'.
@@ -205,12 +208,9 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     uLong adler = adlers[0];
     for (int s = 0; s < strips; ++s) {
         packed.insert(packed.end(), pieces[s].begin(), pieces[s].end());
-        if (s > 0) {
-            const size_t begin = (row + 1) * size_t(s) * strip_rows;
-            const size_t length =
-                std::min(filtered.size(), begin + (row + 1) * size_t(strip_rows)) - begin;
-            adler = adler32_combine(adler, adlers[s], static_cast<z_off_t>(length));
-        }
+        if (s > 0)
+            adler = adler32_combine(adler, adlers[s],
+                                    static_cast<z_off_t>(strip_begin(s + 1) - strip_begin(s)));
     }
     put_u32(packed, static_cast<uint32_t>(adler));
     std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};

@@ -141,12 +141,10 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
     RenderState state(width, height);
     state.passes = r.get<int32_t>();
     state.sample_end = r.get<int32_t>();
-    // The spreads are read for every render; one that is not adaptive drops them.
-    state.spread = ZeroedVector<PixelSpread>(state.pixels.size());
     for (size_t i = 0; i < state.pixels.size(); ++i) {
         PixelSum& s = state.film.at(int(i % width), int(i / width));
         PixelProgress& p = state.pixels[i];
-        PixelSpread& spread = state.spread[i];
+        PixelSpread spread;
         for (int c = 0; c < 3; ++c) s.sum[c] = r.get<Fixed128>();
         s.weight = r.get<Fixed128>();
         p.taken = r.get<int32_t>();
@@ -154,6 +152,11 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
         spread.mean = r.get<double>();
         spread.m2 = r.get<double>();
         p.done = r.get<int32_t>();
+        // Only an adaptive render's checkpoint holds spreads; the others' are all zero.
+        if (spread.n != 0 || spread.mean != 0 || spread.m2 != 0) {
+            if (state.spread.empty()) state.spread = ZeroedVector<PixelSpread>(state.pixels.size());
+            state.spread[i] = spread;
+        }
     }
     return state;
 }

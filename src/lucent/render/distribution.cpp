@@ -311,6 +311,9 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
     auto progress_of = [&](int x, int y) -> PixelProgress& {
         return state.pixels[size_t(y) * width + x];
     };
+    auto spread_of = [&](int x, int y) -> PixelSpread* {
+        return state.spread.empty() ? nullptr : &state.spread[size_t(y) * width + x];
+    };
     auto tile_active = [&](const TileRect& t) {
         for (int y = t.y0; y < t.y1; ++y)
             for (int x = t.x0; x < t.x1; ++x)
@@ -336,9 +339,7 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
                     for (int x = t.x0; x < t.x1; ++x) {
                         PixelSum& a = film.at(x, y);
                         sample_pass(scene, plan, batch, state.sample_end, sampler, x, y,
-                                    progress_of(x, y),
-                                    adaptive ? &state.spread[size_t(y) * width + x] : nullptr,
-                                    local,
+                                    progress_of(x, y), spread_of(x, y), local,
                                     [&](Point2f p, const Color& L) {
                                         add_sample(a, filter, x, y, p, L);
                                     });

@@ -207,16 +207,11 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
             L::store(t, L::mul(t_scaled, inv_det));
             L::store(bv, L::mul(v, inv_det));
             L::store(bw, L::mul(w, inv_det));
-            while (mask) {
-                int i = __builtin_ctz(static_cast<unsigned>(mask));
-                mask &= mask - 1;
-                if (t[i] < t_far) {
-                    t_far = t[i];
-                    *prim = tri.prim[i];
-                    *b1 = bv[i];
-                    *b2 = bw[i];
-                    found = true;
-                }
+            if (int i = closest_lane(mask, t, t_far); i >= 0) {
+                *prim = tri.prim[i];
+                *b1 = bv[i];
+                *b2 = bw[i];
+                found = true;
             }
         }
         while (zero_lanes) {
