@@ -11,6 +11,8 @@
 #include <fmt/format.h>
 
 #include "lucent/core/transform.h"
+#include "lucent/render/distribution.h"
+#include "lucent/scene/camera.h"
 #include "test_scenes.h"
 
 namespace lucent {
@@ -346,6 +348,64 @@ TEST(DistributionImage, SameImageForAnyThreadCount) {
         EXPECT_EQ(one.total(), two.total()) << sampler;
         EXPECT_GT(one.camera, uint64_t(40 * 30 * 4)) << "adaptive refinement added samples";
     }
+}
+
+TEST(DistributionImage, PixelsFinishedAtOnceGiveThePassesImageBitForBit) {
+    // One sample per pixel through the box filter: the render that develops each pixel as soon
+    // as it is sampled (no film of sums) must give render_passes' developed image exactly, on
+    // a scene with reflection, refraction, shadows and an off-centre sample position (sobol).
+    SceneDesc d = camera_scene(48, 32, 50, {0, -4, 1.5f}, {0, 0, 0.5f}, {0, 0, 1}, 1);
+    d.materials.push_back(white_diffuse());
+    MaterialDesc mirror = white_diffuse();
+    mirror.name = "mirror";
+    mirror.reflection = Color(0.6f);
+    d.materials.push_back(mirror);
+    MaterialDesc glass = white_diffuse();
+    glass.name = "glass";
+    glass.diffuse = 0.1f;
+    glass.transmission = Color(0.9f);
+    glass.ior = 1.5f;
+    d.materials.push_back(glass);
+    d.shapes.push_back(ground_plane("mirror"));
+    d.shapes.push_back(sphere_shape({-0.8f, 0, 0.5f}, 0.5f, "glass"));
+    d.shapes.push_back(sphere_shape({0.8f, 0, 0.5f}, 0.4f, "white"));
+    LightDesc light;
+    light.position = Point3f(2, -2, 4);
+    d.lights.push_back(light);
+    for (const char* sampler : {"sobol", "independent"}) {
+        d.settings.sampler = sampler;
+        auto scene = build_scene(d, AccelKind::Bvh);
+        ASSERT_TRUE(DistributionIntegrator::finishes_pixels_at_once(*scene));
+        RenderOptions options;
+        options.threads = 2;
+        RenderState state(scene->camera.width(), scene->camera.height());
+        RayStats passes_rays, direct_rays;
+        ASSERT_TRUE(DistributionIntegrator().render_passes(*scene, state, options, &passes_rays));
+        Film passes = state.film.develop();
+        Film direct = DistributionIntegrator().render_finished_pixels(*scene, options, &direct_rays);
+        EXPECT_EQ(passes.hash(), direct.hash()) << sampler;
+        EXPECT_EQ(passes_rays.total(), direct_rays.total()) << sampler;
+        EXPECT_GT(passes_rays.shadow, 0u);
+        // And the hashes see the pixels: moving the light changes the image.
+        d.lights[0].position = Point3f(-2, -2, 4);
+        auto other = build_scene(d, AccelKind::Bvh);
+        EXPECT_NE(DistributionIntegrator().render_finished_pixels(*other, options, nullptr).hash(),
+                  direct.hash())
+            << sampler;
+        d.lights[0].position = Point3f(2, -2, 4);
+    }
+    // Renders that revisit their pixels, or spread samples over several, keep their sums.
+    auto finishes = [&](auto change) {
+        SceneDesc e = d;
+        change(e);
+        return DistributionIntegrator::finishes_pixels_at_once(*build_scene(e, AccelKind::Bvh));
+    };
+    EXPECT_FALSE(finishes([](SceneDesc& e) { e.settings.spp = 4; }));
+    EXPECT_FALSE(finishes([](SceneDesc& e) { e.settings.filter = "tent"; }));
+    EXPECT_FALSE(finishes([](SceneDesc& e) {
+        e.settings.adaptive_threshold = 0.05f;
+        e.settings.max_spp = 4;
+    }));
 }
 
 }  // namespace

@@ -11,6 +11,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <stdexcept>
 #include <unordered_map>
 
@@ -561,6 +562,7 @@ static int render_one(const RenderArgs& args_in) {
     RayStats rays;
     auto t_render = std::chrono::steady_clock::now();
     bool complete = false, sppm_stopped = false;
+    std::optional<Film> direct;  // the image of a render that finished its pixels at once
     std::string rank_lines;
     if (mpi) {
         options.progress = false;
@@ -593,12 +595,19 @@ static int render_one(const RenderArgs& args_in) {
                 std::fprintf(stderr, "lucent: interrupted after %d of %d sppm iterations: %s "
                                      "holds their image\n",
                              done, scene->settings.spp, args.output.c_str());
+        } else if (args.part.empty() && !args.resume &&
+                   DistributionIntegrator::finishes_pixels_at_once(*scene) && !options.stop()) {
+            // One pass finishes every pixel: straight to the image, without the sums that
+            // only a checkpoint would need (and one pass never stops to write one).
+            direct = DistributionIntegrator().render_finished_pixels(*scene, options, &rays);
+            complete = true;
         } else {
             complete = DistributionIntegrator().render_passes(*scene, state, options, &rays);
         }
     }
     const bool interrupted = (!complete || sppm_stopped) && InterruptGuard::last_requested();
-    Film film = develop(state.film, scene->camera.sensor());
+    Film film = direct ? std::move(*direct) : develop(state.film, scene->camera.sensor());
+    if (direct) expose(scene->camera.sensor(), film);
     t.render = seconds_since(t_render);
     // The debug pass, after the beauty render (which it leaves alone) and before any writing.
     AovBuffer aovs;

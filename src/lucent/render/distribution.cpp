@@ -280,6 +280,48 @@ void DistributionIntegrator::render(const Scene& scene, SampleFilm& film,
     film = std::move(state.film);
 }
 
+bool DistributionIntegrator::finishes_pixels_at_once(const Scene& scene) {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const int batch = pass_samples(plan);
+    const int passes = (plan.max_spp + batch - 1) / batch;
+    return passes == 1 && plan.adaptive_threshold <= 0 &&
+           filter_reach(FilterTable(plan.filter)) == 0;
+}
+
+Film DistributionIntegrator::render_finished_pixels(const Scene& scene,
+                                                    const RenderOptions& options,
+                                                    RayStats* stats) const {
+    const SamplingPlan plan = make_sampling_plan(scene.settings);
+    const FilterTable filter(plan.filter);
+    const int width = scene.camera.width(), height = scene.camera.height();
+    const int tiles_x = (width + kTileSize - 1) / kTileSize;
+    const int tiles = tiles_x * ((height + kTileSize - 1) / kTileSize);
+    const int threads = std::max(1, options.threads);
+    const int batch = pass_samples(plan);
+    Film image(width, height);  // zero pages: the render threads touch them first
+    std::vector<RayStats> per_thread(threads);
+    ProgressBar progress(tiles, options.progress);
+    // The reach == 0 branch of render_passes, with the sums and progress in registers.
+    parallel_for(tiles, threads, [&](int tile, int thread) {
+        RayStats& local = per_thread[thread];
+        Sampler sampler(plan.sampler, plan.spp, plan.seed);
+        TileRect t = tile_rect(tile, tiles_x, width, height);
+        for (int y = t.y0; y < t.y1; ++y)
+            for (int x = t.x0; x < t.x1; ++x) {
+                PixelSum sum;
+                PixelProgress pixel;
+                sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr, local,
+                            [&](Point2f p, const Color& L) { add_sample(sum, filter, x, y, p, L); });
+                image.at(x, y) = sum.value();
+            }
+        progress.tick();
+    });
+    progress.finish();
+    if (stats)
+        for (const RayStats& s : per_thread) stats->add(s);
+    return image;
+}
+
 bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& state,
                                            const RenderOptions& options, RayStats* stats) const {
     const SamplingPlan plan = make_sampling_plan(scene.settings);

@@ -96,6 +96,16 @@ public:
     /// or, between two passes, options.stop() asks to stop; true if those tiles are complete.
     bool render_passes(const Scene& scene, RenderState& state, const RenderOptions& options,
                        RayStats* stats) const;
+    /// True when render_passes would finish each pixel in one go: one pass (one sample per
+    /// pixel, not adaptive) through a filter that stays inside the pixel. Nothing then needs
+    /// a pixel's sums once its samples are in, and render_finished_pixels applies.
+    static bool finishes_pixels_at_once(const Scene& scene);
+    /// For such a scene, the image render_passes and SampleFilm::develop give, bit for bit
+    /// (before the sensor's response), each pixel developed as soon as it is sampled: the 64
+    /// bytes of sums and 8 of progress a pixel are never made. All tiles; options.stop and
+    /// options.tiles are not consulted.
+    Film render_finished_pixels(const Scene& scene, const RenderOptions& options,
+                                RayStats* stats) const;
 };
 
 /// The eye ray of sample `index` of pixel (x, y) and its image position (pixels); the sampler is
