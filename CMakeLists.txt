@@ -81,6 +81,7 @@ add_library(lucent_core STATIC
     src/lucent/geometry/shape_set.cpp
     src/lucent/accel/linear_accel.cpp
     src/lucent/accel/bvh_build.cpp
+    src/lucent/accel/bvh_spatial.cpp
     src/lucent/accel/bvh_accel.cpp
     src/lucent/scene/camera.cpp
     src/lucent/scene/light.cpp
@@ -217,6 +218,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/geometry/disk_test.cpp
         src/lucent/accel/motion_test.cpp
         src/lucent/accel/bvh_accel_test.cpp
+        src/lucent/accel/bvh_spatial_test.cpp
         src/lucent/accel/cone4_test.cpp
         src/lucent/accel/triangle_packet_test.cpp
         src/lucent/accel/disk4_test.cpp

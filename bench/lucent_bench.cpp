@@ -167,7 +167,15 @@ int main(int argc, char** argv) {
     app.add_option("--copies", copies, "Place this many copies of a mesh (distinct triangles)")
         ->check(CLI::Range(1, 1000));
     app.add_option("--threads", threads, "Threads for the multi-threaded figures")->check(CLI::Range(1, 1024));
+    std::string splits_name = "auto";
+    app.add_option("--splits", splits_name,
+                   "Lucent's mesh trees: auto (the default build), object (SAH object splits only) "
+                   "or spatial (spatial splits for every mesh)")
+        ->check(CLI::IsMember({"auto", "object", "spatial"}));
     CLI11_PARSE(app, argc, argv);
+    const BvhSplits splits = splits_name == "object"    ? BvhSplits::Object
+                             : splits_name == "spatial" ? BvhSplits::Spatial
+                                                        : BvhSplits::Auto;
 
     Workload w;
     try {
@@ -187,11 +195,14 @@ int main(int argc, char** argv) {
     for (int r = 0; r < runs; ++r) {
         bvh.reset();
         auto t0 = Clock::now();
-        bvh = std::make_unique<BvhAccel>(w.shapes, threads);
+        bvh = std::make_unique<BvhAccel>(w.shapes, threads, splits);
         t.push_back(seconds(t0));
     }
     build.lucent = median(t);
     bytes.lucent = double(bvh->bytes());
+    if (triangles)
+        std::printf("mesh trees: %s splits, %.3f references a triangle\n", splits_name.c_str(),
+                    double(bvh->triangle_references()) / double(triangles));
 #if defined(LUCENT_WITH_EMBREE)
     std::unique_ptr<EmbreeAccel> embree;
     t.clear();

@@ -294,7 +294,7 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 triangles needs 464 bytes, "
                         "more than --max-memory 400 bytes\n");
     // Four placements with four materials make four meshes: 4 * (3 * 12 + 6 * 4) bytes held,
-    // 8 * 64 + 2 * 64 for the BVH.
+    // 8 * 64 + 2 * 64 for the BVH and 2 * 96 for the spatial splits of the largest mesh: 1072.
     write_file(m_work / "four.yaml",
                "camera: {from: [0, 0, 9], at: [0, 0, 0], resolution: [1, 1]}\n"
                "materials: [{name: a}, {name: b}, {name: c}, {name: d}]\n"
@@ -305,7 +305,7 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
                "  - {type: mesh, file: quad.obj, material: d}\n");
     RunResult bvh = run("render four.yaml -o out.png --max-memory 600");
     EXPECT_EQ(bvh.exit_code, 1);
-    EXPECT_EQ(bvh.err, "four.yaml: error: building the BVH over 8 primitives needs 880 bytes, "
+    EXPECT_EQ(bvh.err, "four.yaml: error: building the BVH over 8 primitives needs 1.0 KiB, "
                        "more than --max-memory 600 bytes\n");
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
     EXPECT_EQ(run("info quad.obj --max-memory 4G").exit_code, 0);

@@ -382,7 +382,8 @@ TEST(DistributionImage, PixelsFinishedAtOnceGiveThePassesImageBitForBit) {
         RayStats passes_rays, direct_rays;
         ASSERT_TRUE(DistributionIntegrator().render_passes(*scene, state, options, &passes_rays));
         Film passes = state.film.develop();
-        Film direct = DistributionIntegrator().render_finished_pixels(*scene, options, &direct_rays);
+        Film direct =
+            DistributionIntegrator().render_finished_pixels(*scene, options, &direct_rays);
         EXPECT_EQ(passes.hash(), direct.hash()) << sampler;
         EXPECT_EQ(passes_rays.total(), direct_rays.total()) << sampler;
         EXPECT_GT(passes_rays.shadow, 0u);

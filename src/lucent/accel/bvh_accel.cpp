@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "lucent/accel/bvh_build.h"
+#include "lucent/accel/bvh_spatial.h"
 #include "lucent/accel/bvh_traverse.h"
 #include "lucent/core/parallel.h"
 
@@ -136,7 +137,7 @@ Bounds3f shape_bounds(const ShapeSet& s, PrimRef ref) {
     return b;
 }
 
-BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
+BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_shapes(shapes) {
     BuildSettings settings;
     settings.threads = threads > 0 ? threads : hardware_threads();
 
@@ -221,7 +222,20 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads) : m_shapes(shapes) {
         // were within 3% of 16 and 7% smaller (46 bytes a triangle).
         settings.max_leaf_size = 2 * kTriangleLanes;
         settings.leaf_block = kTriangleLanes;
-        std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
+        std::vector<BinaryNode> binary;
+        if (splits == BvhSplits::Spatial ||
+            (splits == BvhSplits::Auto && mesh.triangle_count() <= kSpatialSplitTriangles)) {
+            SpatialSettings spatial;
+            binary = build_spatial_bvh(
+                prims, settings, spatial,
+                [&](uint32_t t, const Bounds3f& box, int axis, float pos, Bounds3f* l,
+                    Bounds3f* r) {
+                    split_triangle_bounds(mesh.vertex(t, 0), mesh.vertex(t, 1), mesh.vertex(t, 2),
+                                          box, axis, pos, l, r);
+                });
+        } else {
+            binary = build_binary_bvh(prims, settings);
+        }
         MeshTree& tree = m_meshes[m];
         // Room for packets three quarters full (they are fuller: no regrowth, and what is not
         // written is never touched).
@@ -442,6 +456,14 @@ bool BvhAccel::occluded(const Ray& ray) const {
             if (occluded_instance(m_instances[offset + i], ray, sheared)) return true;
         return false;
     });
+}
+
+size_t BvhAccel::triangle_references() const {
+    size_t n = 0;
+    for (const MeshTree& tree : m_meshes)
+        for (const MeshPacket& p : tree.packets)
+            for (int lane = 0; lane < kTriangleLanes; ++lane) n += p.prim[lane] != kInvalidPrim;
+    return n;
 }
 
 size_t BvhAccel::bytes() const {

@@ -7,6 +7,7 @@
 // their own.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <vector>
 
@@ -28,20 +29,36 @@ Bounds3f shape_bounds(const ShapeSet& shapes, PrimRef ref);
 /// whole motion.
 Bounds3f instance_bounds(const MeshInstance& instance, const Bounds3f& object_bounds);
 
+/// How the meshes' trees split their triangles: object splits only (binned SAH), spatial splits
+/// as well (SBVH: more references, tighter boxes where large triangles overlap small ones), or
+/// spatial splits for meshes of at most kSpatialSplitTriangles triangles.
+enum class BvhSplits { Auto, Object, Spatial };
+
+/// Auto's limit. Measured (docs/performance.md): spatial splits build 5 to 7 times slower
+/// (0.08 s for the bunny, 1.3 s for a million triangles), change rays little on evenly
+/// tessellated meshes and take a mesh with large triangles among small ones from 0.78x to
+/// 1.15x Embree's speed on camera rays.
+inline constexpr uint32_t kSpatialSplitTriangles = 1u << 18;
+
 /// Bytes the BVH over `primitives` takes while it is built, the largest bottom-level tree
 /// (`largest` primitives, the biggest mesh) being built last. Kept: 64 a primitive, triangle
 /// packets (at most 160 bytes per 4, reserved for one in 3 of 4 lanes), Sphere4 packets
 /// (160 bytes per 4, for one in 3) and 256-byte wide nodes. While a
-/// tree is built: its BuildPrims (48) and the binary nodes it touches. Measured: four meshes of
-/// 2 million triangles built one after another add 533 MB to the peak RSS, this estimate 640.
+/// tree is built: its BuildPrims (48) and the binary nodes it touches; with spatial splits (the
+/// default up to kSpatialSplitTriangles) also the references of a node and its children
+/// (measured: 58 to 88 bytes a triangle more at the peak, from the bunny to three of them).
+/// Measured: four meshes of 2 million triangles built one after another add 533 MB to the peak
+/// RSS, this estimate 640.
 inline uint64_t bvh_bytes(uint64_t primitives, uint64_t largest) {
-    return 64 * primitives + 64 * largest;
+    return 64 * primitives + 64 * largest +
+           96 * std::min<uint64_t>(largest, kSpatialSplitTriangles);
 }
 
 class BvhAccel final : public Accel {
 public:
     /// Builds over the shapes, which must outlive the accelerator; threads = 0 uses all cores.
-    explicit BvhAccel(const ShapeSet& shapes, int threads = 0);
+    explicit BvhAccel(const ShapeSet& shapes, int threads = 0,
+                      BvhSplits splits = BvhSplits::Auto);
     bool intersect(const Ray& ray, PrimHit* hit) const override;
     bool occluded(const Ray& ray) const override;
     /// intersect, also adding the nodes visited (interior and leaf, both levels; planes are
@@ -50,6 +67,9 @@ public:
 
     /// Memory of nodes and leaves.
     size_t bytes() const;
+    /// Triangle references in the meshes' leaves: the triangles, and the copies spatial splits
+    /// made.
+    size_t triangle_references() const;
     size_t node_count() const;
 
 private:

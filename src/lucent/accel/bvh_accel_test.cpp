@@ -81,10 +81,18 @@ Vector3f random_direction(std::mt19937& rng, bool axis_parallel) {
     return normalize(Vector3f(g(rng), g(rng), g(rng)));
 }
 
-TEST(BvhAccel, ClosestHitMatchesBruteForce) {
+class BvhSplitsTest : public ::testing::TestWithParam<BvhSplits> {};
+
+INSTANTIATE_TEST_SUITE_P(Splits, BvhSplitsTest,
+                         ::testing::Values(BvhSplits::Object, BvhSplits::Spatial),
+                         [](const auto& info) {
+                             return info.param == BvhSplits::Object ? "Object" : "Spatial";
+                         });
+
+TEST_P(BvhSplitsTest, ClosestHitMatchesBruteForce) {
     std::mt19937 rng(12111);
     ShapeSet shapes = random_shapes(rng, 400);
-    BvhAccel bvh(shapes);
+    BvhAccel bvh(shapes, 0, GetParam());
     LinearAccel brute(shapes);
     std::uniform_real_distribution<float> pos(-14, 14);
     int hits = 0;
@@ -156,7 +164,7 @@ TEST(BvhAccel, RespectsTheRayInterval) {
     }
 }
 
-TEST(BvhAccel, NoRayFallsThroughASharedEdgeOfAMesh) {
+TEST_P(BvhSplitsTest, NoRayFallsThroughASharedEdgeOfAMesh) {
     // A 64 x 64 grid of quads, two triangles each, bent into a bowl so that edges are not
     // axis-aligned; rays aimed exactly at vertices and edge midpoints must all hit.
     const int n = 64;
@@ -174,7 +182,7 @@ TEST(BvhAccel, NoRayFallsThroughASharedEdgeOfAMesh) {
         }
     ShapeSet shapes;
     shapes.add_mesh(grid);
-    BvhAccel bvh(shapes);
+    BvhAccel bvh(shapes, 0, GetParam());
     std::mt19937 rng(5);
     std::uniform_real_distribution<float> spread(-3, 3);
     int misses = 0, rays = 0;
@@ -193,6 +201,55 @@ TEST(BvhAccel, NoRayFallsThroughASharedEdgeOfAMesh) {
             }
         }
     EXPECT_EQ(misses, 0) << "of " << rays << " rays";
+}
+
+// Small triangles with large ones across them (a room's walls around its furniture): the case
+// spatial splits are for. They must split references there, and still find exactly the hits
+// of the scan, on one thread or two (the tree must not depend on the threads either).
+TEST(BvhAccel, SpatialSplitsOfLargeTrianglesMatchBruteForce) {
+    std::mt19937 rng(99);
+    std::uniform_real_distribution<float> pos(-10, 10), small(0.02f, 0.3f);
+    TriangleMesh m;
+    auto add = [&m](const Point3f& a, const Point3f& b, const Point3f& c) {
+        auto base = static_cast<uint32_t>(m.positions.size());
+        m.positions.insert(m.positions.end(), {a, b, c});
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    };
+    for (int i = 0; i < 20000; ++i) {  // over the 16384 that a second thread takes on
+        Point3f c(pos(rng), pos(rng), pos(rng));
+        add(c, c + Vector3f(small(rng), small(rng), 0), c + Vector3f(0, small(rng), small(rng)));
+    }
+    for (int i = 0; i < 40; ++i)
+        add(Point3f(pos(rng), pos(rng), pos(rng)), Point3f(pos(rng), pos(rng), pos(rng)),
+            Point3f(pos(rng), pos(rng), pos(rng)));
+    ShapeSet shapes;
+    shapes.add_mesh(m);
+    BvhAccel object(shapes, 2, BvhSplits::Object), spatial(shapes, 2, BvhSplits::Spatial);
+    BvhAccel spatial_one_thread(shapes, 1, BvhSplits::Spatial);
+    EXPECT_EQ(object.triangle_references(), m.triangle_count());
+    EXPECT_GT(spatial.triangle_references(), m.triangle_count() + m.triangle_count() / 100);
+    // The budget: a quarter more, give or take the binning's rounding at bin edges.
+    EXPECT_LE(spatial.triangle_references(), m.triangle_count() * 13 / 10);
+    EXPECT_EQ(spatial_one_thread.triangle_references(), spatial.triangle_references());
+    EXPECT_EQ(spatial_one_thread.node_count(), spatial.node_count());
+    LinearAccel brute(shapes);
+    std::uniform_real_distribution<float> origin(-14, 14);
+    int hits = 0;
+    for (int i = 0; i < 6000; ++i) {
+        Ray ray{Point3f(origin(rng), origin(rng), origin(rng)), random_direction(rng, i % 5 == 0)};
+        PrimHit a, b, c;
+        bool hb = brute.intersect(ray, &b);
+        ASSERT_EQ(spatial.intersect(ray, &a), hb) << "ray " << i;
+        ASSERT_EQ(spatial_one_thread.intersect(ray, &c), hb) << "ray " << i;
+        EXPECT_EQ(spatial.occluded(ray), hb);
+        if (!hb) continue;
+        ++hits;
+        EXPECT_EQ(a.t, b.t);
+        EXPECT_EQ(a.prim.index, b.prim.index);
+        EXPECT_EQ(c.t, b.t);
+        EXPECT_EQ(c.prim.index, b.prim.index);
+    }
+    EXPECT_GT(hits, 1000);
 }
 
 TEST(BvhAccel, EmptySceneHasNoHits) {

@@ -17,11 +17,6 @@ namespace lucent {
 namespace {
 
 constexpr int kBins = 32;
-// Below this depth the SAH decides; deeper, object-median splits bound the depth by log2(n), so
-// traversal stacks never overflow whatever the input.
-constexpr int kMaxSahDepth = 48;
-// Subtrees with more primitives than this are handed to another thread.
-constexpr uint32_t kParallelThreshold = 16384;
 // Nodes with more primitives than this are binned by all threads together.
 constexpr uint32_t kParallelBinThreshold = 131072;
 

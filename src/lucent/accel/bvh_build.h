@@ -24,6 +24,12 @@ struct alignas(16) BuildPrim {
         : lo{b.min.x, b.min.y, b.min.z, 0}, hi{b.max.x, b.max.y, b.max.z, 0}, id(id_) {}
 };
 
+/// Below this depth the SAH decides; deeper, object-median splits bound the depth by log2(n),
+/// so traversal stacks never overflow whatever the input (both builders).
+inline constexpr int kMaxSahDepth = 48;
+/// Subtrees with more primitives than this are handed to another thread (both builders).
+inline constexpr uint32_t kParallelThreshold = 16384;
+
 struct BuildSettings {
     int max_leaf_size = 4;    ///< Upper bound on primitives per leaf (at most 15 * leaf_block).
     int leaf_block = 1;       ///< Leaves are tested in blocks of this many (4 for Triangle4).

@@ -349,6 +349,8 @@ void apply_resolution(CameraDesc& camera, std::optional<int> width, std::optiona
 AccelKind accel_kind(const std::string& name) {
     if (name == "embree") return AccelKind::Embree;
     if (name == "linear") return AccelKind::Linear;
+    if (name == "bvh-sah") return AccelKind::BvhObjectSplits;
+    if (name == "bvh-spatial") return AccelKind::BvhSpatialSplits;
     return AccelKind::Bvh;
 }
 
@@ -462,7 +464,7 @@ static int render_one(const RenderArgs& args_in) {
     try {
         aov_kinds = parse_aov_list(args.aov);
         bool nodes = std::count(aov_kinds.begin(), aov_kinds.end(), AovKind::BvhNodes) > 0;
-        if (nodes && args.accel != "bvh")
+        if (nodes && args.accel.rfind("bvh", 0) != 0)
             throw std::invalid_argument("--aov bvh_nodes counts the nodes of Lucent's BVH: it "
                                         "needs --accel bvh, not --accel " + args.accel);
     } catch (const std::invalid_argument& e) {

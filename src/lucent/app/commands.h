@@ -25,7 +25,7 @@ struct RenderArgs {
     std::optional<int> width, height, max_depth;
     int threads = 0;  ///< 0: all hardware threads.
     std::string stats_path;
-    std::string accel = "bvh";  ///< bvh, embree or linear (brute force).
+    std::string accel = "bvh";  ///< bvh, bvh-sah, bvh-spatial, embree or linear (brute force).
     std::string nff_colors = "srgb";  ///< --nff-colors: srgb or linear.
     ToneMapArgs tone;  ///< --tonemap, --exposure and the operators' parameters.
     bool quiet = false;

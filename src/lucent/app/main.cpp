@@ -29,9 +29,11 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "Longest ray path, counting the eye ray (default: 8; NFF: 5)")
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--accel", args.accel,
-                    "Ray intersection: bvh (Lucent's, default), embree (Intel Embree 3, the "
+                    "Ray intersection: bvh (Lucent's, default: spatial splits for meshes of up "
+                    "to 262,144 triangles), bvh-sah (object splits only: faster to build), "
+                    "bvh-spatial (spatial splits for every mesh), embree (Intel Embree 3, the "
                     "reference) or linear (test every shape)")
-        ->check(CLI::IsMember({"bvh", "embree", "linear"}));
+        ->check(CLI::IsMember({"bvh", "bvh-sah", "bvh-spatial", "embree", "linear"}));
     cmd->add_option("--spp", args.spp, "Samples per pixel (default: the scene's, else 1)")
         ->check(CLI::Range(1, 1 << 20));
     cmd->add_option("--sampler", args.sampler,

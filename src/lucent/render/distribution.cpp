@@ -311,7 +311,9 @@ Film DistributionIntegrator::render_finished_pixels(const Scene& scene,
                 PixelSum sum;
                 PixelProgress pixel;
                 sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr, local,
-                            [&](Point2f p, const Color& L) { add_sample(sum, filter, x, y, p, L); });
+                            [&](Point2f p, const Color& L) {
+                                add_sample(sum, filter, x, y, p, L);
+                            });
                 image.at(x, y) = sum.value();
             }
         progress.tick();

@@ -927,6 +927,10 @@ std::unique_ptr<Accel> make_accel(const ShapeSet& shapes, AccelKind kind, int th
 #else
             throw Error("this build of Lucent has no Embree backend (LUCENT_WITH_EMBREE=OFF)");
 #endif
+        case AccelKind::BvhObjectSplits:
+            return std::make_unique<BvhAccel>(shapes, threads, BvhSplits::Object);
+        case AccelKind::BvhSpatialSplits:
+            return std::make_unique<BvhAccel>(shapes, threads, BvhSplits::Spatial);
         case AccelKind::Bvh:
         default:
             return std::make_unique<BvhAccel>(shapes, threads);

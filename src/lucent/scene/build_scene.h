@@ -10,7 +10,9 @@
 namespace lucent {
 
 /// Which accelerator traces the rays.
-enum class AccelKind { Bvh, Linear, Embree };
+/// Lucent's BVH (spatial splits for meshes up to kSpatialSplitTriangles), the same with object
+/// splits only or spatial splits for every mesh, the brute-force scan, or Embree 3.
+enum class AccelKind { Bvh, Linear, Embree, BvhObjectSplits, BvhSpatialSplits };
 
 /// The accelerator of the given kind over shapes (threads = 0: all cores, for the build).
 std::unique_ptr<Accel> make_accel(const ShapeSet& shapes, AccelKind kind, int threads = 0);

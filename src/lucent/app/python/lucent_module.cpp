@@ -136,7 +136,7 @@ py::array_t<float> aov(const PyScene& scene, const std::string& name, int thread
     AovKind kind;
     if (!parse_aov_kind(name, &kind))
         throw py::value_error("unknown AOV '" + name + "' (known: " + aov_names() + ")");
-    if (kind == AovKind::BvhNodes && o.accel != "bvh")
+    if (kind == AovKind::BvhNodes && o.accel.rfind("bvh", 0) != 0)
         throw py::value_error("bvh_nodes counts the nodes of Lucent's BVH: it needs accel='bvh'");
     BuiltScene built = build(scene, o);
     Film film(0, 0);
