@@ -306,13 +306,24 @@ inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind
     return found;
 }
 
+// Any hit among packets[offset, offset + count).
 template <typename Packets>
-inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& ray) {
+inline bool packet_leaf_any(const Packets& packets, uint32_t offset, uint32_t count,
+                            const Ray& ray, float t_far) {
+    uint32_t prim;
+    for (uint32_t i = 0; i < count; ++i)
+        if (lucent::intersect(packets[offset + i], ray, t_far, &prim)) return true;
+    return false;
+}
+
+// Any hit in a tree of packets; the leaf that has it goes to *blocked (tree, offset, count).
+template <typename Packets>
+inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& ray,
+                        uint32_t tree, ShadowCache* blocked) {
     return traverse_any(bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-        uint32_t prim;
-        for (uint32_t i = 0; i < count; ++i)
-            if (lucent::intersect(packets[offset + i], ray, t_far, &prim)) return true;
-        return false;
+        if (!packet_leaf_any(packets, offset, count, ray, t_far)) return false;
+        if (blocked) *blocked = ShadowCache{nullptr, tree, offset, count};
+        return true;
     });
 }
 
@@ -366,20 +377,30 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
     return found;
 }
 
-LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared) const {
+LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ray,
+                                                const ShearedRay& sheared,
+                                                ShadowCache* blocked) const {
+    auto remember = [&](uint32_t offset, uint32_t count) {
+        if (blocked) *blocked = ShadowCache{nullptr, instance, offset, count};
+        return true;
+    };
     if (instance == kShapesInstance) {
         return traverse_any(m_shape_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
             PrimHit hit;
             for (uint32_t i = 0; i < count; ++i) {
                 hit.t = t_far;
-                if (m_shapes.intersect(m_shape_refs[offset + i], ray, &hit)) return true;
+                if (m_shapes.intersect(m_shape_refs[offset + i], ray, &hit))
+                    return remember(offset, count);
             }
             return false;
         });
     }
-    if (instance == kSpheresInstance) return packets_any(m_sphere_bvh, m_sphere_packets, ray);
-    if (instance == kConesInstance) return packets_any(m_cone_bvh, m_cone_packets, ray);
-    if (instance == kDisksInstance) return packets_any(m_disk_bvh, m_disk_packets, ray);
+    if (instance == kSpheresInstance)
+        return packets_any(m_sphere_bvh, m_sphere_packets, ray, instance, blocked);
+    if (instance == kConesInstance)
+        return packets_any(m_cone_bvh, m_cone_packets, ray, instance, blocked);
+    if (instance == kDisksInstance)
+        return packets_any(m_disk_bvh, m_disk_packets, ray, instance, blocked);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
     Ray object_ray = to_object(inst, ray);
@@ -390,9 +411,52 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
         for (uint32_t i = 0; i < count; ++i)
             if (lucent::intersect(tree.packets[offset + i], object_sheared, object_ray, t_far, &prim,
                                   &b1, &b2))
-                return true;
+                return remember(offset, count);
         return false;
     });
+}
+
+bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
+                                  const ShearedRay& sheared) const {
+    // Checked against this accelerator's arrays, so that no cache can make it read out of them.
+    auto within = [&c](size_t size) { return size_t(c.offset) + c.count <= size; };
+    PrimHit hit;
+    switch (c.tree) {
+        case kUnboundedTree:
+            hit.t = ray.t_max;
+            return c.offset < m_unbounded.size() && m_shapes.intersect(m_unbounded[c.offset], ray, &hit);
+        case kShapesInstance:
+            if (!within(m_shape_refs.size())) return false;
+            for (uint32_t i = 0; i < c.count; ++i) {
+                hit.t = ray.t_max;
+                if (m_shapes.intersect(m_shape_refs[c.offset + i], ray, &hit)) return true;
+            }
+            return false;
+        case kSpheresInstance:
+            return within(m_sphere_packets.size()) &&
+                   packet_leaf_any(m_sphere_packets, c.offset, c.count, ray, ray.t_max);
+        case kConesInstance:
+            return within(m_cone_packets.size()) &&
+                   packet_leaf_any(m_cone_packets, c.offset, c.count, ray, ray.t_max);
+        case kDisksInstance:
+            return within(m_disk_packets.size()) &&
+                   packet_leaf_any(m_disk_packets, c.offset, c.count, ray, ray.t_max);
+        default:
+            break;
+    }
+    if (c.tree >= m_shapes.instances.size()) return false;
+    const MeshInstance& inst = m_shapes.instances[c.tree];
+    const MeshTree& tree = m_meshes[inst.mesh];
+    if (!within(tree.packets.size())) return false;
+    Ray object_ray = to_object(inst, ray);
+    ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
+    uint32_t prim;
+    float b1, b2, t_far = ray.t_max;
+    for (uint32_t i = 0; i < c.count; ++i)
+        if (lucent::intersect(tree.packets[c.offset + i], object_sheared, object_ray, t_far,
+                              &prim, &b1, &b2))
+            return true;
+    return false;
 }
 
 // Up to this many bottom-level trees are tested one after the other, without the top level:
@@ -439,23 +503,47 @@ bool BvhAccel::intersect_counting(const Ray& ray, PrimHit* hit, uint32_t* nodes)
     return intersect_with<true>(ray, hit, nodes);
 }
 
-bool BvhAccel::occluded(const Ray& ray) const {
+bool BvhAccel::occluded(const Ray& ray) const { return occluded_with(ray, nullptr); }
+
+bool BvhAccel::occluded_cached(const Ray& ray, ShadowCache* cache) const {
+    return occluded_with(ray, cache);
+}
+
+inline bool BvhAccel::occluded_with(const Ray& ray, ShadowCache* cache) const {
     PrimHit hit;
     hit.t = ray.t_max;
-    for (PrimRef ref : m_unbounded)
-        if (m_shapes.intersect(ref, ray, &hit)) return true;
+    for (uint32_t i = 0; i < m_unbounded.size(); ++i)
+        if (m_shapes.intersect(m_unbounded[i], ray, &hit)) {
+            if (cache) *cache = ShadowCache{this, kUnboundedTree, i, 1};
+            return true;
+        }
     if (m_instances.empty()) return false;
     ShearedRay sheared(ray);
+    if (cache && cache->owner == this) {
+        if (cached_leaf_blocks(*cache, ray, sheared)) return true;
+        cache->owner = nullptr;  // the shadow moved on: stop testing that leaf first
+    }
+    ShadowCache blocked;
+    ShadowCache* record = cache ? &blocked : nullptr;
+    bool found = false;
     if (m_instances.size() <= kFewInstances) {
         for (uint32_t instance : m_instances)
-            if (occluded_instance(instance, ray, sheared)) return true;
-        return false;
+            if (occluded_instance(instance, ray, sheared, record)) {
+                found = true;
+                break;
+            }
+    } else {
+        found = traverse_any(m_top, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float) {
+            for (uint32_t i = 0; i < count; ++i)
+                if (occluded_instance(m_instances[offset + i], ray, sheared, record)) return true;
+            return false;
+        });
     }
-    return traverse_any(m_top, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float) {
-        for (uint32_t i = 0; i < count; ++i)
-            if (occluded_instance(m_instances[offset + i], ray, sheared)) return true;
-        return false;
-    });
+    if (found && cache) {
+        *cache = blocked;
+        cache->owner = this;
+    }
+    return found;
 }
 
 size_t BvhAccel::triangle_references() const {

@@ -61,6 +61,7 @@ public:
                       BvhSplits splits = BvhSplits::Auto);
     bool intersect(const Ray& ray, PrimHit* hit) const override;
     bool occluded(const Ray& ray) const override;
+    bool occluded_cached(const Ray& ray, ShadowCache* cache) const override;
     /// intersect, also adding the nodes visited (interior and leaf, both levels; planes are
     /// outside the tree) to *nodes: for the bvh_nodes debug image, off the rendering path.
     bool intersect_counting(const Ray& ray, PrimHit* hit, uint32_t* nodes) const;
@@ -82,6 +83,8 @@ private:
     static constexpr uint32_t kSpheresInstance = 0xFFFFFFFEu;
     static constexpr uint32_t kConesInstance = 0xFFFFFFFDu;
     static constexpr uint32_t kDisksInstance = 0xFFFFFFFCu;
+    /// ShadowCache::tree of a plane (m_unbounded[offset]).
+    static constexpr uint32_t kUnboundedTree = 0xFFFFFFFBu;
 
     bool intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                             PrimHit* hit) const;
@@ -91,7 +94,13 @@ private:
     template <bool kCount>
     bool intersect_instance_with(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                                  PrimHit* hit, uint32_t* nodes) const;
-    bool occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared) const;
+    /// Any hit in one bottom-level tree; the leaf that has it goes to *blocked (if not null).
+    bool occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
+                           ShadowCache* blocked) const;
+    bool occluded_with(const Ray& ray, ShadowCache* cache) const;
+    /// True if the cached leaf blocks the ray (false for a leaf this tree does not have).
+    bool cached_leaf_blocks(const ShadowCache& cache, const Ray& ray,
+                            const ShearedRay& sheared) const;
 
     const ShapeSet& m_shapes;
     WideBvh m_shape_bvh;

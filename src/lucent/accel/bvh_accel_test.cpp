@@ -252,6 +252,47 @@ TEST(BvhAccel, SpatialSplitsOfLargeTrianglesMatchBruteForce) {
     EXPECT_GT(hits, 1000);
 }
 
+// Shadow rays from a slowly moving point towards a light, as from neighbouring pixels: the
+// cache must give exactly the scan's answers, be reused along runs of blocked rays, and be
+// harmless when it is stale, forged or another accelerator's.
+TEST(BvhAccel, ShadowCacheKeepsTheAnswersAndIsReused) {
+    std::mt19937 rng(2024);
+    ShapeSet shapes = random_shapes(rng, 400);
+    BvhAccel bvh(shapes), other(shapes);
+    LinearAccel brute(shapes);
+    std::uniform_real_distribution<float> pos(-12, 12), step(-0.05f, 0.05f);
+    const Point3f light(0, 30, 0);
+    ShadowCache cache;
+    int blocked = 0, reused = 0;
+    for (int walk = 0; walk < 40; ++walk) {
+        Point3f p(pos(rng), pos(rng), pos(rng));
+        for (int i = 0; i < 200; ++i) {
+            p = p + Vector3f(step(rng), step(rng), step(rng));
+            Vector3f d = light - p;
+            float len = length(d);
+            Ray ray{p, d / len, 0, len};
+            ShadowCache before = cache;
+            bool expected = brute.occluded(ray);
+            ASSERT_EQ(bvh.occluded_cached(ray, &cache), expected) << walk << " " << i;
+            if (expected) {
+                ++blocked;
+                EXPECT_EQ(cache.owner, &bvh);
+                reused += before.owner == &bvh && before.tree == cache.tree &&
+                          before.offset == cache.offset;
+            }
+            // Another accelerator's cache is ignored, and a forged one reads nothing out of range.
+            ShadowCache foreign = cache;
+            EXPECT_EQ(other.occluded_cached(ray, &foreign), expected);
+            ShadowCache forged{&bvh, uint32_t(rng() % 8) + 0xFFFFFFF8u, 0xFFFFFF00u, 15};
+            EXPECT_EQ(bvh.occluded_cached(ray, &forged), expected);
+            forged = ShadowCache{&bvh, uint32_t(rng() % 16), 0, 15};
+            EXPECT_EQ(bvh.occluded_cached(ray, &forged), expected);
+        }
+    }
+    EXPECT_GT(blocked, 1000);
+    EXPECT_GT(reused, blocked / 2);
+}
+
 TEST(BvhAccel, EmptySceneHasNoHits) {
     ShapeSet empty;
     BvhAccel bvh(empty);

@@ -15,10 +15,19 @@ namespace {
 // A shadow ray through many glass surfaces stops counting after this many.
 constexpr int kMaxShadowHits = 64;
 
+// Each thread's shadow caches, one for each of the first lights (accel.h's ShadowCache).
+constexpr int kCachedLights = 16;
+thread_local ShadowCache t_shadow_cache[kCachedLights];
+
 // Fraction of the light that reaches the end of the shadow ray: zero behind an opaque
 // occluder, the product of the transmission weights of transparent ones.
-Color transmittance(const Scene& scene, Ray ray) {
-    if (!scene.has_transmissive) return scene.accel->occluded(ray) ? Color(0) : Color(1);
+Color transmittance(const Scene& scene, Ray ray, int light_index) {
+    if (!scene.has_transmissive) {
+        bool blocked = light_index < kCachedLights
+                           ? scene.accel->occluded_cached(ray, &t_shadow_cache[light_index])
+                           : scene.accel->occluded(ray);
+        return blocked ? Color(0) : Color(1);
+    }
     Color through(1);
     for (int i = 0; i < kMaxShadowHits; ++i) {
         SurfaceHit hit;
@@ -48,7 +57,7 @@ Color local_light(const Scene& scene, const SurfaceHit& hit, const Normal3f& n,
         }
         Ray shadow = shadow_ray();
         ++stats.shadow;
-        Color visible = transmittance(scene, shadow);
+        Color visible = transmittance(scene, shadow, light_index);
         if (visible.is_black()) {
             ++stats.shadow_blocked;
             if (observer) observer->shadow(light_index, ls, shadow, true, visible, Color(0));
