@@ -424,7 +424,8 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
     switch (c.tree) {
         case kUnboundedTree:
             hit.t = ray.t_max;
-            return c.offset < m_unbounded.size() && m_shapes.intersect(m_unbounded[c.offset], ray, &hit);
+            return c.offset < m_unbounded.size() &&
+                   m_shapes.intersect(m_unbounded[c.offset], ray, &hit);
         case kShapesInstance:
             if (!within(m_shape_refs.size())) return false;
             for (uint32_t i = 0; i < c.count; ++i) {
