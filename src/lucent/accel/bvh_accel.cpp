@@ -82,6 +82,25 @@ WideBvh build_packet_tree(size_t n, BuildSettings settings, BoundsFn&& bounds, F
 
 }  // namespace
 
+bool has_large_triangles(const TriangleMesh& mesh) {
+    const size_t n = mesh.triangle_count();
+    if (n == 0) return false;
+    std::vector<float> area(n);
+    double total = 0;
+    for (size_t t = 0; t < n; ++t) {
+        Bounds3f b;
+        for (int k = 0; k < 3; ++k) b.extend(mesh.vertex(uint32_t(t), k));
+        area[t] = b.area();
+        total += area[t];
+    }
+    if (!(total > 0)) return false;
+    const size_t top = std::max<size_t>(1, n / 1000);
+    std::nth_element(area.begin(), area.begin() + (n - top), area.end());
+    double largest = 0;
+    for (size_t i = n - top; i < n; ++i) largest += area[i];
+    return largest > kLargeTriangleShare * total;
+}
+
 Bounds3f instance_bounds(const MeshInstance& inst, const Bounds3f& object_bounds) {
     // The box of the transformed corners bounds the transformed mesh. A moving instance's
     // points move on straight lines (its matrices are interpolated entrywise), so the boxes at
@@ -224,7 +243,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         settings.leaf_block = kTriangleLanes;
         std::vector<BinaryNode> binary;
         if (splits == BvhSplits::Spatial ||
-            (splits == BvhSplits::Auto && mesh.triangle_count() <= kSpatialSplitTriangles)) {
+            (splits == BvhSplits::Auto && has_large_triangles(mesh))) {
             SpatialSettings spatial;
             binary = build_spatial_bvh(
                 prims, settings, spatial,

@@ -31,27 +31,30 @@ Bounds3f instance_bounds(const MeshInstance& instance, const Bounds3f& object_bo
 
 /// How the meshes' trees split their triangles: object splits only (binned SAH), spatial splits
 /// as well (SBVH: more references, tighter boxes where large triangles overlap small ones), or
-/// spatial splits for meshes of at most kSpatialSplitTriangles triangles.
+/// (Auto) spatial splits for the meshes that has_large_triangles picks.
 enum class BvhSplits { Auto, Object, Spatial };
 
-/// Auto's limit. Measured (docs/performance.md): spatial splits build 5 to 7 times slower
-/// (0.08 s for the bunny, 1.3 s for a million triangles), change rays little on evenly
-/// tessellated meshes and take a mesh with large triangles among small ones from 0.78x to
-/// 1.15x Embree's speed on camera rays.
-inline constexpr uint32_t kSpatialSplitTriangles = 1u << 18;
+/// Auto's test: whether the largest thousandth of the triangles (at least one) holds more than
+/// kLargeTriangleShare of the surface area of all the triangles' boxes. Measured
+/// (docs/performance.md): spatial splits build 5 to 8 times slower and change rays little on
+/// evenly tessellated meshes (bunny, teapot, suzanne: shares of 0.002 to 0.011), and take a
+/// mesh with large triangles among small ones (the bunny with walls across it: 0.61) from
+/// 0.77x to 1.13x Embree's speed on camera rays.
+inline constexpr float kLargeTriangleShare = 0.05f;
+bool has_large_triangles(const TriangleMesh& mesh);
 
 /// Bytes the BVH over `primitives` takes while it is built, the largest bottom-level tree
 /// (`largest` primitives, the biggest mesh) being built last. Kept: 64 a primitive, triangle
 /// packets (at most 160 bytes per 4, reserved for one in 3 of 4 lanes), Sphere4 packets
 /// (160 bytes per 4, for one in 3) and 256-byte wide nodes. While a
-/// tree is built: its BuildPrims (48) and the binary nodes it touches; with spatial splits (the
-/// default up to kSpatialSplitTriangles) also the references of a node and its children
-/// (measured: 58 to 88 bytes a triangle more at the peak, from the bunny to three of them).
+/// tree is built: its BuildPrims (48) and the binary nodes it touches; with spatial splits (for
+/// meshes with large triangles) also the references of a node and its children (measured: 58
+/// to 88 bytes a triangle more at the peak, from the bunny to three of them), counted for the
+/// largest mesh whichever way it is built.
 /// Measured: four meshes of 2 million triangles built one after another add 533 MB to the peak
 /// RSS, this estimate 640.
 inline uint64_t bvh_bytes(uint64_t primitives, uint64_t largest) {
-    return 64 * primitives + 64 * largest +
-           96 * std::min<uint64_t>(largest, kSpatialSplitTriangles);
+    return 64 * primitives + 64 * largest + 96 * largest;
 }
 
 class BvhAccel final : public Accel {

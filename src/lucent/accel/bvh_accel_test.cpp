@@ -222,9 +222,12 @@ TEST(BvhAccel, SpatialSplitsOfLargeTrianglesMatchBruteForce) {
     for (int i = 0; i < 40; ++i)
         add(Point3f(pos(rng), pos(rng), pos(rng)), Point3f(pos(rng), pos(rng), pos(rng)),
             Point3f(pos(rng), pos(rng), pos(rng)));
+    EXPECT_TRUE(has_large_triangles(m));  // so the default build splits space here
     ShapeSet shapes;
     shapes.add_mesh(m);
     BvhAccel object(shapes, 2, BvhSplits::Object), spatial(shapes, 2, BvhSplits::Spatial);
+    BvhAccel automatic(shapes, 2);
+    EXPECT_EQ(automatic.triangle_references(), spatial.triangle_references());
     BvhAccel spatial_one_thread(shapes, 1, BvhSplits::Spatial);
     EXPECT_EQ(object.triangle_references(), m.triangle_count());
     EXPECT_GT(spatial.triangle_references(), m.triangle_count() + m.triangle_count() / 100);
@@ -291,6 +294,30 @@ TEST(BvhAccel, ShadowCacheKeepsTheAnswersAndIsReused) {
     }
     EXPECT_GT(blocked, 1000);
     EXPECT_GT(reused, blocked / 2);
+}
+
+TEST(BvhAccel, LargeTrianglesAreThoseWithMoreThanTheirShareOfArea) {
+    // A grid of 20,000 equal triangles: the largest thousandth hold a thousandth of the area.
+    TriangleMesh grid;
+    for (int j = 0; j <= 100; ++j)
+        for (int i = 0; i <= 100; ++i)
+            grid.positions.emplace_back(float(i), float(j), 0.1f * float(i % 3));
+    for (uint32_t j = 0; j < 100; ++j)
+        for (uint32_t i = 0; i < 100; ++i) {
+            uint32_t a = j * 101 + i, b = a + 1, c = a + 102, d = a + 101;
+            grid.indices.insert(grid.indices.end(), {a, b, c, a, c, d});
+        }
+    EXPECT_FALSE(has_large_triangles(grid));
+    // Twenty triangles across the whole grid: the largest twenty hold far more than 5%.
+    TriangleMesh walls = grid;
+    for (int k = 0; k < 20; ++k) {
+        auto base = static_cast<uint32_t>(walls.positions.size());
+        walls.positions.insert(walls.positions.end(),
+                               {{0, 0, float(k)}, {100, 0, float(k)}, {0, 100, 5.0f}});
+        walls.indices.insert(walls.indices.end(), {base, base + 1, base + 2});
+    }
+    EXPECT_TRUE(has_large_triangles(walls));
+    EXPECT_FALSE(has_large_triangles(TriangleMesh{}));
 }
 
 TEST(BvhAccel, EmptySceneHasNoHits) {

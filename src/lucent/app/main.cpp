@@ -29,8 +29,8 @@ void add_image_options(CLI::App* cmd, lucent::RenderArgs& args) {
                     "Longest ray path, counting the eye ray (default: 8; NFF: 5)")
         ->check(CLI::Range(1, 1000));
     cmd->add_option("--accel", args.accel,
-                    "Ray intersection: bvh (Lucent's, default: spatial splits for meshes of up "
-                    "to 262,144 triangles), bvh-sah (object splits only: faster to build), "
+                    "Ray intersection: bvh (Lucent's, default: spatial splits for meshes whose "
+                    "largest triangles cross many small ones), bvh-sah (object splits only), "
                     "bvh-spatial (spatial splits for every mesh), embree (Intel Embree 3, the "
                     "reference) or linear (test every shape)")
         ->check(CLI::IsMember({"bvh", "bvh-sah", "bvh-spatial", "embree", "linear"}));

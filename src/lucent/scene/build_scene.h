@@ -10,7 +10,7 @@
 namespace lucent {
 
 /// Which accelerator traces the rays.
-/// Lucent's BVH (spatial splits for meshes up to kSpatialSplitTriangles), the same with object
+/// Lucent's BVH (spatial splits for meshes with large triangles), the same with object
 /// splits only or spatial splits for every mesh, the brute-force scan, or Embree 3.
 enum class AccelKind { Bvh, Linear, Embree, BvhObjectSplits, BvhSpatialSplits };
 
