@@ -2,6 +2,9 @@
 // Whole-file reads, extension checks, and writes by temporary file and rename.
 #include "lucent/io/file_io.h"
 
+#include <fcntl.h>
+#include <sys/mman.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -47,6 +50,35 @@ std::string read_text_file(const std::string& path) {
     }
     if (in.bad()) throw Error(SourceLoc{path, 0, 0}, "read error");
     return text;
+}
+
+FileText::FileText(const std::string& path) {
+    std::error_code ec;
+    if (fs::is_directory(path, ec))
+        throw Error(SourceLoc{path, 0, 0}, "is a directory, not a scene file");
+    int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
+    if (fd < 0)
+        throw Error(SourceLoc{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));
+    struct stat st {};
+    if (::fstat(fd, &st) == 0 && S_ISREG(st.st_mode) && st.st_size > 0) {
+        // Populated at once: the kernel maps the cached pages in one pass instead of a fault
+        // each.
+        void* p = ::mmap(nullptr, size_t(st.st_size), PROT_READ, MAP_PRIVATE | MAP_POPULATE, fd, 0);
+        if (p != MAP_FAILED) {
+            m_map = p;
+            m_mapped = size_t(st.st_size);
+            m_view = std::string_view(static_cast<const char*>(p), m_mapped);
+        }
+    }
+    ::close(fd);
+    if (!m_map) {
+        m_read = read_text_file(path);
+        m_view = m_read;
+    }
+}
+
+FileText::~FileText() {
+    if (m_map) ::munmap(m_map, m_mapped);
 }
 
 std::string lower_extension(const std::string& path) {

@@ -18,8 +18,14 @@ TriangleMesh read_any_mesh(const std::string& path, std::vector<std::string>* wa
 /// True for the extensions read_any_mesh accepts.
 bool is_any_mesh_file(const std::string& path);
 
+/// How read_mesh parses an OBJ: Auto reads files of triangles without materials in chunks on
+/// all cores (tinyobjloader's callback parser) and the others with tinyobjloader's LoadObj;
+/// the other two force one (Chunks only for such files), for tests and benchmarks.
+enum class ObjParser { Auto, Chunks, LoadObj };
+
 /// Reads an OBJ file into one mesh: polygons are triangulated, normals and uvs kept when every
 /// face has them. Throws Error naming the file on bad input (bad indices, non-finite numbers).
-TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnings = nullptr);
+TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnings = nullptr,
+                       ObjParser parser = ObjParser::Auto);
 
 }  // namespace lucent

@@ -3,11 +3,13 @@
 // tabs), each v, vt, vn and f line read in full, face indices resolved as OBJ defines them.
 #include "lucent/io/obj_check.h"
 
+#include <algorithm>
 #include <vector>
 
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/parallel.h"
 #include "lucent/io/number_words.h"
 
 namespace lucent {
@@ -25,11 +27,60 @@ std::vector<std::string_view> split(std::string_view line) {
     return words;
 }
 
+// A relative (negative) index that reaches before its chunk: whether the vertices before the
+// chunk are enough is known only once the chunks before are counted.
+struct Pending {
+    int line;          ///< In the chunk, from 1.
+    int kind;          ///< 0 position, 1 uv, 2 normal
+    int64_t value;     ///< The index, below zero.
+    uint64_t so_far;   ///< Of its kind, in the chunk above the line.
+};
+
+struct Largest {
+    uint64_t index = 0;
+    int line = 0;
+};
+
+/// What checking one chunk of lines found: its counts, lines, largest positive indices, the
+/// relative indices left to check, and the first error (its line in the chunk, 0 if none).
+struct ChunkCheck {
+    ObjCounts counts;
+    int lines = 0;
+    Largest largest[3];
+    std::vector<Pending> pending;
+    int error_line = 0;
+    std::string error;
+};
+
 class ObjChecker {
 public:
     ObjChecker(std::string_view text, const std::string& path) : m_text(text), m_path(path) {}
 
-    ObjCounts run() {
+    /// Checks the chunk's lines on their own; stops at the first error, which it records.
+    ChunkCheck check_chunk() {
+        ChunkCheck out;
+        try {
+            read_lines();
+        } catch (const Error& e) {
+            out.error_line = e.loc().line;
+            out.error = e.message();
+        }
+        out.counts = m_counts;
+        out.lines = m_line;
+        for (int k = 0; k < 3; ++k) out.largest[k] = m_largest[k];
+        out.pending = std::move(m_pending);
+        return out;
+    }
+
+    static constexpr const char* kNames[3] = {"vertex", "uv (vt)", "normal (vn)"};
+    static constexpr const char* kPlurals[3] = {"vertices", "uvs (vt)", "normals (vn)"};
+
+    static std::string count_of(uint64_t n, int kind) {
+        return n == 1 ? fmt::format("1 {}", kNames[kind]) : fmt::format("{} {}", n, kPlurals[kind]);
+    }
+
+private:
+    void read_lines() {
         size_t pos = 0;
         while (pos < m_text.size()) {
             size_t end = m_text.find_first_of("\r\n", pos);
@@ -42,23 +93,6 @@ public:
             line = line.substr(0, line.find('\0'));
             check_line(line);
         }
-        // Positive indices may refer forward; they are checked against the whole file's counts.
-        const uint64_t totals[3] = {m_counts.positions, m_counts.uvs, m_counts.normals};
-        for (int kind = 0; kind < 3; ++kind)
-            if (m_largest[kind].index > totals[kind])
-                throw Error(SourceLoc{m_path, m_largest[kind].line, 0},
-                            fmt::format("face refers to {} {}, but the file has {}",
-                                        kNames[kind], m_largest[kind].index,
-                                        count_of(totals[kind], kind)));
-        return m_counts;
-    }
-
-private:
-    static constexpr const char* kNames[3] = {"vertex", "uv (vt)", "normal (vn)"};
-    static constexpr const char* kPlurals[3] = {"vertices", "uvs (vt)", "normals (vn)"};
-
-    static std::string count_of(uint64_t n, int kind) {
-        return n == 1 ? fmt::format("1 {}", kNames[kind]) : fmt::format("{} {}", n, kPlurals[kind]);
     }
 
     [[noreturn]] void fail(const std::string& message) const {
@@ -81,6 +115,8 @@ private:
             ++m_counts.normals;
         } else if (key == "f") {
             face(words);
+        } else if (key == "usemtl" || key == "mtllib") {
+            m_counts.materials = true;
         }
     }
 
@@ -136,31 +172,81 @@ private:
         if (value == 0)
             fail(fmt::format("face refers to {} 0, but OBJ counts from 1", kNames[kind]));
         if (value < 0) {
-            // Relative: -1 is the latest one defined above this line.
+            // Relative: -1 is the latest one defined above this line. One that reaches above
+            // the chunk waits for the counts of the chunks before.
             if (uint64_t(-(value + 1)) >= so_far[kind])
-                fail(fmt::format("face refers to {} {}, but only {} come before this line",
-                                 kNames[kind], value, count_of(so_far[kind], kind)));
+                m_pending.push_back(Pending{m_line, kind, value, so_far[kind]});
             return;
         }
         if (uint64_t(value) > m_largest[kind].index) m_largest[kind] = {uint64_t(value), m_line};
     }
-
-    struct Largest {
-        uint64_t index = 0;
-        int line = 0;
-    };
 
     std::string_view m_text;
     const std::string& m_path;
     int m_line = 0;
     ObjCounts m_counts;
     Largest m_largest[3];  ///< The largest positive index of each kind, and where it is.
+    std::vector<Pending> m_pending;
 };
 
 }  // namespace
 
-ObjCounts check_obj(std::string_view text, const std::string& path) {
-    return ObjChecker(text, path).run();
+std::vector<std::string_view> obj_line_chunks(std::string_view text, int parts) {
+    std::vector<std::string_view> chunks;
+    size_t begin = 0;
+    for (int i = 1; i < parts && begin < text.size(); ++i) {
+        size_t cut = text.find('\n', std::max(begin, text.size() / size_t(parts) * size_t(i)));
+        if (cut == std::string_view::npos) break;
+        chunks.push_back(text.substr(begin, cut + 1 - begin));
+        begin = cut + 1;
+    }
+    if (begin < text.size()) chunks.push_back(text.substr(begin));
+    return chunks;
+}
+
+ObjCounts check_obj(std::string_view text, const std::string& path, int parts) {
+    // Chunks of lines checked on all cores, then joined in file order: the first error of the
+    // file is the first of the first chunk that has one, its line counted from the file's start.
+    if (parts <= 0) parts = text.size() > (1 << 20) ? kObjChunks : 1;
+    std::vector<std::string_view> chunks = obj_line_chunks(text, parts);
+    std::vector<ChunkCheck> checked(chunks.size());
+    parallel_for(int(chunks.size()), hardware_threads(), [&](int i, int) {
+        checked[size_t(i)] = ObjChecker(chunks[size_t(i)], path).check_chunk();
+    });
+    ObjCounts total;
+    Largest largest[3];
+    int line_base = 0;
+    for (const ChunkCheck& c : checked) {
+        const uint64_t before[3] = {total.positions, total.uvs, total.normals};
+        for (const Pending& p : c.pending) {
+            uint64_t so_far = before[p.kind] + p.so_far;
+            if (uint64_t(-(p.value + 1)) >= so_far)
+                throw Error(SourceLoc{path, line_base + p.line, 0},
+                            fmt::format("face refers to {} {}, but only {} come before this line",
+                                        ObjChecker::kNames[p.kind], p.value,
+                                        ObjChecker::count_of(so_far, p.kind)));
+        }
+        if (c.error_line > 0) throw Error(SourceLoc{path, line_base + c.error_line, 0}, c.error);
+        for (int k = 0; k < 3; ++k)
+            if (c.largest[k].index > largest[k].index)
+                largest[k] = Largest{c.largest[k].index, line_base + c.largest[k].line};
+        total.positions += c.counts.positions;
+        total.uvs += c.counts.uvs;
+        total.normals += c.counts.normals;
+        total.corners += c.counts.corners;
+        total.triangles += c.counts.triangles;
+        total.materials = total.materials || c.counts.materials;
+        line_base += c.lines;
+    }
+    // Positive indices may refer forward; they are checked against the whole file's counts.
+    const uint64_t totals[3] = {total.positions, total.uvs, total.normals};
+    for (int kind = 0; kind < 3; ++kind)
+        if (largest[kind].index > totals[kind])
+            throw Error(SourceLoc{path, largest[kind].line, 0},
+                        fmt::format("face refers to {} {}, but the file has {}",
+                                    ObjChecker::kNames[kind], largest[kind].index,
+                                    ObjChecker::count_of(totals[kind], kind)));
+    return total;
 }
 
 }  // namespace lucent

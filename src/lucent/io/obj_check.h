@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace lucent {
 
@@ -13,12 +14,22 @@ struct ObjCounts {
     uint64_t positions = 0, uvs = 0, normals = 0;
     uint64_t corners = 0;    ///< Vertex references of all faces.
     uint64_t triangles = 0;  ///< Triangles the faces make (n - 2 for a face of n corners).
+    bool materials = false;  ///< A usemtl or mtllib line.
 };
 
 /// Checks every number of the v, vt, vn and f lines, which tinyobjloader would otherwise turn
 /// into 0 (a word, a missing number) or infinity (1e999), or accept out of range (an index past
 /// the vertices): coordinates must be finite floats, face indices must name defined vertices,
 /// uvs and normals. Throws Error at the offending line; `path` names the file in errors.
-ObjCounts check_obj(std::string_view text, const std::string& path);
+/// Files over a MiB are checked in kObjChunks chunks of lines on all cores, with the same
+/// result; parts > 0 asks for that many chunks whatever the size (for tests).
+ObjCounts check_obj(std::string_view text, const std::string& path, int parts = 0);
+
+/// Chunks of whole lines that check_obj and the OBJ parser split a large file into.
+inline constexpr int kObjChunks = 8;
+
+/// The text split into about `parts` chunks of whole lines, each ending after a \n (a \r\n
+/// pair stays together; a file without \n is one chunk).
+std::vector<std::string_view> obj_line_chunks(std::string_view text, int parts);
 
 }  // namespace lucent

@@ -6,6 +6,9 @@
 #include <gtest/gtest.h>
 
 #include <string>
+#include <vector>
+
+#include <fmt/format.h>
 
 #include "lucent/core/error.h"
 #include "test_helpers.h"
@@ -95,6 +98,65 @@ TEST(ObjCheck, MalformedFaceCornersAreErrors) {
     EXPECT_EQ(slashes.message(), "'3/1/1/1' is not a face corner (v/vt/vn)");
     Error short_face = obj_error(kTriangle + "f 1 2\n");
     EXPECT_EQ(short_face.message(), "a face needs at least 3 vertices, got 2");
+}
+
+// A file of strips of triangles that refer back with negative indices (some reaching many
+// chunks back), with uvs, normals, comments, CRLF and CR line ends.
+std::string strip_file(int strips) {
+    std::string t = "# strips\r\n";
+    for (int s = 0; s < strips; ++s) {
+        for (int i = 0; i < 4; ++i) t += fmt::format("v {} {} 0\n", s, i);
+        t += "vt 0 0\rvn 0 0 1\r\n";
+        t += "f -4/-1/-1 -3/-1/-1 -2/-1/-1\n";
+        t += "f " + std::to_string(4 * s + 1) + " -2 -1 # positive and negative\n";
+        if (s > 0 && s % 7 == 0) t += "f -1 -5 -9\n";  // into the strips before
+    }
+    return t;
+}
+
+std::string check_result(const std::string& text, int parts) {
+    try {
+        ObjCounts c = check_obj(text, "m.obj", parts);
+        return fmt::format("{} {} {} {} {} {}", c.positions, c.uvs, c.normals, c.corners,
+                           c.triangles, c.materials);
+    } catch (const Error& e) {
+        return e.what();
+    }
+}
+
+TEST(ObjCheck, ChunksGiveTheOneChunkCountsAndFirstError) {
+    // Chunked checking joins the chunks' counts, lines and relative indices: every split of a
+    // file must give what the single pass gives, valid or not, wherever the error lies.
+    std::string valid = strip_file(60);
+    std::vector<std::string> files = {valid};
+    auto lines_of = [](const std::string& t) {
+        std::vector<size_t> starts{0};
+        for (size_t i = 0; i < t.size(); ++i)
+            if (t[i] == '\n') starts.push_back(i + 1);
+        return starts;
+    };
+    std::vector<size_t> starts = lines_of(valid);
+    for (size_t at : {size_t(5), starts.size() / 3, starts.size() / 2, starts.size() - 3}) {
+        std::string t = valid;
+        files.push_back(t.insert(starts[at], "v 1 x 2\n"));         // a word for a number
+        t = valid;
+        files.push_back(t.insert(starts[at], "f -1 -2 -99999\n"));  // before the file's start
+        t = valid;
+        files.push_back(t.insert(starts[at], "f 1 2 99999\n"));     // past the file's end
+        t = valid;
+        files.push_back(t.insert(starts[at], "usemtl red\n"));
+    }
+    files.push_back("v 0 0 0\rv 1 0 0\rv 0 1 0\rf 1 2 3\r");  // no \n: one chunk
+    for (const std::string& f : files) {
+        std::string one = check_result(f, 1);
+        for (int parts : {2, 3, 8, 13, 50}) EXPECT_EQ(check_result(f, parts), one) << parts;
+    }
+    EXPECT_EQ(check_result(files[2], 8),
+              "m.obj:6: face refers to vertex -99999, but only 4 vertices come before this line");
+    // Half-way down, a later chunk finds it: its line is still counted from the file's start.
+    std::string late = check_result(files[10], 8);
+    EXPECT_NE(late.find("face refers to vertex -99999, but only"), std::string::npos) << late;
+    EXPECT_GT(std::stoi(late.substr(late.find(':') + 1)), 150) << late;
 }
 
 }  // namespace
