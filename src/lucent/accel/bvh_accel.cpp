@@ -55,24 +55,34 @@ NodeRef pack_triangles(const TriangleMesh& mesh, const BuildPrims& prims, uint32
     return make_leaf_ref(offset, static_cast<uint32_t>(packets.size()) - offset);
 }
 
-// A bottom-level tree over n primitives of one kind in SIMD packets: leaves of up to 8 (two
-// packets of 4). fill(packet, lane, index) writes primitive `index` into a lane, or with index -1
+// Lanes of a packet type: its kLanes, else four (Cone4, Disk4).
+template <typename Packet>
+constexpr int lanes_of() {
+    if constexpr (requires { Packet::kLanes; })
+        return Packet::kLanes;
+    else
+        return 4;
+}
+
+// A bottom-level tree over n primitives of one kind in SIMD packets: leaves of up to two
+// packets. fill(packet, lane, index) writes primitive `index` into a lane, or with index -1
 // marks the lane unused.
 template <typename Packet, typename BoundsFn, typename FillFn>
 WideBvh build_packet_tree(size_t n, BuildSettings settings, BoundsFn&& bounds, FillFn&& fill,
                           std::vector<Packet, HugePageAllocator<Packet>>& packets) {
+    constexpr int kLanes = lanes_of<Packet>();
     BuildPrims prims;
     prims.reserve(n);
     for (uint32_t i = 0; i < n; ++i) prims.push_back(BuildPrim(bounds(i), i));
-    settings.max_leaf_size = 8;
-    settings.leaf_block = 4;
+    settings.max_leaf_size = 2 * kLanes;
+    settings.leaf_block = kLanes;
     std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
-    packets.reserve(n / 3 + 1);
+    packets.reserve(4 * n / (3 * kLanes) + 1);
     return collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
         auto offset = static_cast<uint32_t>(packets.size());
-        for (uint32_t i = 0; i < count; i += 4) {
+        for (uint32_t i = 0; i < count; i += kLanes) {
             Packet block;
-            for (int lane = 0; lane < 4; ++lane)
+            for (int lane = 0; lane < kLanes; ++lane)
                 fill(block, lane, i + lane < count ? int64_t(prims[first + i + lane].id) : -1);
             packets.push_back(block);
         }
@@ -161,12 +171,12 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     settings.threads = threads > 0 ? threads : hardware_threads();
 
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    // Bottom level, spheres: Sphere4 leaves of up to 8 spheres (two blocks).
+    // Bottom level, spheres: leaves of up to two SpherePackets (Sphere8 with AVX).
     if (!shapes.spheres.empty()) {
         m_sphere_bvh = build_packet_tree(
             shapes.spheres.size(), settings,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)); },
-            [&](Sphere4& block, int lane, int64_t index) {
+            [&](SpherePacket& block, int lane, int64_t index) {
                 bool used = index >= 0;
                 const Sphere& sp = shapes.spheres[used ? index : 0];
                 for (int k = 0; k < 3; ++k) block.c[k][lane] = used ? sp.center[k] : nan;
@@ -576,7 +586,7 @@ size_t BvhAccel::triangle_references() const {
 
 size_t BvhAccel::bytes() const {
     size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
-               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(Sphere4) +
+               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(SpherePacket) +
                m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
                m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(MeshPacket);

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
 // with packed triangle leaves (Triangle16 with AVX-512, Triangle8 with AVX, else Triangle4),
-// the spheres, cones and disks one each with Sphere4, Cone4 and Disk4 leaves, and the polygons
+// the spheres, cones and disks one each with Sphere8 (Sphere4 without AVX), Cone4 and Disk4
+// leaves, and the polygons
 // and moving spheres one with PrimRef leaves; a top-level tree over those instances joins them
 // (up to four are tested one after the other instead). Planes are unbounded and tested on
 // their own.
@@ -15,7 +16,7 @@
 #include "lucent/accel/bvh_node.h"
 #include "lucent/accel/cone4.h"
 #include "lucent/accel/disk4.h"
-#include "lucent/accel/sphere4.h"
+#include "lucent/accel/sphere_packet.h"
 #include "lucent/accel/triangle_packet.h"
 #include "lucent/core/bounds.h"
 
@@ -45,8 +46,8 @@ bool has_large_triangles(const TriangleMesh& mesh);
 
 /// Bytes the BVH over `primitives` takes while it is built, the largest bottom-level tree
 /// (`largest` primitives, the biggest mesh) being built last. Kept: 64 a primitive, triangle
-/// packets (at most 160 bytes per 4, reserved for one in 3 of 4 lanes), Sphere4 packets
-/// (160 bytes per 4, for one in 3) and 256-byte wide nodes. While a
+/// packets (at most 160 bytes per 4, reserved for one in 3 of 4 lanes), sphere packets
+/// (160 bytes per 4 or per 8, for one in 3) and 256-byte wide nodes. While a
 /// tree is built: its BuildPrims (48) and the binary nodes it touches; with spatial splits (for
 /// meshes with large triangles) also the references of a node and its children (measured: 58
 /// to 88 bytes a triangle more at the peak, from the bunny to three of them), counted for the
@@ -109,7 +110,7 @@ private:
     WideBvh m_shape_bvh;
     std::vector<PrimRef> m_shape_refs;
     WideBvh m_sphere_bvh;
-    std::vector<Sphere4, HugePageAllocator<Sphere4>> m_sphere_packets;
+    std::vector<SpherePacket, HugePageAllocator<SpherePacket>> m_sphere_packets;
     WideBvh m_cone_bvh;
     std::vector<Cone4, HugePageAllocator<Cone4>> m_cone_packets;
     WideBvh m_disk_bvh;

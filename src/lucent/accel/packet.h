@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// What the four-lane packet tests (Triangle4, Sphere4, Cone4, Disk4) share: the marker of an
+// What the packet tests (triangle and sphere packets, Cone4, Disk4) share: the marker of an
 // unused lane, the closest-lane pick at their end, and SSE loads and dot products summed in the
 // scalar code's order, so that every lane's result is the scalar test's to the bit.
 #pragma once

@@ -1,0 +1,64 @@
+// SPDX-License-Identifier: MIT
+// Sphere4 and Sphere8 against the scalar sphere test, bit for bit: the same t and the same
+// sphere for rays from outside, from inside, grazing and missing, with unused lanes.
+#include "lucent/accel/sphere_packet.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <random>
+
+namespace lucent {
+namespace {
+
+template <typename Packet>
+void check_against_scalar(uint32_t seed) {
+    constexpr int W = Packet::kLanes;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-3, 3), radius(0.05f, 1.5f), u(0, 1);
+    std::normal_distribution<float> g;
+    int hits = 0, inside = 0;
+    for (int n = 0; n < 3000; ++n) {
+        Packet s{};
+        for (int i = 0; i < W; ++i) {
+            bool used = (n + i) % 7 != 3;  // some lanes unused, as in a leaf's last packet
+            for (int k = 0; k < 3; ++k)
+                s.c[k][i] = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
+            s.r[i] = used ? radius(rng) : 0;
+            s.prim[i] = used ? uint32_t(100 + i) : kInvalidPrim;
+        }
+        for (int k = 0; k < 8; ++k) {
+            Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
+            Point3f o(pos(rng), pos(rng), pos(rng));
+            if (k == 0 && s.prim[0] != kInvalidPrim)  // from inside the first sphere
+                o = Point3f(s.c[0][0], s.c[1][0], s.c[2][0]) + d * (0.5f * s.r[0]);
+            float t_max = k == 1 ? 2.0f * u(rng) : 100.0f;  // short rays end before some hits
+            Ray ray{o, d, 0.001f, t_max};
+            float t_packet = t_max, t_scalar = t_max;
+            uint32_t p_packet = 0, p_scalar = 0;
+            bool hp = intersect(s, ray, t_packet, &p_packet);
+            bool hs = false;
+            for (int i = 0; i < W; ++i) hs |= intersect_sphere_lane(s, i, ray, t_scalar, &p_scalar);
+            ASSERT_EQ(hp, hs) << n << " " << k;
+            if (!hs) continue;
+            ++hits;
+            inside += k == 0;
+            uint32_t a, b;
+            std::memcpy(&a, &t_packet, 4);
+            std::memcpy(&b, &t_scalar, 4);
+            EXPECT_EQ(a, b) << n << " " << k;
+            EXPECT_EQ(p_packet, p_scalar) << n << " " << k;
+        }
+    }
+    EXPECT_GT(hits, 3000);
+    EXPECT_GT(inside, 1000);
+}
+
+TEST(SpherePacket, FourLanesMatchTheScalarTestBitForBit) { check_against_scalar<Sphere4>(1); }
+
+TEST(SpherePacket, EightLanesMatchTheScalarTestBitForBit) { check_against_scalar<Sphere8>(2); }
+
+}  // namespace
+}  // namespace lucent
