@@ -134,7 +134,10 @@ add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/frames.
 target_link_libraries(lucent_app PUBLIC lucent_core)
 if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
     target_link_libraries(lucent_app PUBLIC MPI::MPI_CXX)
-    target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1)
+    # Lucent calls MPI's C interface: without the C++ bindings' header, their library is not
+    # needed at run time (and --as-needed leaves it out of the program).
+    target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1 OMPI_SKIP_MPICXX=1
+                                                 MPICH_SKIP_MPICXX=1)
 endif()
 
 # The Python module `lucent` (docs/python.md), into build/python: optional, built where Debian's
@@ -173,22 +176,35 @@ option(LUCENT_WITH_SERVE "Build the viewer, lucent serve (cpp-httplib)" ON)
 if(LUCENT_WITH_SERVE)
     pkg_check_modules(HTTPLIB IMPORTED_TARGET cpp-httplib)
 endif()
-add_library(lucent_serve STATIC src/lucent/app/serve/serve.cpp)
-target_link_libraries(lucent_serve PUBLIC lucent_app)
 if(HTTPLIB_FOUND)
+    # A module that `lucent serve` loads (serve_module.cpp), with its own copy of the static
+    # libraries: cpp-httplib and OpenSSL then cost the other commands no start-up time
+    # (docs/performance.md). The libraries are compiled position-independent for it.
+    set_target_properties(lucent_core lucent_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(lucent_core PUBLIC -fno-semantic-interposition)
     file(READ src/lucent/app/serve/page.html LUCENT_PAGE)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/lucent/app/serve/page.html)
     configure_file(src/lucent/app/serve/page.inc.in
                    ${CMAKE_BINARY_DIR}/generated/lucent/app/serve/page.inc @ONLY)
+    add_library(lucent_serve MODULE src/lucent/app/serve/serve.cpp)
+    set_target_properties(lucent_serve PROPERTIES PREFIX "" OUTPUT_NAME lucent-serve
+                          LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/lib/lucent)
     target_include_directories(lucent_serve PRIVATE ${CMAKE_BINARY_DIR}/generated)
     target_compile_definitions(lucent_serve PRIVATE LUCENT_WITH_SERVE=1)
-    target_link_libraries(lucent_serve PRIVATE PkgConfig::HTTPLIB)
+    target_link_libraries(lucent_serve PRIVATE lucent_app PkgConfig::HTTPLIB)
 elseif(LUCENT_WITH_SERVE)
     message(STATUS "cpp-httplib not found: building without lucent serve (apt install libcpp-httplib-dev)")
 endif()
 
-add_executable(lucent src/lucent/app/main.cpp)
-target_link_libraries(lucent PRIVATE lucent_app lucent_serve CLI11::CLI11)
+add_executable(lucent src/lucent/app/main.cpp src/lucent/app/serve/serve_module.cpp)
+target_link_libraries(lucent PRIVATE lucent_app CLI11::CLI11 ${CMAKE_DL_LIBS})
+if(TARGET lucent_serve)
+    target_compile_definitions(lucent PRIVATE LUCENT_SERVE_MODULE=1)
+    add_dependencies(lucent lucent_serve)  # `ninja lucent` builds what `lucent serve` loads
+endif()
+# Only the shared libraries the program calls are loaded: each costs start-up time (relocation),
+# and OpenMPI's C++ bindings, which Lucent does not use, are one.
+target_link_options(lucent PRIVATE -Wl,--as-needed)
 
 add_executable(lucent-bench bench/lucent_bench.cpp)
 target_link_libraries(lucent-bench PRIVATE lucent_app CLI11::CLI11)
@@ -338,6 +354,10 @@ set_property(SOURCE src/lucent/app/main.cpp APPEND PROPERTY COMPILE_DEFINITIONS
 # `make install` (PREFIX, DESTDIR) and `make package` (a .deb): Debian's layout under the prefix.
 include(GNUInstallDirs)
 install(TARGETS lucent RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+if(TARGET lucent_serve)
+    # Found from the program as ../lib/lucent/ (serve_module.cpp).
+    install(TARGETS lucent_serve LIBRARY DESTINATION lib/lucent)
+endif()
 install(DIRECTORY scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/lucent/scenes)
 install(DIRECTORY docs/ DESTINATION ${CMAKE_INSTALL_DOCDIR})
 install(FILES README.md DESTINATION ${CMAKE_INSTALL_DOCDIR})

@@ -32,6 +32,17 @@ check_tree() {
         -o "$root/demo.png" --width 64 -q) || fail "the installed lucent did not render the demo"
     [ -s "$root/demo.png" ] || fail "no image"
     rm "$root/demo.png"
+    # The viewer is a module the program loads from ../lib/lucent/: it must be installed there.
+    if [ -f "$build/lib/lucent/lucent-serve.so" ]; then
+        [ -f "$prefix/lib/lucent/lucent-serve.so" ] || fail "no viewer module in $prefix/lib/lucent"
+        local served
+        served=$(cd "$root" && timeout 3 "$prefix/bin/lucent" serve \
+            "$prefix/share/lucent/scenes/whitted.yaml" --port 0 2>&1 || true)
+        case "$served" in
+            *"serving "*) ;;
+            *) fail "the installed lucent serve did not start: $served" ;;
+        esac
+    fi
     "$prefix/bin/lucent" --version | grep -Eq '^lucent [0-9]+\.[0-9]+\.[0-9]+ \(commit ([0-9a-f]{12}|unknown),' ||
         fail "--version: $("$prefix/bin/lucent" --version)"
 }

@@ -77,12 +77,20 @@ TEST(SplitTriangleBounds, EveryPointLiesInTheBoxOfItsSide) {
             for (int i = 0; i < 3; ++i)
                 p[i] = float(v[0][i] + s * (double(v[1][i]) - v[0][i]) +
                              t * (double(v[2][i]) - v[0][i]));
-            if (p[axis] <= plane) EXPECT_TRUE(inside(left, p)) << n << " " << k;
-            if (p[axis] >= plane) EXPECT_TRUE(inside(right, p)) << n << " " << k;
+            if (p[axis] <= plane) {
+                EXPECT_TRUE(inside(left, p)) << n << " " << k;
+            }
+            if (p[axis] >= plane) {
+                EXPECT_TRUE(inside(right, p)) << n << " " << k;
+            }
         }
         // And the boxes are tight: within the triangle's box, on their side of the plane.
-        if (!left.empty()) EXPECT_LE(left.max[axis], plane);
-        if (!right.empty()) EXPECT_GE(right.min[axis], plane);
+        if (!left.empty()) {
+            EXPECT_LE(left.max[axis], plane);
+        }
+        if (!right.empty()) {
+            EXPECT_GE(right.min[axis], plane);
+        }
     }
     EXPECT_GT(on_both, 1900);
 }

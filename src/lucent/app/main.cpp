@@ -303,7 +303,7 @@ int main(int argc, char** argv) {
             return run_explain(explain_args);
         }
         if (compare->parsed()) return run_compare(compare_args);
-        if (serve->parsed()) return run_serve(serve_args);
+        if (serve->parsed()) return run_serve_module(serve_args);
         if (tonemap->parsed()) return run_tonemap(tonemap_args);
     } catch (const std::bad_alloc&) {
         std::fprintf(stderr, "lucent: error: out of memory\n");

@@ -4,6 +4,8 @@
 // served: no file is read from disk but the scene (and what the scene itself refers to).
 #include "lucent/app/serve/serve.h"
 
+#include "lucent/core/memory_budget.h"
+
 #include <cstdio>
 
 #if defined(LUCENT_WITH_SERVE)
@@ -482,3 +484,8 @@ int run_serve(const ServeArgs&) {
 }  // namespace lucent
 
 #endif
+
+extern "C" int lucent_serve_main(const lucent::ServeArgs* args, uint64_t memory_limit) {
+    lucent::set_memory_limit(memory_limit);
+    return lucent::run_serve(*args);
+}

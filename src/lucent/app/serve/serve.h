@@ -4,6 +4,7 @@
 // changes, and draws the ray tree of the pixel clicked.
 #pragma once
 
+#include <cstdint>
 #include <string>
 
 #include "lucent/app/commands.h"
@@ -17,7 +18,16 @@ struct ServeArgs {
 };
 
 /// Serves until SIGINT or SIGTERM; returns the exit status (1: the port cannot be bound, or
-/// Lucent was built without cpp-httplib).
+/// Lucent was built without cpp-httplib). Defined in the module lucent-serve.so.
 int run_serve(const ServeArgs& args);
 
+/// Loads lucent-serve.so (beside the program in lib/lucent/, or in ../lib/lucent/ where it is
+/// installed) and runs run_serve there, with the program's memory limit. The viewer is a module
+/// so that cpp-httplib and OpenSSL, which only it needs, cost the other commands no start-up
+/// time. Returns 1 with a message when the module cannot be loaded.
+int run_serve_module(const ServeArgs& args);
+
 }  // namespace lucent
+
+/// The module's entry point (C linkage, for dlsym): the program's memory limit, then serve.
+extern "C" int lucent_serve_main(const lucent::ServeArgs* args, uint64_t memory_limit);
