@@ -160,10 +160,6 @@ if(LUCENT_WITH_PYTHON)
     endif()
 endif()
 if(pybind11_FOUND)
-    # A shared module links the static libraries: they are compiled position-independent, without
-    # semantic interposition so that GCC still inlines calls within a file.
-    set_target_properties(lucent_core lucent_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
-    target_compile_options(lucent_core PUBLIC -fno-semantic-interposition)
     pybind11_add_module(lucent_python MODULE NO_EXTRAS src/lucent/app/python/lucent_module.cpp)
     set_target_properties(lucent_python PROPERTIES OUTPUT_NAME lucent
                           LIBRARY_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/python)
@@ -179,9 +175,7 @@ endif()
 if(HTTPLIB_FOUND)
     # A module that `lucent serve` loads (serve_module.cpp), with its own copy of the static
     # libraries: cpp-httplib and OpenSSL then cost the other commands no start-up time
-    # (docs/performance.md). The libraries are compiled position-independent for it.
-    set_target_properties(lucent_core lucent_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
-    target_compile_options(lucent_core PUBLIC -fno-semantic-interposition)
+    # (docs/performance.md).
     file(READ src/lucent/app/serve/page.html LUCENT_PAGE)
     set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS src/lucent/app/serve/page.html)
     configure_file(src/lucent/app/serve/page.inc.in
@@ -194,6 +188,14 @@ if(HTTPLIB_FOUND)
     target_link_libraries(lucent_serve PRIVATE lucent_app PkgConfig::HTTPLIB)
 elseif(LUCENT_WITH_SERVE)
     message(STATUS "cpp-httplib not found: building without lucent serve (apt install libcpp-httplib-dev)")
+endif()
+
+# The shared modules (Python, the viewer) link the static libraries: they are compiled
+# position-independent, without semantic interposition so that GCC still inlines calls within a
+# file.
+if(pybind11_FOUND OR HTTPLIB_FOUND)
+    set_target_properties(lucent_core lucent_app PROPERTIES POSITION_INDEPENDENT_CODE ON)
+    target_compile_options(lucent_core PUBLIC -fno-semantic-interposition)
 endif()
 
 add_executable(lucent src/lucent/app/main.cpp src/lucent/app/serve/serve_module.cpp)

@@ -171,12 +171,12 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     settings.threads = threads > 0 ? threads : hardware_threads();
 
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    // Bottom level, spheres: leaves of up to two SpherePackets (Sphere8 with AVX).
+    // Bottom level, spheres: leaves of up to two sphere packets (Sphere8 with AVX).
     if (!shapes.spheres.empty()) {
         m_sphere_bvh = build_packet_tree(
             shapes.spheres.size(), settings,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)); },
-            [&](SpherePacket& block, int lane, int64_t index) {
+            [&](TreeSpheres& block, int lane, int64_t index) {
                 bool used = index >= 0;
                 const Sphere& sp = shapes.spheres[used ? index : 0];
                 for (int k = 0; k < 3; ++k) block.c[k][lane] = used ? sp.center[k] : nan;
@@ -345,6 +345,29 @@ inline bool packet_leaf_any(const Packets& packets, uint32_t offset, uint32_t co
     return false;
 }
 
+// Any hit among the shapes refs[offset, offset + count).
+inline bool shape_leaf_any(const ShapeSet& shapes, const std::vector<PrimRef>& refs,
+                           uint32_t offset, uint32_t count, const Ray& ray, float t_far) {
+    PrimHit hit;
+    for (uint32_t i = 0; i < count; ++i) {
+        hit.t = t_far;
+        if (shapes.intersect(refs[offset + i], ray, &hit)) return true;
+    }
+    return false;
+}
+
+// Any hit among a mesh's triangle packets[offset, offset + count), in its object space.
+template <typename Packets>
+inline bool triangle_leaf_any(const Packets& packets, uint32_t offset, uint32_t count,
+                              const ShearedRay& sheared, const Ray& ray, float t_far) {
+    uint32_t prim;
+    float b1, b2;
+    for (uint32_t i = 0; i < count; ++i)
+        if (lucent::intersect(packets[offset + i], sheared, ray, t_far, &prim, &b1, &b2))
+            return true;
+    return false;
+}
+
 // Any hit in a tree of packets; the leaf that has it goes to *blocked (tree, offset, count).
 template <typename Packets>
 inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& ray,
@@ -415,13 +438,8 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
     };
     if (instance == kShapesInstance) {
         return traverse_any(m_shape_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-            PrimHit hit;
-            for (uint32_t i = 0; i < count; ++i) {
-                hit.t = t_far;
-                if (m_shapes.intersect(m_shape_refs[offset + i], ray, &hit))
-                    return remember(offset, count);
-            }
-            return false;
+            return shape_leaf_any(m_shapes, m_shape_refs, offset, count, ray, t_far) &&
+                   remember(offset, count);
         });
     }
     if (instance == kSpheresInstance)
@@ -435,13 +453,8 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
     Ray object_ray = to_object(inst, ray);
     ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
     return traverse_any(tree.bvh, object_ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-        uint32_t prim;
-        float b1, b2;
-        for (uint32_t i = 0; i < count; ++i)
-            if (lucent::intersect(tree.packets[offset + i], object_sheared, object_ray, t_far, &prim,
-                                  &b1, &b2))
-                return remember(offset, count);
-        return false;
+        return triangle_leaf_any(tree.packets, offset, count, object_sheared, object_ray, t_far) &&
+               remember(offset, count);
     });
 }
 
@@ -449,19 +462,13 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
                                   const ShearedRay& sheared) const {
     // Checked against this accelerator's arrays, so that no cache can make it read out of them.
     auto within = [&c](size_t size) { return size_t(c.offset) + c.count <= size; };
-    PrimHit hit;
     switch (c.tree) {
         case kUnboundedTree:
-            hit.t = ray.t_max;
-            return c.offset < m_unbounded.size() &&
-                   m_shapes.intersect(m_unbounded[c.offset], ray, &hit);
+            return within(m_unbounded.size()) &&
+                   shape_leaf_any(m_shapes, m_unbounded, c.offset, c.count, ray, ray.t_max);
         case kShapesInstance:
-            if (!within(m_shape_refs.size())) return false;
-            for (uint32_t i = 0; i < c.count; ++i) {
-                hit.t = ray.t_max;
-                if (m_shapes.intersect(m_shape_refs[c.offset + i], ray, &hit)) return true;
-            }
-            return false;
+            return within(m_shape_refs.size()) &&
+                   shape_leaf_any(m_shapes, m_shape_refs, c.offset, c.count, ray, ray.t_max);
         case kSpheresInstance:
             return within(m_sphere_packets.size()) &&
                    packet_leaf_any(m_sphere_packets, c.offset, c.count, ray, ray.t_max);
@@ -480,13 +487,8 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
     if (!within(tree.packets.size())) return false;
     Ray object_ray = to_object(inst, ray);
     ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
-    uint32_t prim;
-    float b1, b2, t_far = ray.t_max;
-    for (uint32_t i = 0; i < c.count; ++i)
-        if (lucent::intersect(tree.packets[c.offset + i], object_sheared, object_ray, t_far,
-                              &prim, &b1, &b2))
-            return true;
-    return false;
+    return triangle_leaf_any(tree.packets, c.offset, c.count, object_sheared, object_ray,
+                             ray.t_max);
 }
 
 // Up to this many bottom-level trees are tested one after the other, without the top level:
@@ -586,7 +588,7 @@ size_t BvhAccel::triangle_references() const {
 
 size_t BvhAccel::bytes() const {
     size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
-               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(SpherePacket) +
+               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(TreeSpheres) +
                m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
                m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(MeshPacket);

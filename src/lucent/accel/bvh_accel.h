@@ -110,7 +110,7 @@ private:
     WideBvh m_shape_bvh;
     std::vector<PrimRef> m_shape_refs;
     WideBvh m_sphere_bvh;
-    std::vector<SpherePacket, HugePageAllocator<SpherePacket>> m_sphere_packets;
+    std::vector<TreeSpheres, HugePageAllocator<TreeSpheres>> m_sphere_packets;
     WideBvh m_cone_bvh;
     std::vector<Cone4, HugePageAllocator<Cone4>> m_cone_packets;
     WideBvh m_disk_bvh;

@@ -27,6 +27,8 @@ struct Ref {
     uint32_t id;
 };
 
+// A box as plain arrays, as the references hold them (Bounds3f's Point3f picks a component by
+// branches, and the binning loops index by axis).
 struct Box {
     float lo[3] = {kInfinity, kInfinity, kInfinity};
     float hi[3] = {-kInfinity, -kInfinity, -kInfinity};

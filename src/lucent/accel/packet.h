@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: MIT
 // What the packet tests (triangle and sphere packets, Cone4, Disk4) share: the marker of an
-// unused lane, the closest-lane pick at their end, and SSE loads and dot products summed in the
-// scalar code's order, so that every lane's result is the scalar test's to the bit.
+// unused lane, the closest-lane pick at their end, the lane operations at each width, and SSE
+// loads and dot products summed in the scalar code's order, so that every lane's result is the
+// scalar test's to the bit.
 #pragma once
 
 #include <cstdint>
@@ -44,6 +45,96 @@ inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float
     *prim = prims[i];
     return true;
 }
+
+#if defined(__SSE2__)
+/// The few lane operations the packet tests need, on 4 (SSE), 8 (AVX) or 16 (AVX-512) floats.
+/// The comparisons are SSE's (ordered, but not-equal unordered), so that every width gives the same
+/// lanes; AVX-512's comparison masks are widened to vectors to keep one code for all.
+template <int W>
+struct Lanes;
+
+template <>
+struct Lanes<4> {
+    using V = __m128;
+    static V load(const float* p) { return _mm_load_ps(p); }
+    static void store(float* p, V a) { _mm_store_ps(p, a); }
+    static V set1(float x) { return _mm_set1_ps(x); }
+    static V zero() { return _mm_setzero_ps(); }
+    static V add(V a, V b) { return _mm_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm_andnot_ps(a, b); }
+    static V min(V a, V b) { return _mm_min_ps(a, b); }
+    static V max(V a, V b) { return _mm_max_ps(a, b); }
+    static V sqrt(V a) { return _mm_sqrt_ps(a); }
+    static V eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
+    static V ne(V a, V b) { return _mm_cmpneq_ps(a, b); }
+    static V lt(V a, V b) { return _mm_cmplt_ps(a, b); }
+    static V gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
+    static V ge(V a, V b) { return _mm_cmpge_ps(a, b); }
+    static int mask(V a) { return _mm_movemask_ps(a); }
+};
+
+#if defined(__AVX__)
+template <>
+struct Lanes<8> {
+    using V = __m256;
+    static V load(const float* p) { return _mm256_load_ps(p); }
+    static void store(float* p, V a) { _mm256_store_ps(p, a); }
+    static V set1(float x) { return _mm256_set1_ps(x); }
+    static V zero() { return _mm256_setzero_ps(); }
+    static V add(V a, V b) { return _mm256_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm256_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm256_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm256_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm256_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm256_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm256_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm256_andnot_ps(a, b); }
+    static V min(V a, V b) { return _mm256_min_ps(a, b); }
+    static V max(V a, V b) { return _mm256_max_ps(a, b); }
+    static V sqrt(V a) { return _mm256_sqrt_ps(a); }
+    static V eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
+    static V ne(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
+    static V lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+    static V gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
+    static V ge(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OS); }
+    static int mask(V a) { return _mm256_movemask_ps(a); }
+};
+#endif
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+template <>
+struct Lanes<16> {
+    using V = __m512;
+    static V from(__mmask16 m) { return _mm512_castsi512_ps(_mm512_movm_epi32(m)); }
+    static V load(const float* p) { return _mm512_load_ps(p); }
+    static void store(float* p, V a) { _mm512_store_ps(p, a); }
+    static V set1(float x) { return _mm512_set1_ps(x); }
+    static V zero() { return _mm512_setzero_ps(); }
+    static V add(V a, V b) { return _mm512_add_ps(a, b); }
+    static V sub(V a, V b) { return _mm512_sub_ps(a, b); }
+    static V mul(V a, V b) { return _mm512_mul_ps(a, b); }
+    static V div(V a, V b) { return _mm512_div_ps(a, b); }
+    static V bit_and(V a, V b) { return _mm512_and_ps(a, b); }
+    static V bit_or(V a, V b) { return _mm512_or_ps(a, b); }
+    static V bit_xor(V a, V b) { return _mm512_xor_ps(a, b); }
+    static V and_not(V a, V b) { return _mm512_andnot_ps(a, b); }
+    static V min(V a, V b) { return _mm512_min_ps(a, b); }
+    static V max(V a, V b) { return _mm512_max_ps(a, b); }
+    static V sqrt(V a) { return _mm512_sqrt_ps(a); }
+    static V eq(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ)); }
+    static V ne(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ)); }
+    static V lt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_LT_OS)); }
+    static V gt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GT_OS)); }
+    static V ge(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GE_OS)); }
+    static int mask(V a) { return _mm512_movepi32_mask(_mm512_castps_si512(a)); }
+};
+#endif
+#endif
 
 #if defined(__SSE2__)
 /// The three rows of a [component][lane] vector.

@@ -15,34 +15,30 @@
 
 namespace lucent {
 
-/// Centres and radii of four spheres as [component][lane]; unused lanes have NaN centres (the
+/// Centres and radii of W spheres as [component][lane]; unused lanes have NaN centres (the
 /// discriminant test fails on NaN) and prim kInvalidPrim.
-struct alignas(16) Sphere4 {
-    static constexpr int kLanes = 4;
-    float c[3][4];
-    float r[4];
-    uint32_t prim[4];
+template <int W>
+struct alignas(4 * W) SpherePacket {
+    static constexpr int kLanes = W;
+    float c[3][W];
+    float r[W];
+    uint32_t prim[W];
 };
+using Sphere4 = SpherePacket<4>;
+using Sphere8 = SpherePacket<8>;
 
-/// Eight spheres, the same layout: one AVX test where Sphere4 takes two.
-struct alignas(32) Sphere8 {
-    static constexpr int kLanes = 8;
-    float c[3][8];
-    float r[8];
-    uint32_t prim[8];
-};
-
-/// The packet of the spheres' tree: eight lanes with AVX (measured on SPD's balls,
-/// docs/performance.md), else four.
+/// The packet of the spheres' tree: eight lanes with AVX (one test where Sphere4 takes two;
+/// measured on SPD's balls, docs/performance.md), else four.
 #if defined(__AVX__)
-using SpherePacket = Sphere8;
+inline constexpr int kSphereLanes = 8;
 #else
-using SpherePacket = Sphere4;
+inline constexpr int kSphereLanes = 4;
 #endif
+using TreeSpheres = SpherePacket<kSphereLanes>;
 
-/// The scalar test of lane i, the reference the SIMD tests follow.
-template <typename Packet>
-inline bool intersect_sphere_lane(const Packet& s, int i, const Ray& ray, float& t_far,
+/// The scalar test of lane i, the reference the SIMD test follows.
+template <int W>
+inline bool intersect_sphere_lane(const SpherePacket<W>& s, int i, const Ray& ray, float& t_far,
                                   uint32_t* prim) {
     if (s.prim[i] == kInvalidPrim) return false;
     Sphere sphere{Point3f(s.c[0][i], s.c[1][i], s.c[2][i]), s.r[i], 0, false};
@@ -53,103 +49,53 @@ inline bool intersect_sphere_lane(const Packet& s, int i, const Ray& ray, float&
     return true;
 }
 
-/// Closest hit among the four spheres with t in (t_min, t_far); lowers t_far.
-LUCENT_ALWAYS_INLINE bool intersect(const Sphere4& s, const Ray& ray, float& t_far,
+/// Closest hit among the packet's spheres with t in (t_min, t_far); lowers t_far.
+template <int W>
+LUCENT_ALWAYS_INLINE bool intersect(const SpherePacket<W>& s, const Ray& ray, float& t_far,
                                     uint32_t* prim) {
 #if defined(__SSE2__)
-    const __m128 dx = _mm_set1_ps(ray.d.x), dy = _mm_set1_ps(ray.d.y), dz = _mm_set1_ps(ray.d.z);
-    __m128 fx = _mm_sub_ps(_mm_set1_ps(ray.o.x), _mm_load_ps(s.c[0]));
-    __m128 fy = _mm_sub_ps(_mm_set1_ps(ray.o.y), _mm_load_ps(s.c[1]));
-    __m128 fz = _mm_sub_ps(_mm_set1_ps(ray.o.z), _mm_load_ps(s.c[2]));
-    const __m128 sign_mask = _mm_set1_ps(-0.0f);
-    // b = -dot(f, d), summed in the scalar code's order.
-    __m128 b = _mm_xor_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(fx, dx), _mm_mul_ps(fy, dy)), _mm_mul_ps(fz, dz)),
-                          sign_mask);
-    __m128 px = _mm_add_ps(fx, _mm_mul_ps(dx, b));
-    __m128 py = _mm_add_ps(fy, _mm_mul_ps(dy, b));
-    __m128 pz = _mm_add_ps(fz, _mm_mul_ps(dz, b));
-    __m128 radius = _mm_load_ps(s.r);
-    __m128 r2 = _mm_mul_ps(radius, radius);
-    __m128 disc = _mm_sub_ps(r2, _mm_add_ps(_mm_add_ps(_mm_mul_ps(px, px), _mm_mul_ps(py, py)), _mm_mul_ps(pz, pz)));
-    const __m128 zero = _mm_setzero_ps();
-    __m128 valid = _mm_cmpge_ps(disc, zero);
-    if (_mm_movemask_ps(valid) == 0) return false;
-    __m128 c = _mm_sub_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(fx, fx), _mm_mul_ps(fy, fy)), _mm_mul_ps(fz, fz)), r2);
-    __m128 root = _mm_sqrt_ps(_mm_max_ps(disc, zero));
-    __m128 q = _mm_add_ps(b, _mm_or_ps(_mm_andnot_ps(sign_mask, root), _mm_and_ps(b, sign_mask)));
-    __m128 q_nonzero = _mm_cmpneq_ps(q, zero);
-    __m128 t0 = _mm_and_ps(_mm_div_ps(c, q), q_nonzero);  // c / q, or 0 when q == 0
-    __m128 t1 = q;
-    __m128 near = _mm_min_ps(t0, t1), far = _mm_max_ps(t0, t1);
-    __m128 t_min = _mm_set1_ps(ray.t_min), t_max = _mm_set1_ps(t_far);
-    __m128 near_ok = _mm_and_ps(_mm_cmpgt_ps(near, t_min), _mm_cmplt_ps(near, t_max));
-    __m128 far_ok = _mm_and_ps(_mm_cmpgt_ps(far, t_min), _mm_cmplt_ps(far, t_max));
-    __m128 t = _mm_or_ps(_mm_and_ps(near_ok, near), _mm_andnot_ps(near_ok, far));
-    int mask = _mm_movemask_ps(_mm_and_ps(valid, _mm_or_ps(near_ok, far_ok)));
-    if (mask == 0) return false;
-    alignas(16) float ts[4];
-    _mm_store_ps(ts, t);
-    return take_closest(mask, ts, s.prim, t_far, prim);
-#else
-    bool found = false;
-    for (int i = 0; i < 4; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
-    return found;
+    if constexpr (W == 4 || kSphereLanes >= W) {
+        using L = Lanes<W>;
+        using V = typename L::V;
+        const V dx = L::set1(ray.d.x), dy = L::set1(ray.d.y), dz = L::set1(ray.d.z);
+        V fx = L::sub(L::set1(ray.o.x), L::load(s.c[0]));
+        V fy = L::sub(L::set1(ray.o.y), L::load(s.c[1]));
+        V fz = L::sub(L::set1(ray.o.z), L::load(s.c[2]));
+        // Dot products summed in the scalar code's order: (x x' + y y') + z z'.
+        auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
+            return L::add(L::add(L::mul(ax, bx), L::mul(ay, by)), L::mul(az, bz));
+        };
+        const V sign_mask = L::set1(-0.0f);
+        V b = L::bit_xor(dot(fx, fy, fz, dx, dy, dz), sign_mask);  // -dot(f, d)
+        V px = L::add(fx, L::mul(dx, b));
+        V py = L::add(fy, L::mul(dy, b));
+        V pz = L::add(fz, L::mul(dz, b));
+        V radius = L::load(s.r);
+        V r2 = L::mul(radius, radius);
+        V disc = L::sub(r2, dot(px, py, pz, px, py, pz));
+        const V zero = L::zero();
+        V valid = L::ge(disc, zero);
+        if (L::mask(valid) == 0) return false;
+        V c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
+        V root = L::sqrt(L::max(disc, zero));
+        V q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
+        V t0 = L::bit_and(L::div(c, q), L::ne(q, zero));  // c / q, or 0 when q == 0
+        V t1 = q;
+        V near = L::min(t0, t1), far = L::max(t0, t1);
+        V t_min = L::set1(ray.t_min), t_max = L::set1(t_far);
+        V near_ok = L::bit_and(L::gt(near, t_min), L::lt(near, t_max));
+        V far_ok = L::bit_and(L::gt(far, t_min), L::lt(far, t_max));
+        V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
+        int mask = L::mask(L::bit_and(valid, L::bit_or(near_ok, far_ok)));
+        if (mask == 0) return false;
+        alignas(64) float ts[W];
+        L::store(ts, t);
+        return take_closest(mask, ts, s.prim, t_far, prim);
+    }
 #endif
-}
-
-/// Closest hit among the eight spheres, as Sphere4's test with eight lanes.
-LUCENT_ALWAYS_INLINE bool intersect(const Sphere8& s, const Ray& ray, float& t_far,
-                                    uint32_t* prim) {
-#if defined(__AVX__)
-    const __m256 dx = _mm256_set1_ps(ray.d.x), dy = _mm256_set1_ps(ray.d.y),
-                 dz = _mm256_set1_ps(ray.d.z);
-    __m256 fx = _mm256_sub_ps(_mm256_set1_ps(ray.o.x), _mm256_load_ps(s.c[0]));
-    __m256 fy = _mm256_sub_ps(_mm256_set1_ps(ray.o.y), _mm256_load_ps(s.c[1]));
-    __m256 fz = _mm256_sub_ps(_mm256_set1_ps(ray.o.z), _mm256_load_ps(s.c[2]));
-    const __m256 sign_mask = _mm256_set1_ps(-0.0f);
-    __m256 b = _mm256_xor_ps(
-        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(fx, dx), _mm256_mul_ps(fy, dy)),
-                      _mm256_mul_ps(fz, dz)),
-        sign_mask);
-    __m256 px = _mm256_add_ps(fx, _mm256_mul_ps(dx, b));
-    __m256 py = _mm256_add_ps(fy, _mm256_mul_ps(dy, b));
-    __m256 pz = _mm256_add_ps(fz, _mm256_mul_ps(dz, b));
-    __m256 radius = _mm256_load_ps(s.r);
-    __m256 r2 = _mm256_mul_ps(radius, radius);
-    __m256 disc = _mm256_sub_ps(
-        r2, _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(px, px), _mm256_mul_ps(py, py)),
-                          _mm256_mul_ps(pz, pz)));
-    const __m256 zero = _mm256_setzero_ps();
-    // The predicates of SSE's cmpge, cmpneq, cmpgt and cmplt, so that NaNs go the same way.
-    __m256 valid = _mm256_cmp_ps(disc, zero, _CMP_GE_OS);
-    if (_mm256_movemask_ps(valid) == 0) return false;
-    __m256 c = _mm256_sub_ps(
-        _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(fx, fx), _mm256_mul_ps(fy, fy)),
-                      _mm256_mul_ps(fz, fz)),
-        r2);
-    __m256 root = _mm256_sqrt_ps(_mm256_max_ps(disc, zero));
-    __m256 q = _mm256_add_ps(
-        b, _mm256_or_ps(_mm256_andnot_ps(sign_mask, root), _mm256_and_ps(b, sign_mask)));
-    __m256 q_nonzero = _mm256_cmp_ps(q, zero, _CMP_NEQ_UQ);
-    __m256 t0 = _mm256_and_ps(_mm256_div_ps(c, q), q_nonzero);
-    __m256 t1 = q;
-    __m256 near = _mm256_min_ps(t0, t1), far = _mm256_max_ps(t0, t1);
-    __m256 t_min = _mm256_set1_ps(ray.t_min), t_max = _mm256_set1_ps(t_far);
-    __m256 near_ok = _mm256_and_ps(_mm256_cmp_ps(near, t_min, _CMP_GT_OS),
-                                   _mm256_cmp_ps(near, t_max, _CMP_LT_OS));
-    __m256 far_ok = _mm256_and_ps(_mm256_cmp_ps(far, t_min, _CMP_GT_OS),
-                                  _mm256_cmp_ps(far, t_max, _CMP_LT_OS));
-    __m256 t = _mm256_or_ps(_mm256_and_ps(near_ok, near), _mm256_andnot_ps(near_ok, far));
-    int mask = _mm256_movemask_ps(_mm256_and_ps(valid, _mm256_or_ps(near_ok, far_ok)));
-    if (mask == 0) return false;
-    alignas(32) float ts[8];
-    _mm256_store_ps(ts, t);
-    return take_closest(mask, ts, s.prim, t_far, prim);
-#else
     bool found = false;
-    for (int i = 0; i < 8; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
+    for (int i = 0; i < W; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
     return found;
-#endif
 }
 
 }  // namespace lucent

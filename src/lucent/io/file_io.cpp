@@ -21,10 +21,19 @@
 namespace lucent {
 namespace fs = std::filesystem;
 
-std::ifstream open_input_file(const std::string& path, size_t* size) {
+namespace {
+
+void refuse_directory(const std::string& path) {
     std::error_code ec;
     if (fs::is_directory(path, ec))
         throw Error(SourceLoc{path, 0, 0}, "is a directory, not a scene file");
+}
+
+}  // namespace
+
+std::ifstream open_input_file(const std::string& path, size_t* size) {
+    std::error_code ec;
+    refuse_directory(path);
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));
     auto bytes = fs::is_regular_file(path, ec) ? fs::file_size(path, ec) : 0;
@@ -53,9 +62,7 @@ std::string read_text_file(const std::string& path) {
 }
 
 FileText::FileText(const std::string& path) {
-    std::error_code ec;
-    if (fs::is_directory(path, ec))
-        throw Error(SourceLoc{path, 0, 0}, "is a directory, not a scene file");
+    refuse_directory(path);
     int fd = ::open(path.c_str(), O_RDONLY | O_CLOEXEC);
     if (fd < 0)
         throw Error(SourceLoc{path, 0, 0}, std::string("cannot open: ") + std::strerror(errno));

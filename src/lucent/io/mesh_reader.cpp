@@ -256,33 +256,41 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
         return assemble_mesh(path, d, std::move(mesh));
     }
     file.reset();
-    tinyobj::ObjReaderConfig config;
-    config.triangulate = true;
-    config.vertex_color = false;
-    tinyobj::ObjReader reader;
-    if (!reader.ParseFromFile(path, config)) {
-        std::string msg = reader.Error();
-        while (!msg.empty() && (msg.back() == '\n' || msg.back() == '\r')) msg.pop_back();
-        throw Error(loc, "cannot read OBJ: " + (msg.empty() ? std::string("unknown error") : msg));
+    // LoadObj as tinyobj::ObjReader::ParseFromFile calls it (materials beside the file), into
+    // arrays of our own, so that they move into ObjData instead of being copied.
+    tinyobj::attrib_t attrib;
+    std::vector<tinyobj::shape_t> shapes;
+    std::vector<tinyobj::material_t> materials;
+    std::string warn, err;
+    const size_t slash = path.find_last_of("/\\");
+    const std::string mtl_dir = slash == std::string::npos ? std::string() : path.substr(0, slash);
+    const bool triangulate = true, vertex_colors = false;
+    if (!tinyobj::LoadObj(&attrib, &shapes, &materials, &warn, &err, path.c_str(),
+                          mtl_dir.c_str(), triangulate, vertex_colors)) {
+        while (!err.empty() && (err.back() == '\n' || err.back() == '\r')) err.pop_back();
+        throw Error(loc, "cannot read OBJ: " + (err.empty() ? std::string("unknown error") : err));
     }
-    if (warnings && !reader.Warning().empty()) {
-        std::string w = reader.Warning();
-        while (!w.empty() && (w.back() == '\n' || w.back() == '\r')) w.pop_back();
-        warnings->push_back(path + ": warning: " + w);
+    if (warnings && !warn.empty()) {
+        while (!warn.empty() && (warn.back() == '\n' || warn.back() == '\r')) warn.pop_back();
+        warnings->push_back(path + ": warning: " + warn);
     }
     ObjData d;
-    {
-        const tinyobj::attrib_t& attrib = reader.GetAttrib();
-        d.positions = attrib.vertices;
-        d.normals = attrib.normals;
-        d.uvs = attrib.texcoords;
-        for (const tinyobj::shape_t& shape : reader.GetShapes()) {
-            d.corners.insert(d.corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
-            d.material_ids.insert(d.material_ids.end(), shape.mesh.material_ids.begin(),
-                                  shape.mesh.material_ids.end());
-        }
+    d.positions = std::move(attrib.vertices);
+    d.normals = std::move(attrib.normals);
+    d.uvs = std::move(attrib.texcoords);
+    attrib = tinyobj::attrib_t();
+    if (shapes.size() == 1) {  // most files: one shape, whose arrays move too
+        d.corners = std::move(shapes[0].mesh.indices);
+        d.material_ids = std::move(shapes[0].mesh.material_ids);
+        shapes.clear();
     }
-    for (const tinyobj::material_t& m : reader.GetMaterials()) {
+    for (tinyobj::shape_t& shape : shapes) {
+        d.corners.insert(d.corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
+        d.material_ids.insert(d.material_ids.end(), shape.mesh.material_ids.begin(),
+                              shape.mesh.material_ids.end());
+        shape = tinyobj::shape_t();  // freed as it is joined
+    }
+    for (const tinyobj::material_t& m : materials) {
         FileMaterial f;
         f.name = m.name;
         for (int k = 0; k < 3; ++k) {
@@ -341,7 +349,6 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
                                 "': both norm and map_Bump given; map_Bump is ignored");
         mesh.file_materials.push_back(f);
     }
-    reader = tinyobj::ObjReader();  // its copies are in d
     return assemble_mesh(path, d, std::move(mesh));
 }
 

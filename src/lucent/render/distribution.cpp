@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cmath>
 #include <mutex>
+#include <numeric>
 #include <stdexcept>
 #include <vector>
 
@@ -144,6 +145,21 @@ void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_
     else if (pixel.taken % plan.spp == 0)
         pixel.done = !(spread && pixel.taken + plan.spp <= plan.max_spp &&
                        spread->relative_error() > plan.adaptive_threshold);
+}
+
+// Every pixel of the listed tiles, on `threads` threads: pixel(x, y, sampler, stats), with a
+// sampler for each tile and the stats of the thread; a tile ticks the progress when it is done.
+template <typename PixelFn>
+void for_each_tile_pixel(const std::vector<int>& list, int tiles_x, int width, int height,
+                         const SamplingPlan& plan, int threads, std::vector<RayStats>& per_thread,
+                         ProgressBar& progress, PixelFn&& pixel) {
+    parallel_for(int(list.size()), threads, [&](int item, int thread) {
+        Sampler sampler(plan.sampler, plan.spp, plan.seed);
+        TileRect t = tile_rect(list[size_t(item)], tiles_x, width, height);
+        for (int y = t.y0; y < t.y1; ++y)
+            for (int x = t.x0; x < t.x1; ++x) pixel(x, y, sampler, per_thread[thread]);
+        progress.tick();
+    });
 }
 
 // How many pixels beyond its own a sample can reach.
@@ -301,23 +317,19 @@ Film DistributionIntegrator::render_finished_pixels(const Scene& scene,
     Film image(width, height);  // zero pages: the render threads touch them first
     std::vector<RayStats> per_thread(threads);
     ProgressBar progress(tiles, options.progress);
+    std::vector<int> all(size_t(tiles), 0);
+    std::iota(all.begin(), all.end(), 0);
     // The reach == 0 branch of render_passes, with the sums and progress in registers.
-    parallel_for(tiles, threads, [&](int tile, int thread) {
-        RayStats& local = per_thread[thread];
-        Sampler sampler(plan.sampler, plan.spp, plan.seed);
-        TileRect t = tile_rect(tile, tiles_x, width, height);
-        for (int y = t.y0; y < t.y1; ++y)
-            for (int x = t.x0; x < t.x1; ++x) {
-                PixelSum sum;
-                PixelProgress pixel;
-                sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr, local,
-                            [&](Point2f p, const Color& L) {
-                                add_sample(sum, filter, x, y, p, L);
-                            });
-                image.at(x, y) = sum.value();
-            }
-        progress.tick();
-    });
+    for_each_tile_pixel(all, tiles_x, width, height, plan, threads, per_thread, progress,
+                        [&](int x, int y, Sampler& sampler, RayStats& local) {
+                            PixelSum sum;
+                            PixelProgress pixel;
+                            sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr,
+                                        local, [&](Point2f p, const Color& L) {
+                                            add_sample(sum, filter, x, y, p, L);
+                                        });
+                            image.at(x, y) = sum.value();
+                        });
     progress.finish();
     if (stats)
         for (const RayStats& s : per_thread) stats->add(s);
@@ -375,21 +387,15 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
             // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
             // pixel sums its own samples in their order, straight into the film, so passes
             // change nothing in the sums.
-            parallel_for(listed, threads, [&](int item, int thread) {
-                RayStats& local = per_thread[thread];
-                Sampler sampler(plan.sampler, plan.spp, plan.seed);
-                TileRect t = tile_rect(list[item], tiles_x, width, height);
-                for (int y = t.y0; y < t.y1; ++y)
-                    for (int x = t.x0; x < t.x1; ++x) {
-                        PixelSum& a = film.at(x, y);
-                        sample_pass(scene, plan, batch, state.sample_end, sampler, x, y,
-                                    progress_of(x, y), spread_of(x, y), local,
-                                    [&](Point2f p, const Color& L) {
-                                        add_sample(a, filter, x, y, p, L);
-                                    });
-                    }
-                progress.tick();
-            });
+            for_each_tile_pixel(list, tiles_x, width, height, plan, threads, per_thread, progress,
+                                [&](int x, int y, Sampler& sampler, RayStats& local) {
+                                    PixelSum& a = film.at(x, y);
+                                    sample_pass(scene, plan, batch, state.sample_end, sampler, x,
+                                                y, progress_of(x, y), spread_of(x, y), local,
+                                                [&](Point2f p, const Color& L) {
+                                                    add_sample(a, filter, x, y, p, L);
+                                                });
+                                });
         } else {
             run_filtered_pass(scene, plan, filter, reach, batch, state.sample_end, film,
                               state.pixels, state.spread, list, tiles_x, threads, per_thread,
