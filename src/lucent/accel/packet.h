@@ -49,13 +49,28 @@ inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float
 #if defined(__SSE2__)
 /// The few lane operations the packet tests need, on 4 (SSE), 8 (AVX) or 16 (AVX-512) floats.
 /// The comparisons are SSE's (ordered, but not-equal unordered), so that every width gives the same
-/// lanes; AVX-512's comparison masks are widened to vectors to keep one code for all.
+/// lanes; AVX-512's comparison masks are widened to vectors to keep one code for all;
+/// the M masks (meq ... bits) stay in mask registers at sixteen lanes.
 template <int W>
 struct Lanes;
 
+/// The M masks of widths whose comparisons give vectors: the vectors themselves (M = V).
+template <typename L>
+struct VectorMasks {
+    template <typename V> static V meq(V a, V b) { return L::eq(a, b); }
+    template <typename V> static V mne(V a, V b) { return L::ne(a, b); }
+    template <typename V> static V mlt(V a, V b) { return L::lt(a, b); }
+    template <typename V> static V mgt(V a, V b) { return L::gt(a, b); }
+    template <typename V> static V mor(V a, V b) { return L::bit_or(a, b); }
+    template <typename V> static V mand(V a, V b) { return L::bit_and(a, b); }
+    template <typename V> static V mandnot(V a, V b) { return L::and_not(a, b); }
+    template <typename V> static int bits(V a) { return L::mask(a); }
+};
+
 template <>
-struct Lanes<4> {
+struct Lanes<4> : VectorMasks<Lanes<4>> {
     using V = __m128;
+    using M = V;
     static V load(const float* p) { return _mm_load_ps(p); }
     static void store(float* p, V a) { _mm_store_ps(p, a); }
     static V set1(float x) { return _mm_set1_ps(x); }
@@ -81,8 +96,9 @@ struct Lanes<4> {
 
 #if defined(__AVX__)
 template <>
-struct Lanes<8> {
+struct Lanes<8> : VectorMasks<Lanes<8>> {
     using V = __m256;
+    using M = V;
     static V load(const float* p) { return _mm256_load_ps(p); }
     static void store(float* p, V a) { _mm256_store_ps(p, a); }
     static V set1(float x) { return _mm256_set1_ps(x); }
@@ -132,6 +148,17 @@ struct Lanes<16> {
     static V gt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GT_OS)); }
     static V ge(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GE_OS)); }
     static int mask(V a) { return _mm512_movepi32_mask(_mm512_castps_si512(a)); }
+    // Lane masks stay in AVX-512's mask registers: widening each comparison to a vector and
+    // back cost two instructions a comparison in the triangle test.
+    using M = __mmask16;
+    static M meq(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ); }
+    static M mne(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ); }
+    static M mlt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OS); }
+    static M mgt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OS); }
+    static M mor(M a, M b) { return M(a | b); }
+    static M mand(M a, M b) { return M(a & b); }
+    static M mandnot(M a, M b) { return M(~a & b); }
+    static int bits(M a) { return static_cast<int>(a); }
 };
 #endif
 #endif

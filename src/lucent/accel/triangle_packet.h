@@ -107,10 +107,11 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
         V v = L::sub(L::mul(ax, cy), L::mul(ay, cx));
         V w = L::sub(L::mul(bx, ay), L::mul(by, ax));
         const V zero = L::zero();
+        using M = typename L::M;
         int zero_lanes =
-            L::mask(L::bit_or(L::bit_or(L::eq(u, zero), L::eq(v, zero)), L::eq(w, zero)));
-        V negative = L::bit_or(L::bit_or(L::lt(u, zero), L::lt(v, zero)), L::lt(w, zero));
-        V positive = L::bit_or(L::bit_or(L::gt(u, zero), L::gt(v, zero)), L::gt(w, zero));
+            L::bits(L::mor(L::mor(L::meq(u, zero), L::meq(v, zero)), L::meq(w, zero)));
+        M negative = L::mor(L::mor(L::mlt(u, zero), L::mlt(v, zero)), L::mlt(w, zero));
+        M positive = L::mor(L::mor(L::mgt(u, zero), L::mgt(v, zero)), L::mgt(w, zero));
         V det = L::add(L::add(u, v), w);
         V t_scaled = L::add(L::add(L::mul(u, L::mul(sz, az)), L::mul(v, L::mul(sz, bz))),
                             L::mul(w, L::mul(sz, cz)));
@@ -119,10 +120,10 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
         V det_sign = L::bit_and(det, sign_mask);
         V abs_det = L::and_not(sign_mask, det);
         V t_signed = L::bit_xor(t_scaled, det_sign);
-        V valid = L::and_not(L::bit_and(negative, positive), L::ne(det, zero));
-        valid = L::bit_and(valid, L::gt(t_signed, L::mul(L::set1(r.t_min), abs_det)));
-        valid = L::bit_and(valid, L::lt(t_signed, L::mul(L::set1(t_far), abs_det)));
-        int mask = L::mask(valid) & ~zero_lanes;
+        M valid = L::mandnot(L::mand(negative, positive), L::mne(det, zero));
+        valid = L::mand(valid, L::mgt(t_signed, L::mul(L::set1(r.t_min), abs_det)));
+        valid = L::mand(valid, L::mlt(t_signed, L::mul(L::set1(t_far), abs_det)));
+        int mask = L::bits(valid) & ~zero_lanes;
         bool found = false;
         if (mask) {
             V inv_det = L::div(L::set1(1.0f), det);
