@@ -44,6 +44,8 @@ find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+# xxHash, header-only (XXH_INLINE_ALL): the image hash, with no library to load at start-up.
+pkg_check_modules(XXHASH REQUIRED IMPORTED_TARGET libxxhash)
 find_package(tinyobjloader CONFIG REQUIRED)
 find_package(ZLIB REQUIRED)
 find_package(assimp CONFIG REQUIRED)
@@ -67,6 +69,7 @@ endif()
 add_library(lucent_core STATIC
     src/lucent/core/error.cpp
     src/lucent/core/memory_budget.cpp
+    src/lucent/core/hash.cpp
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
     src/lucent/core/sampling.cpp
@@ -123,6 +126,8 @@ target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}
 target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt
     PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB assimp::assimp
     OpenEXR::OpenEXR)
+# Only xxhash.h's include path: core/hash.cpp compiles XXH3 in (XXH_INLINE_ALL), nothing is linked.
+target_include_directories(lucent_core PRIVATE ${XXHASH_INCLUDE_DIRS})
 if(LUCENT_WITH_EMBREE)
     target_sources(lucent_core PRIVATE src/lucent/accel/embree_accel.cpp)
     target_compile_definitions(lucent_core PUBLIC LUCENT_WITH_EMBREE=1)
@@ -224,6 +229,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/core/vector_test.cpp
         src/lucent/core/memory_budget_test.cpp
         src/lucent/core/transform_test.cpp
+        src/lucent/core/hash_test.cpp
         src/lucent/core/sampling_test.cpp
         src/lucent/core/piecewise_test.cpp
         src/lucent/core/zeroed_allocator_test.cpp
@@ -245,6 +251,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp
         src/lucent/render/aov_test.cpp
+        src/lucent/render/film_test.cpp
         src/lucent/render/sppm_test.cpp
         src/lucent/scene/light_test.cpp
         src/lucent/scene/environment_test.cpp

@@ -425,7 +425,7 @@ std::string image_options(const RenderArgs& args, const Scene& scene) {
 // What a checkpoint must match: the scene file's bytes, the options, the spp and the part.
 CheckpointKey checkpoint_key(const RenderArgs& args, const Scene& scene) {
     CheckpointKey key;
-    key.scene_hash = fnv1a_file(args.scene);
+    key.scene_hash = hash_file(args.scene);
     key.options = fmt::format("{}, spp {}, part {} by {}", image_options(args, scene),
                               scene.settings.spp, args.part.empty() ? "1/1" : args.part,
                               args.split);
@@ -627,7 +627,7 @@ static int render_one(const RenderArgs& args_in) {
                 PartHeader h;
                 h.part = part;
                 h.scene = args.scene;
-                h.scene_hash = fnv1a_file(args.scene);
+                h.scene_hash = hash_file(args.scene);
                 h.options = image_options(args, *scene);
                 h.spp = scene->settings.spp;
                 h.sampler = scene->settings.sampler;

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "lucent/core/error.h"
+#include "lucent/core/hash.h"
 #include "lucent/render/checkpoint.h"
 
 namespace lucent {
@@ -43,9 +44,9 @@ TEST(FileIo, EmptyFileReadsAsEmpty) {
 TEST(FileIo, FileHashInPiecesIsTheHashOfTheWhole) {
     std::string bytes;
     std::string path = write_test_file("hash", &bytes);
-    EXPECT_EQ(fnv1a_file(path), fnv1a(bytes.data(), bytes.size()));
+    EXPECT_EQ(hash_file(path), hash_bytes(bytes.data(), bytes.size()));
     fs::remove(path);
-    EXPECT_THROW(fnv1a_file(path), Error);
+    EXPECT_THROW(hash_file(path), Error);
 }
 
 }  // namespace

@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // A small binary format, little-endian as the machines that write it: magic and version, the
-// key, the size and passes, then per pixel its sums and progress, then an FNV-1a checksum.
+// key, the size and passes, then per pixel its sums and progress, then a checksum (XXH3).
 #include "lucent/render/checkpoint.h"
 
 #include <cstring>
@@ -12,13 +12,14 @@
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/hash.h"
 #include "lucent/io/file_io.h"
 
 namespace lucent {
 namespace {
 
 constexpr char kMagic[8] = {'L', 'U', 'C', 'E', 'N', 'T', 'C', 'K'};
-constexpr uint32_t kVersion = 2;  // 2: fixed-point sums
+constexpr uint32_t kVersion = 3;  // 2: fixed-point sums; 3: XXH3 checksum and scene hash
 
 class Writer {
 public:
@@ -66,21 +67,15 @@ private:
 
 }  // namespace
 
-uint64_t fnv1a(const void* data, size_t size, uint64_t h) {
-    const auto* p = static_cast<const unsigned char*>(data);
-    for (size_t i = 0; i < size; ++i) h = (h ^ p[i]) * 1099511628211ull;
-    return h;
-}
-
-uint64_t fnv1a_file(const std::string& path) {
+uint64_t hash_file(const std::string& path) {
     std::ifstream in(path, std::ios::binary);
     if (!in) throw Error(SourceLoc{path, 0, 0}, "cannot open");
-    uint64_t h = fnv1a(nullptr, 0);
+    StreamHash h;
     std::vector<char> piece(1 << 16);
     while (in.read(piece.data(), static_cast<std::streamsize>(piece.size())) || in.gcount() > 0)
-        h = fnv1a(piece.data(), static_cast<size_t>(in.gcount()), h);
+        h.add(piece.data(), static_cast<size_t>(in.gcount()));
     if (in.bad()) throw Error(SourceLoc{path, 0, 0}, "read error");
-    return h;
+    return h.value();
 }
 
 std::string checkpoint_path(const std::string& output) { return output + ".checkpoint"; }
@@ -107,7 +102,7 @@ void write_checkpoint(const std::string& path, const RenderState& state, const C
         w.put(spread.m2);
         w.put(p.done);
     }
-    w.put(fnv1a(w.bytes.data(), w.bytes.size()));
+    w.put(hash_bytes(w.bytes.data(), w.bytes.size()));
     write_file_atomically(path, w.bytes);
 }
 
@@ -120,14 +115,15 @@ RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, i
     if (bytes.size() < sizeof kMagic + sizeof(uint64_t) ||
         std::memcmp(bytes.data(), kMagic, sizeof kMagic) != 0)
         throw Error(loc, "not a Lucent checkpoint");
-    uint64_t stored;
-    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
-    if (stored != fnv1a(bytes.data(), bytes.size() - sizeof stored))
-        throw Error(loc, "the checkpoint is corrupt (its checksum does not match)");
     Reader r(bytes, path);
     r.get<uint64_t>();  // the magic
+    // The version before the checksum: another version's checksum may be computed otherwise.
     if (uint32_t version = r.get<uint32_t>(); version != kVersion)
         throw Error(loc, fmt::format("checkpoint version {} (this Lucent reads {})", version, kVersion));
+    uint64_t stored;
+    std::memcpy(&stored, bytes.data() + bytes.size() - sizeof stored, sizeof stored);
+    if (stored != hash_bytes(bytes.data(), bytes.size() - sizeof stored))
+        throw Error(loc, "the checkpoint is corrupt (its checksum does not match)");
     if (r.get<uint64_t>() != key.scene_hash)
         throw Error(loc, "the checkpoint was made for another scene (the scene file changed)");
     std::string options = r.get_string();

@@ -31,11 +31,8 @@ void write_checkpoint(const std::string& path, const RenderState& state, const C
 RenderState read_checkpoint(const std::string& path, const CheckpointKey& key, int width,
                             int height);
 
-/// FNV-1a of some bytes: the scene's hash, the checkpoint's checksum.
-uint64_t fnv1a(const void* data, size_t size, uint64_t h = 1469598103934665603ull);
-
-/// fnv1a of a file's bytes, read in pieces (a scene may be a big part of the memory). Throws
-/// Error naming the file if it cannot be read.
-uint64_t fnv1a_file(const std::string& path);
+/// hash_bytes (XXH3) of a file's bytes, read in pieces (a scene may be a big part of the memory).
+/// Throws Error naming the file if it cannot be read.
+uint64_t hash_file(const std::string& path);
 
 }  // namespace lucent

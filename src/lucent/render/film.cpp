@@ -4,7 +4,9 @@
 
 #include <algorithm>
 #include <cstring>
+#include <vector>
 
+#include "lucent/core/hash.h"
 #include "lucent/core/parallel.h"
 
 namespace lucent {
@@ -25,15 +27,22 @@ Film SampleFilm::develop() const {
     return film;
 }
 
+static_assert(sizeof(Color) == 3 * sizeof(float), "pixels are hashed as bytes: no padding");
+
 uint64_t Film::hash() const {
-    uint64_t h = 1469598103934665603ull;
-    for (const Color& c : m_pixels) {
-        const float v[3] = {c.r, c.g, c.b};
-        unsigned char bytes[sizeof v];
-        std::memcpy(bytes, v, sizeof v);
-        for (unsigned char b : bytes) h = (h ^ b) * 1099511628211ull;
-    }
-    return h;
+    // hash_bytes (XXH3) of fixed blocks of pixels on all cores, then of the blocks' hashes in
+    // order: the same value at any thread count. One byte at a time (FNV-1a), it was 7% of a
+    // 1024x1024 SPD render.
+    constexpr size_t kBlock = size_t(1) << 16;  // pixels, 768 KiB
+    const size_t n = m_pixels.size();
+    const size_t blocks = (n + kBlock - 1) / kBlock;
+    std::vector<uint64_t> block_hash(blocks + 1);
+    parallel_for(static_cast<int>(blocks), hardware_threads(), [&](int b, int) {
+        const size_t first = size_t(b) * kBlock, count = std::min(kBlock, n - first);
+        block_hash[b] = hash_bytes(m_pixels.data() + first, count * sizeof(Color));
+    });
+    block_hash[blocks] = (uint64_t(uint32_t(m_width)) << 32) | uint32_t(m_height);
+    return hash_bytes(block_hash.data(), block_hash.size() * sizeof(uint64_t));
 }
 
 }  // namespace lucent

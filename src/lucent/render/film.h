@@ -116,7 +116,8 @@ public:
     const Color& at(int x, int y) const { return m_pixels[size_t(y) * m_width + x]; }
     const ZeroedVector<Color>& pixels() const { return m_pixels; }
 
-    /// FNV-1a hash of the pixel values' bits: equal hashes mean identical images.
+    /// A 64-bit hash (xxHash's XXH3) of the size and the pixel values' bits: equal hashes mean
+    /// identical images, and the value does not depend on the thread count.
     uint64_t hash() const;
 
 private:
