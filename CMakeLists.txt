@@ -6,6 +6,10 @@ set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 set(CMAKE_CXX_EXTENSIONS OFF)
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+# Every library Lucent links is in the system's search path (libmpi.so.40 too, though CMake finds
+# it through openmpi/lib), so the build tree needs no run path. CMake's padded one ended with an
+# empty entry, which made the loader look for each library in the current directory first.
+set(CMAKE_SKIP_BUILD_RPATH ON)
 if(NOT CMAKE_BUILD_TYPE)
     set(CMAKE_BUILD_TYPE Release)
 endif()
