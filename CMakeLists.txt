@@ -74,6 +74,7 @@ add_library(lucent_core STATIC
     src/lucent/core/error.cpp
     src/lucent/core/memory_budget.cpp
     src/lucent/core/hash.cpp
+    src/lucent/core/shared_library.cpp
     src/lucent/core/parallel.cpp
     src/lucent/core/transform.cpp
     src/lucent/core/sampling.cpp
@@ -127,7 +128,7 @@ add_library(lucent_core STATIC
 )
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
-target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt
+target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt ${CMAKE_DL_LIBS}
     PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB assimp::assimp
     OpenEXR::OpenEXR)
 # Only xxhash.h's include path: core/hash.cpp compiles XXH3 in (XXH_INLINE_ALL), nothing is linked.
@@ -135,7 +136,11 @@ target_include_directories(lucent_core PRIVATE ${XXHASH_INCLUDE_DIRS})
 if(LUCENT_WITH_EMBREE)
     target_sources(lucent_core PRIVATE src/lucent/accel/embree_accel.cpp)
     target_compile_definitions(lucent_core PUBLIC LUCENT_WITH_EMBREE=1)
-    target_link_libraries(lucent_core PRIVATE embree)
+    # Embree's headers only: embree_accel.cpp opens libembree3 by its soname when first used.
+    target_include_directories(lucent_core PRIVATE
+                               $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_compile_definitions(lucent_core PRIVATE
+                               LUCENT_EMBREE_SONAME="$<TARGET_SONAME_FILE_NAME:embree>")
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
@@ -234,6 +239,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/core/memory_budget_test.cpp
         src/lucent/core/transform_test.cpp
         src/lucent/core/hash_test.cpp
+        src/lucent/core/shared_library_test.cpp
         src/lucent/core/sampling_test.cpp
         src/lucent/core/piecewise_test.cpp
         src/lucent/core/zeroed_allocator_test.cpp
@@ -393,6 +399,10 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # Depends: the Debian packages of the shared libraries lucent links, found by dpkg-shlibdeps.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+# Opened only when used (core/shared_library.h), so dpkg-shlibdeps does not see it.
+if(LUCENT_WITH_EMBREE)
+    set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libembree3-3")
+endif()
 include(CPack)
 
 if(LUCENT_BUILD_TESTS)

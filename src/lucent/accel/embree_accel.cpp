@@ -12,12 +12,54 @@
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/core/error.h"
 #include "lucent/core/parallel.h"
+#include "lucent/core/shared_library.h"
 
 namespace lucent {
 
-bool embree_available() { return true; }
-
 namespace {
+
+// Embree's functions, from libembree3 opened on first use (core/shared_library.h): the
+// program does not link Embree, which took 4 ms of every start. Members are named as Embree's.
+#define LUCENT_EMBREE_FUNCTIONS(X) \
+    X(rtcAttachGeometry) \
+    X(rtcCommitGeometry) \
+    X(rtcCommitScene) \
+    X(rtcIntersect1) \
+    X(rtcNewDevice) \
+    X(rtcNewGeometry) \
+    X(rtcNewScene) \
+    X(rtcOccluded1) \
+    X(rtcReleaseDevice) \
+    X(rtcReleaseGeometry) \
+    X(rtcReleaseScene) \
+    X(rtcSetDeviceMemoryMonitorFunction) \
+    X(rtcSetGeometryBoundsFunction) \
+    X(rtcSetGeometryInstancedScene) \
+    X(rtcSetGeometryIntersectFunction) \
+    X(rtcSetGeometryOccludedFunction) \
+    X(rtcSetGeometryTimeStepCount) \
+    X(rtcSetGeometryTransform) \
+    X(rtcSetGeometryUserData) \
+    X(rtcSetGeometryUserPrimitiveCount) \
+    X(rtcSetNewGeometryBuffer)
+
+struct EmbreeApi {
+#define LUCENT_DECLARE(name) decltype(&::name) name = nullptr;
+    LUCENT_EMBREE_FUNCTIONS(LUCENT_DECLARE)
+#undef LUCENT_DECLARE
+};
+
+const EmbreeApi& embree_api() {
+    static const EmbreeApi api = [] {
+        EmbreeApi a;
+        void* library = open_shared_library(LUCENT_EMBREE_SONAME, "libembree3-3");
+#define LUCENT_BIND(name) bind_symbol(a.name, library, LUCENT_EMBREE_SONAME, #name);
+        LUCENT_EMBREE_FUNCTIONS(LUCENT_BIND)
+#undef LUCENT_BIND
+        return a;
+    }();
+    return api;
+}
 
 // What an Embree geometry id stands for.
 struct GeometryInfo {
@@ -78,7 +120,17 @@ bool memory_monitor(void* user, ssize_t bytes, bool) {
 
 }  // namespace
 
+bool embree_available() {
+    try {
+        embree_api();
+        return true;
+    } catch (const Error&) {
+        return false;
+    }
+}
+
 struct EmbreeAccel::Impl {
+    const EmbreeApi& api = embree_api();  // throws where libembree3 cannot be loaded
     const ShapeSet& shapes;
     RTCDevice device = nullptr;
     RTCScene scene = nullptr;
@@ -89,23 +141,24 @@ struct EmbreeAccel::Impl {
 
     explicit Impl(const ShapeSet& s) : shapes(s) { user.shapes = &s; }
     ~Impl() {
-        if (scene) rtcReleaseScene(scene);
-        if (device) rtcReleaseDevice(device);
+        if (scene) api.rtcReleaseScene(scene);
+        if (device) api.rtcReleaseDevice(device);
     }
 };
 
 EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make_unique<Impl>(shapes)) {
     Impl& im = *m_impl;
+    const EmbreeApi& api = im.api;
     std::string config = "threads=" + std::to_string(threads > 0 ? threads : hardware_threads());
-    im.device = rtcNewDevice(config.c_str());
+    im.device = api.rtcNewDevice(config.c_str());
     if (!im.device) throw Error("cannot create an Embree device");
-    rtcSetDeviceMemoryMonitorFunction(im.device, memory_monitor, &im.bytes);
-    im.scene = rtcNewScene(im.device);
+    api.rtcSetDeviceMemoryMonitorFunction(im.device, memory_monitor, &im.bytes);
+    im.scene = api.rtcNewScene(im.device);
 
     auto attach = [&](RTCGeometry g, GeometryInfo info) {
-        rtcCommitGeometry(g);  // committing again is harmless
-        unsigned id = rtcAttachGeometry(im.scene, g);
-        rtcReleaseGeometry(g);
+        api.rtcCommitGeometry(g);  // committing again is harmless
+        unsigned id = api.rtcAttachGeometry(im.scene, g);
+        api.rtcReleaseGeometry(g);
         if (im.geometries.size() <= id) im.geometries.resize(id + 1);
         im.geometries[id] = info;
     };
@@ -116,18 +169,18 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
     for (const MeshInstance& inst : shapes.instances) uses[inst.mesh] += inst.identity ? 1 : 2;
     std::vector<RTCScene> child(shapes.meshes.size(), nullptr);
     auto make_mesh_geometry = [&](const TriangleMesh& mesh) {
-        RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        RTCGeometry g = api.rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_TRIANGLE);
+        auto* v = static_cast<float*>(api.rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3, 3 * sizeof(float), mesh.positions.size()));
         for (size_t i = 0; i < mesh.positions.size(); ++i) {
             v[3 * i] = mesh.positions[i].x;
             v[3 * i + 1] = mesh.positions[i].y;
             v[3 * i + 2] = mesh.positions[i].z;
         }
-        auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(
+        auto* idx = static_cast<unsigned*>(api.rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), mesh.triangle_count()));
         std::copy(mesh.indices.begin(), mesh.indices.end(), idx);
-        rtcCommitGeometry(g);
+        api.rtcCommitGeometry(g);
         return g;
     };
     for (uint32_t i = 0; i < shapes.instances.size(); ++i) {
@@ -140,32 +193,32 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
             continue;
         }
         if (!child[inst.mesh]) {
-            child[inst.mesh] = rtcNewScene(im.device);
+            child[inst.mesh] = api.rtcNewScene(im.device);
             RTCGeometry g = make_mesh_geometry(mesh);
-            rtcAttachGeometry(child[inst.mesh], g);
-            rtcReleaseGeometry(g);
-            rtcCommitScene(child[inst.mesh]);
+            api.rtcAttachGeometry(child[inst.mesh], g);
+            api.rtcReleaseGeometry(g);
+            api.rtcCommitScene(child[inst.mesh]);
         }
-        RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_INSTANCE);
-        rtcSetGeometryInstancedScene(g, child[inst.mesh]);
+        RTCGeometry g = api.rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_INSTANCE);
+        api.rtcSetGeometryInstancedScene(g, child[inst.mesh]);
         // A moving instance has a transform at each end of [0, 1]; Embree interpolates the
         // matrices entrywise, as Lucent's BVH does.
-        if (inst.moving) rtcSetGeometryTimeStepCount(g, 2);
+        if (inst.moving) api.rtcSetGeometryTimeStepCount(g, 2);
         for (unsigned step = 0; step < (inst.moving ? 2u : 1u); ++step) {
             float xfm[12];  // 3x4 row-major
             const Matrix4& m =
                 (step ? inst.world_from_object_end : inst.world_from_object).matrix();
             for (int r = 0; r < 3; ++r)
                 for (int c = 0; c < 4; ++c) xfm[r * 4 + c] = m.m[r][c];
-            rtcSetGeometryTransform(g, step, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
+            api.rtcSetGeometryTransform(g, step, RTC_FORMAT_FLOAT3X4_ROW_MAJOR, xfm);
         }
         attach(g, {GeometryInfo::Kind::Mesh, i});
     }
     for (RTCScene c : child)
-        if (c) rtcReleaseScene(c);  // the instances hold their own references
+        if (c) api.rtcReleaseScene(c);  // the instances hold their own references
     if (!shapes.spheres.empty()) {
-        RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
-        auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(
+        RTCGeometry g = api.rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_SPHERE_POINT);
+        auto* v = static_cast<float*>(api.rtcSetNewGeometryBuffer(
             g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT4, 4 * sizeof(float), shapes.spheres.size()));
         for (size_t i = 0; i < shapes.spheres.size(); ++i) {
             const Sphere& s = shapes.spheres[i];
@@ -189,15 +242,15 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         im.planes.push_back(make_prim_ref(PrimKind::Plane, i));
     if (!im.user.refs.empty()) {
-        RTCGeometry g = rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_USER);
-        rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(im.user.refs.size()));
-        rtcSetGeometryUserData(g, &im.user);
-        rtcSetGeometryBoundsFunction(g, bounds_function, nullptr);
-        rtcSetGeometryIntersectFunction(g, intersect_function);
-        rtcSetGeometryOccludedFunction(g, occluded_function);
+        RTCGeometry g = api.rtcNewGeometry(im.device, RTC_GEOMETRY_TYPE_USER);
+        api.rtcSetGeometryUserPrimitiveCount(g, static_cast<unsigned>(im.user.refs.size()));
+        api.rtcSetGeometryUserData(g, &im.user);
+        api.rtcSetGeometryBoundsFunction(g, bounds_function, nullptr);
+        api.rtcSetGeometryIntersectFunction(g, intersect_function);
+        api.rtcSetGeometryOccludedFunction(g, occluded_function);
         attach(g, {GeometryInfo::Kind::Shapes, 0});
     }
-    rtcCommitScene(im.scene);
+    api.rtcCommitScene(im.scene);
 }
 
 EmbreeAccel::~EmbreeAccel() = default;
@@ -222,6 +275,7 @@ static RTCRay make_rtc_ray(const Ray& ray, float t_far) {
 
 bool EmbreeAccel::intersect(const Ray& ray, PrimHit* hit) const {
     const Impl& im = *m_impl;
+    const EmbreeApi& api = im.api;
     hit->t = ray.t_max;
     bool found = false;
     for (PrimRef ref : im.planes) found |= im.shapes.intersect(ref, ray, hit);
@@ -231,7 +285,7 @@ bool EmbreeAccel::intersect(const Ray& ray, PrimHit* hit) const {
     rh.ray = make_rtc_ray(ray, hit->t);
     rh.hit.geomID = RTC_INVALID_GEOMETRY_ID;
     rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
-    rtcIntersect1(im.scene, &context, &rh);
+    api.rtcIntersect1(im.scene, &context, &rh);
     if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return found;
     // For an instanced mesh the top-level geometry is the instance.
     unsigned top_id = rh.hit.instID[0] != RTC_INVALID_GEOMETRY_ID ? rh.hit.instID[0] : rh.hit.geomID;
@@ -256,6 +310,7 @@ bool EmbreeAccel::intersect(const Ray& ray, PrimHit* hit) const {
 
 bool EmbreeAccel::occluded(const Ray& ray) const {
     const Impl& im = *m_impl;
+    const EmbreeApi& api = im.api;
     PrimHit hit;
     hit.t = ray.t_max;
     for (PrimRef ref : im.planes)
@@ -263,7 +318,7 @@ bool EmbreeAccel::occluded(const Ray& ray) const {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
     RTCRay r = make_rtc_ray(ray, ray.t_max);
-    rtcOccluded1(im.scene, &context, &r);
+    api.rtcOccluded1(im.scene, &context, &r);
     return r.tfar < 0;
 }
 

@@ -1,0 +1,36 @@
+// SPDX-License-Identifier: MIT
+#include "lucent/core/shared_library.h"
+
+#include <dlfcn.h>
+
+#include <map>
+#include <mutex>
+
+#include "lucent/core/error.h"
+
+namespace lucent {
+
+void* open_shared_library(const std::string& soname, const std::string& package) {
+    static std::mutex mutex;
+    static std::map<std::string, void*> opened;
+    std::lock_guard<std::mutex> lock(mutex);
+    if (auto it = opened.find(soname); it != opened.end()) return it->second;
+    // RTLD_LOCAL: the library's symbols serve only the pointers taken from it.
+    void* library = ::dlopen(soname.c_str(), RTLD_NOW | RTLD_LOCAL);
+    if (!library) {
+        const char* why = ::dlerror();
+        throw Error("cannot load " + soname + " (" + (why ? why : "unknown error") +
+                    "): install Debian's " + package);
+    }
+    opened[soname] = library;
+    return library;
+}
+
+void* shared_library_symbol(void* library, const std::string& soname, const char* name) {
+    ::dlerror();
+    void* symbol = ::dlsym(library, name);
+    if (!symbol) throw Error(soname + " has no " + name + " (not the version Lucent was built for)");
+    return symbol;
+}
+
+}  // namespace lucent

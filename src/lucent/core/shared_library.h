@@ -1,0 +1,24 @@
+// SPDX-License-Identifier: MIT
+// Optional libraries opened when first needed (dlopen), so that a render that never uses them
+// does not pay for loading them at every start: Embree (--accel embree) and assimp (PLY, STL
+// and glTF meshes). The program links neither.
+#pragma once
+
+#include <string>
+
+namespace lucent {
+
+/// Opens a shared library by its soname, once per process; it stays loaded until exit. Throws
+/// Error naming the library, why it cannot be loaded, and the Debian package that has it.
+void* open_shared_library(const std::string& soname, const std::string& package);
+
+/// The address of a symbol in a library open_shared_library gave. Throws Error if it is missing.
+void* shared_library_symbol(void* library, const std::string& soname, const char* name);
+
+/// shared_library_symbol, cast to the type of `function` and stored there.
+template <typename F>
+void bind_symbol(F& function, void* library, const std::string& soname, const char* name) {
+    function = reinterpret_cast<F>(shared_library_symbol(library, soname, name));
+}
+
+}  // namespace lucent
