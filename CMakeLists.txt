@@ -129,8 +129,12 @@ add_library(lucent_core STATIC
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt ${CMAKE_DL_LIBS}
-    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB assimp::assimp
-    OpenEXR::OpenEXR)
+    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR)
+# assimp's headers only: io/assimp_reader.cpp opens libassimp by its soname when first used.
+target_include_directories(lucent_core PRIVATE
+                           $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(lucent_core PRIVATE
+                           LUCENT_ASSIMP_SONAME="$<TARGET_SONAME_FILE_NAME:assimp::assimp>")
 # Only xxhash.h's include path: core/hash.cpp compiles XXH3 in (XXH_INLINE_ALL), nothing is linked.
 target_include_directories(lucent_core PRIVATE ${XXHASH_INCLUDE_DIRS})
 if(LUCENT_WITH_EMBREE)
@@ -399,7 +403,9 @@ set(CPACK_DEBIAN_FILE_NAME DEB-DEFAULT)
 set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # Depends: the Debian packages of the shared libraries lucent links, found by dpkg-shlibdeps.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
-# Opened only when used (core/shared_library.h), so dpkg-shlibdeps does not see it.
+# Opened only when used (core/shared_library.h), so dpkg-shlibdeps does not see them: assimp
+# reads PLY, STL and glTF meshes; Embree is the optional reference backend.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libassimp5")
 if(LUCENT_WITH_EMBREE)
     set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libembree3-3")
 endif()

@@ -44,21 +44,18 @@ namespace {
     X(rtcSetNewGeometryBuffer)
 
 struct EmbreeApi {
-#define LUCENT_DECLARE(name) decltype(&::name) name = nullptr;
-    LUCENT_EMBREE_FUNCTIONS(LUCENT_DECLARE)
-#undef LUCENT_DECLARE
+    LUCENT_EMBREE_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
 };
 
 const EmbreeApi& embree_api() {
-    static const EmbreeApi api = [] {
-        EmbreeApi a;
-        void* library = open_shared_library(LUCENT_EMBREE_SONAME, "libembree3-3");
-#define LUCENT_BIND(name) bind_symbol(a.name, library, LUCENT_EMBREE_SONAME, #name);
-        LUCENT_EMBREE_FUNCTIONS(LUCENT_BIND)
-#undef LUCENT_BIND
-        return a;
+    static const EmbreeApi table = [] {
+        EmbreeApi api;
+        const char* soname = LUCENT_EMBREE_SONAME;
+        void* library = open_shared_library(soname, "libembree3-3");
+        LUCENT_EMBREE_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
+        return api;
     }();
-    return api;
+    return table;
 }
 
 // What an Embree geometry id stands for.

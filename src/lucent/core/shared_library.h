@@ -22,3 +22,9 @@ void bind_symbol(F& function, void* library, const std::string& soname, const ch
 }
 
 }  // namespace lucent
+
+/// For a table of a library's C functions, as an X-macro list of their names: declares a member
+/// `name` with the function's type (a pointer, null until bound)...
+#define LUCENT_LIBRARY_FUNCTION(name) decltype(&::name) name = nullptr;
+/// ...and binds it, where `api` is the table, `library` the open library and `soname` its name.
+#define LUCENT_BIND_LIBRARY_FUNCTION(name) ::lucent::bind_symbol(api.name, library, soname, #name);

@@ -20,7 +20,7 @@
 #include <string_view>
 
 #include <assimp/GltfMaterial.h>
-#include <assimp/Importer.hpp>
+#include <assimp/cimport.h>
 #include <assimp/material.h>
 #include <assimp/mesh.h>
 #include <assimp/postprocess.h>
@@ -29,6 +29,7 @@
 
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
+#include "lucent/core/shared_library.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/number_words.h"
 
@@ -36,6 +37,57 @@ namespace lucent {
 namespace fs = std::filesystem;
 
 namespace {
+
+// assimp's C functions, from libassimp opened on first use (core/shared_library.h): linked,
+// assimp and the libraries it brings took 7 ms of every start of the program.
+#define LUCENT_ASSIMP_FUNCTIONS(X) \
+    X(aiImportFile) \
+    X(aiImportFileFromMemory) \
+    X(aiReleaseImport) \
+    X(aiGetErrorString) \
+    X(aiGetMaterialString) \
+    X(aiGetMaterialColor) \
+    X(aiGetMaterialFloatArray) \
+    X(aiGetMaterialTexture)
+
+struct AssimpApi {
+    LUCENT_ASSIMP_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
+};
+
+const AssimpApi& assimp_api() {
+    static const AssimpApi table = [] {
+        AssimpApi api;
+        const char* soname = LUCENT_ASSIMP_SONAME;
+        void* library = open_shared_library(soname, "libassimp5");
+        LUCENT_ASSIMP_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
+        return api;
+    }();
+    return table;
+}
+
+// A material's string, colour or number under an AI_MATKEY_* key (key, type, index); the
+// value is left alone where the material has none.
+bool material_get(const aiMaterial* mat, const char* key, unsigned type, unsigned index,
+                  aiString& out) {
+    return assimp_api().aiGetMaterialString(mat, key, type, index, &out) == AI_SUCCESS;
+}
+bool material_get(const aiMaterial* mat, const char* key, unsigned type, unsigned index,
+                  aiColor4D& out) {
+    return assimp_api().aiGetMaterialColor(mat, key, type, index, &out) == AI_SUCCESS;
+}
+bool material_get(const aiMaterial* mat, const char* key, unsigned type, unsigned index,
+                  aiColor3D& out) {
+    aiColor4D c;
+    if (!material_get(mat, key, type, index, c)) return false;
+    out = aiColor3D(c.r, c.g, c.b);
+    return true;
+}
+bool material_get(const aiMaterial* mat, const char* key, unsigned type, unsigned index,
+                  float& out) {
+    return assimp_api().aiGetMaterialFloatArray(mat, key, type, index, &out, nullptr) ==
+           AI_SUCCESS;
+}
+
 
 std::string trimmed(std::string s) {
     auto is_space = [](unsigned char c) { return std::isspace(c) != 0; };
@@ -441,8 +493,8 @@ public:
         FileTexture t;
         aiString file;
         aiTextureMapMode modes[2] = {aiTextureMapMode_Wrap, aiTextureMapMode_Wrap};
-        if (mat->GetTexture(type, 0, &file, nullptr, nullptr, nullptr, nullptr, modes) !=
-                AI_SUCCESS ||
+        if (assimp_api().aiGetMaterialTexture(mat, type, 0, &file, nullptr, nullptr, nullptr,
+                                              nullptr, modes, nullptr) != AI_SUCCESS ||
             file.length == 0)
             return t;
         // Lucent has one wrap mode for both axes; u's is taken.
@@ -508,10 +560,10 @@ FileMaterial gltf_material(const aiMaterial* mat, GltfTextures& textures,
     FileMaterial f;
     f.principled = true;
     aiString name;
-    if (mat->Get(AI_MATKEY_NAME, name) == AI_SUCCESS) f.name = name.C_Str();
+    if (material_get(mat, AI_MATKEY_NAME, name)) f.name = name.C_Str();
     aiColor4D base(1, 1, 1, 1);
-    if (mat->Get(AI_MATKEY_BASE_COLOR, base) != AI_SUCCESS)
-        mat->Get(AI_MATKEY_COLOR_DIFFUSE, base);
+    if (!material_get(mat, AI_MATKEY_BASE_COLOR, base))
+        material_get(mat, AI_MATKEY_COLOR_DIFFUSE, base);
     f.kd[0] = base.r;
     f.kd[1] = base.g;
     f.kd[2] = base.b;
@@ -519,16 +571,16 @@ FileMaterial gltf_material(const aiMaterial* mat, GltfTextures& textures,
     // glTF's defaults when pbrMetallicRoughness leaves them out: a rough metal.
     f.metallic = 1;
     f.roughness = 1;
-    mat->Get(AI_MATKEY_METALLIC_FACTOR, f.metallic);
-    mat->Get(AI_MATKEY_ROUGHNESS_FACTOR, f.roughness);
+    material_get(mat, AI_MATKEY_METALLIC_FACTOR, f.metallic);
+    material_get(mat, AI_MATKEY_ROUGHNESS_FACTOR, f.roughness);
     float ior = 1.5f;
-    if (mat->Get(AI_MATKEY_REFRACTI, ior) == AI_SUCCESS && ior > 0) f.ni = ior;
+    if (material_get(mat, AI_MATKEY_REFRACTI, ior) && ior > 0) f.ni = ior;
     else f.ni = 1.5f;
-    mat->Get(AI_MATKEY_TRANSMISSION_FACTOR, f.transmission);
+    material_get(mat, AI_MATKEY_TRANSMISSION_FACTOR, f.transmission);
     aiColor3D emissive(0, 0, 0);
-    mat->Get(AI_MATKEY_COLOR_EMISSIVE, emissive);
+    material_get(mat, AI_MATKEY_COLOR_EMISSIVE, emissive);
     float strength = 1;  // KHR_materials_emissive_strength
-    mat->Get(AI_MATKEY_EMISSIVE_INTENSITY, strength);
+    material_get(mat, AI_MATKEY_EMISSIVE_INTENSITY, strength);
     f.ke[0] = emissive.r * strength;
     f.ke[1] = emissive.g * strength;
     f.ke[2] = emissive.b * strength;
@@ -544,11 +596,11 @@ FileMaterial gltf_material(const aiMaterial* mat, GltfTextures& textures,
         f.packed_metallic_roughness = true;
     }
     f.map_normal = textures.get(mat, aiTextureType_NORMALS);
-    mat->Get(AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f.normal_scale);
+    material_get(mat, AI_MATKEY_GLTF_TEXTURE_SCALE(aiTextureType_NORMALS, 0), f.normal_scale);
     f.map_ke = textures.get(mat, aiTextureType_EMISSIVE);
 
     aiString mode;
-    if (mat->Get(AI_MATKEY_GLTF_ALPHAMODE, mode) == AI_SUCCESS) {
+    if (material_get(mat, AI_MATKEY_GLTF_ALPHAMODE, mode)) {
         std::string m = mode.C_Str();
         if (m == "BLEND" && warnings)
             warnings->push_back(fmt::format(
@@ -559,7 +611,7 @@ FileMaterial gltf_material(const aiMaterial* mat, GltfTextures& textures,
             f.alpha_mask = true;
             f.alpha_from_color = true;
             f.alpha_cutoff = 0.5f;
-            if (m == "MASK") mat->Get(AI_MATKEY_GLTF_ALPHACUTOFF, f.alpha_cutoff);
+            if (m == "MASK") material_get(mat, AI_MATKEY_GLTF_ALPHACUTOFF, f.alpha_cutoff);
         }
     }
     // OPAQUE ignores alpha: the colour alone is kept.
@@ -595,21 +647,25 @@ TriangleMesh read_assimp_mesh(const std::string& path, std::vector<std::string>*
     const unsigned flags = aiProcess_ValidateDataStructure | aiProcess_Triangulate |
                            aiProcess_JoinIdenticalVertices | aiProcess_PreTransformVertices |
                            aiProcess_SortByPType;
-    Assimp::Importer importer;
+    const AssimpApi& api = assimp_api();
     const aiScene* scene = nullptr;
     try {
-        scene = swapped_ply.empty() ? importer.ReadFile(path, flags)
-                                    : importer.ReadFileFromMemory(swapped_ply.data(),
-                                                                  swapped_ply.size(), flags, "ply");
+        scene = swapped_ply.empty()
+                    ? api.aiImportFile(path.c_str(), flags)
+                    : api.aiImportFileFromMemory(swapped_ply.data(),
+                                                 static_cast<unsigned>(swapped_ply.size()), flags,
+                                                 "ply");
     } catch (const std::exception& e) {
-        // assimp catches its own import errors, but std::bad_alloc from a huge count in a
-        // corrupt header (and anything from a plugin) can still escape.
+        // assimp's C functions catch their own errors; anything a plugin throws past them too.
         throw Error(loc, std::string("cannot read mesh: ") + e.what());
     }
     if (!scene) {
-        std::string msg = trimmed(importer.GetErrorString());
+        std::string msg = trimmed(api.aiGetErrorString());
         throw Error(loc, "cannot read mesh: " + (msg.empty() ? std::string("unknown error") : msg));
     }
+    // Released however this function ends.
+    std::unique_ptr<const aiScene, decltype(api.aiReleaseImport)> owned(scene,
+                                                                        api.aiReleaseImport);
 
     // First pass: count, and decide whether normals, uvs and per-triangle materials are kept.
     size_t n_vertices = 0, n_triangles = 0, n_skipped = 0;
