@@ -60,7 +60,8 @@ depends=$(dpkg-deb -f "$deb" Depends)
 # Every library the program links, found by dpkg -S, is a Depends.
 for lib in $(objdump -p "$build/lucent" | awk '/NEEDED/ { print $2 }'); do
     # ldd names the dynamic loader by its path ("/lib64/ld-linux-x86-64.so.2 (0x...)").
-    path=$(ldd "$build/lucent" | awk -v lib="$lib" '$1 == lib { print $3 } $1 ~ "/" lib "$" { print $1 }')
+    path=$(ldd "$build/lucent" |
+           awk -v lib="$lib" '$1 == lib { print $3 } $1 ~ "/" lib "$" { print $1 }')
     package=$(dpkg -S "$path" 2>/dev/null || dpkg -S "$(readlink -f "$path")" 2>/dev/null)
     package=$(echo "$package" | head -1 | cut -d: -f1)
     [ -n "$package" ] || fail "no Debian package holds $lib"
@@ -68,10 +69,16 @@ for lib in $(objdump -p "$build/lucent" | awk '/NEEDED/ { print $2 }'); do
 done
 # The libraries opened when first used (core/shared_library.h), which no NEEDED names: assimp
 # (PLY, STL, glTF) is a Depends, Embree (--accel embree) a Recommends.
-case ", $depends," in *", libassimp5,"* | *", libassimp5 "*) ;; *) fail "Depends lacks libassimp5: $depends" ;; esac
+case ", $depends," in
+    *", libassimp5,"* | *", libassimp5 "*) ;;
+    *) fail "Depends lacks libassimp5: $depends" ;;
+esac
 recommends=$(dpkg-deb -f "$deb" Recommends)
 if grep -q "LUCENT_WITH_EMBREE:BOOL=ON" "$build/CMakeCache.txt"; then
-    case "$recommends" in *libembree3-3*) ;; *) fail "Recommends lacks libembree3-3: $recommends" ;; esac
+    case "$recommends" in
+        *libembree3-3*) ;;
+        *) fail "Recommends lacks libembree3-3: $recommends" ;;
+    esac
 fi
 dpkg -x "$deb" "$root/unpacked"
 check_tree "$root/unpacked/usr"

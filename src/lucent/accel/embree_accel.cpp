@@ -48,14 +48,10 @@ struct EmbreeApi {
 };
 
 const EmbreeApi& embree_api() {
-    static const EmbreeApi table = [] {
-        EmbreeApi api;
-        const char* soname = LUCENT_EMBREE_SONAME;
-        void* library = open_shared_library(soname, "libembree3-3");
+    auto bind = [](EmbreeApi& api, void* library, const char* soname) {
         LUCENT_EMBREE_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-        return api;
-    }();
-    return table;
+    };
+    return library_functions<EmbreeApi>(LUCENT_EMBREE_SONAME, "libembree3-3", +bind);
 }
 
 // What an Embree geometry id stands for.

@@ -29,7 +29,8 @@ void* open_shared_library(const std::string& soname, const std::string& package)
 void* shared_library_symbol(void* library, const std::string& soname, const char* name) {
     ::dlerror();
     void* symbol = ::dlsym(library, name);
-    if (!symbol) throw Error(soname + " has no " + name + " (not the version Lucent was built for)");
+    if (!symbol)
+        throw Error(soname + " has no " + name + " (not the version Lucent was built for)");
     return symbol;
 }
 

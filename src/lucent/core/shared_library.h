@@ -21,10 +21,24 @@ void bind_symbol(F& function, void* library, const std::string& soname, const ch
     function = reinterpret_cast<F>(shared_library_symbol(library, soname, name));
 }
 
+/// The table Api of a library's functions, bound once per process by bind(api, library,
+/// soname) on first use. Throws as open_shared_library does (and again on the next call).
+template <typename Api>
+const Api& library_functions(const char* soname, const char* package,
+                             void (*bind)(Api&, void*, const char*)) {
+    static const Api table = [&] {
+        Api api;
+        bind(api, open_shared_library(soname, package), soname);
+        return api;
+    }();
+    return table;
+}
+
 }  // namespace lucent
 
 /// For a table of a library's C functions, as an X-macro list of their names: declares a member
 /// `name` with the function's type (a pointer, null until bound)...
 #define LUCENT_LIBRARY_FUNCTION(name) decltype(&::name) name = nullptr;
-/// ...and binds it, where `api` is the table, `library` the open library and `soname` its name.
+/// ...and binds it, where `api` is the table, `library` the open library and `soname` its name
+/// (the arguments of library_functions' bind).
 #define LUCENT_BIND_LIBRARY_FUNCTION(name) ::lucent::bind_symbol(api.name, library, soname, #name);

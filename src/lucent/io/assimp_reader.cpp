@@ -55,14 +55,10 @@ struct AssimpApi {
 };
 
 const AssimpApi& assimp_api() {
-    static const AssimpApi table = [] {
-        AssimpApi api;
-        const char* soname = LUCENT_ASSIMP_SONAME;
-        void* library = open_shared_library(soname, "libassimp5");
+    auto bind = [](AssimpApi& api, void* library, const char* soname) {
         LUCENT_ASSIMP_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-        return api;
-    }();
-    return table;
+    };
+    return library_functions<AssimpApi>(LUCENT_ASSIMP_SONAME, "libassimp5", +bind);
 }
 
 // A material's string, colour or number under an AI_MATKEY_* key (key, type, index); the
