@@ -64,17 +64,17 @@ constexpr int lanes_of() {
         return 4;
 }
 
-// A bottom-level tree over n primitives of one kind in SIMD packets: leaves of up to two
-// packets. fill(packet, lane, index) writes primitive `index` into a lane, or with index -1
-// marks the lane unused.
+// A bottom-level tree over n primitives of one kind in SIMD packets: leaves of up to
+// max_packets packets. fill(packet, lane, index) writes primitive `index` into a lane, or with
+// index -1 marks the lane unused.
 template <typename Packet, typename BoundsFn, typename FillFn>
-WideBvh build_packet_tree(size_t n, BuildSettings settings, BoundsFn&& bounds, FillFn&& fill,
-                          std::vector<Packet, HugePageAllocator<Packet>>& packets) {
+WideBvh build_packet_tree(size_t n, BuildSettings settings, int max_packets, BoundsFn&& bounds,
+                          FillFn&& fill, std::vector<Packet, HugePageAllocator<Packet>>& packets) {
     constexpr int kLanes = lanes_of<Packet>();
     BuildPrims prims;
     prims.reserve(n);
     for (uint32_t i = 0; i < n; ++i) prims.push_back(BuildPrim(bounds(i), i));
-    settings.max_leaf_size = 2 * kLanes;
+    settings.max_leaf_size = max_packets * kLanes;
     settings.leaf_block = kLanes;
     std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
     packets.reserve(4 * n / (3 * kLanes) + 1);
@@ -171,10 +171,15 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     settings.threads = threads > 0 ? threads : hardware_threads();
 
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    // Bottom level, spheres: leaves of up to two sphere packets (Sphere8 with AVX).
+    // Bottom level, spheres: leaves of up to six sphere packets (Sphere8 with AVX), and a node
+    // costed as four packets. Measured with lucent-bench against leaves of two and a cost of
+    // one: on SPD's shells (5,761 spheres that overlap) camera rays 1.22x, shadow 1.05x and
+    // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory.
     if (!shapes.spheres.empty()) {
+        BuildSettings sphere_settings = settings;
+        sphere_settings.traversal_cost = 4;
         m_sphere_bvh = build_packet_tree(
-            shapes.spheres.size(), settings,
+            shapes.spheres.size(), sphere_settings, 6,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)); },
             [&](TreeSpheres& block, int lane, int64_t index) {
                 bool used = index >= 0;
@@ -189,7 +194,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // Bottom level, cones and cylinders: Cone4 leaves of up to 8 (two blocks).
     if (!shapes.cones.empty()) {
         m_cone_bvh = build_packet_tree(
-            shapes.cones.size(), settings,
+            shapes.cones.size(), settings, 2,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Cone, i)); },
             [&](Cone4& block, int lane, int64_t index) {
                 set_lane(block, lane, index >= 0 ? &shapes.cones[index] : nullptr);
@@ -201,7 +206,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // Bottom level, disks and rings: Disk4 leaves of up to 8 (two blocks).
     if (!shapes.disks.empty()) {
         m_disk_bvh = build_packet_tree(
-            shapes.disks.size(), settings,
+            shapes.disks.size(), settings, 2,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Disk, i)); },
             [&](Disk4& block, int lane, int64_t index) {
                 set_lane(block, lane, index >= 0 ? &shapes.disks[index] : nullptr);
@@ -339,7 +344,7 @@ inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind
 template <typename Packets>
 inline bool packet_leaf_any(const Packets& packets, uint32_t offset, uint32_t count,
                             const Ray& ray, float t_far) {
-    uint32_t prim;
+    uint32_t prim = 0;  // ties do not matter to an any-hit test
     for (uint32_t i = 0; i < count; ++i)
         if (lucent::intersect(packets[offset + i], ray, t_far, &prim)) return true;
     return false;
@@ -360,7 +365,7 @@ inline bool shape_leaf_any(const ShapeSet& shapes, const std::vector<PrimRef>& r
 template <typename Packets>
 inline bool triangle_leaf_any(const Packets& packets, uint32_t offset, uint32_t count,
                               const ShearedRay& sheared, const Ray& ray, float t_far) {
-    uint32_t prim;
+    uint32_t prim = 0;
     float b1, b2;
     for (uint32_t i = 0; i < count; ++i)
         if (lucent::intersect(packets[offset + i], sheared, ray, t_far, &prim, &b1, &b2))

@@ -4,7 +4,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
 #include <random>
+#include <vector>
 
 namespace lucent {
 namespace {
@@ -148,6 +151,61 @@ TEST(BvhAccel, FewTreesWithoutATopLevelMatchBruteForce) {
             EXPECT_EQ(a.prim.index, b.prim.index);
         }
     }
+}
+
+// Spheres hit at the same t: pairs mirrored in a plane x = a, rays in that plane. The two
+// spheres of a pair give bit-identical t (mirrored arithmetic), so which wins is a tie, and ties
+// go to the lower index whatever the tree: the BVH must give the linear scan's sphere, which
+// tests spheres in index order. Indices are shuffled, so the tree meets pairs both ways round.
+TEST(BvhAccel, SpheresHitAtTheSameTGoToTheLowerIndexAsInTheScan) {
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<float> pos(-20, 20), gap(0.2f, 0.9f), size(1.0f, 2.0f);
+    struct Pair {
+        float a, y, z, r;
+    };
+    std::vector<Pair> pairs;
+    std::vector<Sphere> spheres;
+    for (int i = 0; i < 300; ++i) {
+        // Whole-number planes and centres: the mirrored centres are exact.
+        Pair p{std::round(pos(rng)), std::round(pos(rng)), std::round(pos(rng)), size(rng)};
+        float d = gap(rng) * p.r;
+        pairs.push_back(p);
+        spheres.push_back(Sphere{Point3f(p.a - d, p.y, p.z), p.r, 0, false});
+        spheres.push_back(Sphere{Point3f(p.a + d, p.y, p.z), p.r, 0, false});
+    }
+    std::vector<uint32_t> order(spheres.size());
+    for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    ShapeSet s;
+    for (uint32_t i : order) s.spheres.push_back(spheres[i]);
+    BvhAccel bvh(s, 1);
+    LinearAccel brute(s);
+    int ties = 0;
+    std::normal_distribution<float> g;
+    for (const Pair& p : pairs) {
+        for (int k = 0; k < 8; ++k) {
+            // From outside the pair, in the plane x = a, towards the pair's axis.
+            Vector3f d = normalize(Vector3f(0, g(rng), g(rng)));
+            Point3f o = Point3f(p.a, p.y, p.z) - d * (3 * p.r) +
+                        Vector3f(0, -d.z, d.y) * (0.3f * p.r * g(rng));
+            Ray ray{o, d, 0, kInfinity, 0};
+            PrimHit a, b;
+            bool ha = bvh.intersect(ray, &a), hb = brute.intersect(ray, &b);
+            ASSERT_EQ(ha, hb);
+            if (!ha) continue;
+            EXPECT_EQ(a.t, b.t);
+            EXPECT_EQ(a.prim.index, b.prim.index) << "at t " << a.t;
+            // A tie: the other sphere of the pair gives the same t.
+            for (uint32_t j = 0; j < s.spheres.size(); ++j) {
+                PrimHit h;
+                h.t = kInfinity;
+                if (j != b.prim.index && s.intersect(make_prim_ref(PrimKind::Sphere, j), ray, &h) &&
+                    h.t == b.t)
+                    ++ties;
+            }
+        }
+    }
+    EXPECT_GT(ties, 500);  // most of the rays that hit meet a tie
 }
 
 TEST(BvhAccel, RespectsTheRayInterval) {

@@ -37,13 +37,24 @@ inline int closest_lane(int mask, const float* ts, float& t_far) {
     return best;
 }
 
-/// closest_lane, reporting the lane's prim: the common end of the packet tests.
+/// The nearest of the lanes in `mask` below t_far, the common end of the sphere, cone and disk
+/// packet tests: lowers t_far and sets *prim to its prim. A lane at exactly t_far wins too if
+/// its prim is below *prim, so that of primitives hit at the same t the lowest index wins, in
+/// whatever order the tree visits them (as the linear scan, which tests them in index order).
+/// *prim is the best so far: 0 where no tie may win (t_far is the ray's end, or another tree's).
 inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
                          uint32_t* prim) {
-    int i = closest_lane(mask, ts, t_far);
-    if (i < 0) return false;
-    *prim = prims[i];
-    return true;
+    bool found = false;
+    while (mask) {
+        int i = __builtin_ctz(static_cast<unsigned>(mask));
+        mask &= mask - 1;
+        if (ts[i] < t_far || (ts[i] == t_far && prims[i] < *prim)) {
+            t_far = ts[i];
+            *prim = prims[i];
+            found = true;
+        }
+    }
+    return found;
 }
 
 #if defined(__SSE2__)
@@ -89,6 +100,7 @@ struct Lanes<4> : VectorMasks<Lanes<4>> {
     static V eq(V a, V b) { return _mm_cmpeq_ps(a, b); }
     static V ne(V a, V b) { return _mm_cmpneq_ps(a, b); }
     static V lt(V a, V b) { return _mm_cmplt_ps(a, b); }
+    static V le(V a, V b) { return _mm_cmple_ps(a, b); }
     static V gt(V a, V b) { return _mm_cmpgt_ps(a, b); }
     static V ge(V a, V b) { return _mm_cmpge_ps(a, b); }
     static int mask(V a) { return _mm_movemask_ps(a); }
@@ -117,6 +129,7 @@ struct Lanes<8> : VectorMasks<Lanes<8>> {
     static V eq(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_EQ_OQ); }
     static V ne(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_NEQ_UQ); }
     static V lt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LT_OS); }
+    static V le(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_LE_OS); }
     static V gt(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GT_OS); }
     static V ge(V a, V b) { return _mm256_cmp_ps(a, b, _CMP_GE_OS); }
     static int mask(V a) { return _mm256_movemask_ps(a); }
@@ -145,6 +158,7 @@ struct Lanes<16> {
     static V eq(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ)); }
     static V ne(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ)); }
     static V lt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_LT_OS)); }
+    static V le(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_LE_OS)); }
     static V gt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GT_OS)); }
     static V ge(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_GE_OS)); }
     static int mask(V a) { return _mm512_movepi32_mask(_mm512_castps_si512(a)); }

@@ -4,6 +4,7 @@
 // the bit.
 #pragma once
 
+#include <cmath>
 #include <cstdint>
 
 #if defined(__SSE2__)
@@ -42,14 +43,17 @@ inline bool intersect_sphere_lane(const SpherePacket<W>& s, int i, const Ray& ra
                                   uint32_t* prim) {
     if (s.prim[i] == kInvalidPrim) return false;
     Sphere sphere{Point3f(s.c[0][i], s.c[1][i], s.c[2][i]), s.r[i], 0, false};
+    // Up to the float after t_far, for a hit at exactly t_far (a tie: take_closest's rule).
     float t;
-    if (!lucent::intersect(sphere, ray, t_far, &t)) return false;
+    if (!lucent::intersect(sphere, ray, std::nextafter(t_far, kInfinity), &t)) return false;
+    if (!(t < t_far || (t == t_far && s.prim[i] < *prim))) return false;
     t_far = t;
     *prim = s.prim[i];
     return true;
 }
 
-/// Closest hit among the packet's spheres with t in (t_min, t_far); lowers t_far.
+/// Closest hit among the packet's spheres with t in (t_min, t_far), or at t_far with a prim below
+/// *prim (take_closest's rule for ties); lowers t_far and sets *prim.
 template <int W>
 LUCENT_ALWAYS_INLINE bool intersect(const SpherePacket<W>& s, const Ray& ray, float& t_far,
                                     uint32_t* prim) {
@@ -83,8 +87,9 @@ LUCENT_ALWAYS_INLINE bool intersect(const SpherePacket<W>& s, const Ray& ray, fl
         V t1 = q;
         V near = L::min(t0, t1), far = L::max(t0, t1);
         V t_min = L::set1(ray.t_min), t_max = L::set1(t_far);
-        V near_ok = L::bit_and(L::gt(near, t_min), L::lt(near, t_max));
-        V far_ok = L::bit_and(L::gt(far, t_min), L::lt(far, t_max));
+        // Up to t_far inclusive: take_closest settles a root at exactly t_far (a tie).
+        V near_ok = L::bit_and(L::gt(near, t_min), L::le(near, t_max));
+        V far_ok = L::bit_and(L::gt(far, t_min), L::le(far, t_max));
         V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
         int mask = L::mask(L::bit_and(valid, L::bit_or(near_ok, far_ok)));
         if (mask == 0) return false;
