@@ -191,6 +191,29 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
             m_sphere_packets);
     }
 
+    // Bottom level, moving spheres: the same packets with both ends of each centre, in the
+    // boxes of their whole motion, built as the still spheres' tree is.
+    if (!shapes.moving_spheres.empty()) {
+        BuildSettings sphere_settings = settings;
+        sphere_settings.traversal_cost = 4;
+        m_moving_sphere_bvh = build_packet_tree(
+            shapes.moving_spheres.size(), sphere_settings, 6,
+            [&](uint32_t i) {
+                return shape_bounds(shapes, make_prim_ref(PrimKind::MovingSphere, i));
+            },
+            [&](TreeMovingSpheres& block, int lane, int64_t index) {
+                bool used = index >= 0;
+                const MovingSphere& sp = shapes.moving_spheres[used ? index : 0];
+                for (int k = 0; k < 3; ++k) {
+                    block.c0[k][lane] = used ? sp.center0[k] : nan;
+                    block.c1[k][lane] = used ? sp.center1[k] : nan;
+                }
+                block.r[lane] = used ? sp.radius : 0;
+                block.prim[lane] = used ? uint32_t(index) : kInvalidPrim;
+            },
+            m_moving_sphere_packets);
+    }
+
     // Bottom level, cones and cylinders: Cone4 leaves of up to 8 (two blocks).
     if (!shapes.cones.empty()) {
         m_cone_bvh = build_packet_tree(
@@ -215,13 +238,10 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
             m_disk_packets);
     }
 
-    // Bottom level, polygons and moving spheres: PrimRef leaves of up to 4.
+    // Bottom level, polygons: PrimRef leaves of up to 4.
     std::vector<PrimRef> refs;
-    auto add = [&](PrimKind kind, size_t n) {
-        for (uint32_t i = 0; i < n; ++i) refs.push_back(make_prim_ref(kind, i));
-    };
-    add(PrimKind::Polygon, shapes.polygons.size());
-    add(PrimKind::MovingSphere, shapes.moving_spheres.size());
+    for (uint32_t i = 0; i < shapes.polygons.size(); ++i)
+        refs.push_back(make_prim_ref(PrimKind::Polygon, i));
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         m_unbounded.push_back(make_prim_ref(PrimKind::Plane, i));
     if (!refs.empty()) {
@@ -285,11 +305,9 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         top.push_back(BuildPrim(m_shape_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(kShapesInstance);
     }
-    if (m_sphere_bvh.root != kEmptyRef) {
-        top.push_back(BuildPrim(m_sphere_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
-        m_instances.push_back(kSpheresInstance);
-    }
-    for (auto [bvh, id] : {std::pair{&m_cone_bvh, kConesInstance}, {&m_disk_bvh, kDisksInstance}}) {
+    for (auto [bvh, id] : {std::pair{&m_sphere_bvh, kSpheresInstance},
+                           {&m_moving_sphere_bvh, kMovingSpheresInstance},
+                           {&m_cone_bvh, kConesInstance}, {&m_disk_bvh, kDisksInstance}}) {
         if (bvh->root == kEmptyRef) continue;
         top.push_back(BuildPrim(bvh->bounds, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(id);
@@ -410,6 +428,9 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
     }
     if (instance == kSpheresInstance)
         return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit, nodes);
+    if (instance == kMovingSpheresInstance)
+        return packets_closest<kCount>(m_moving_sphere_bvh, m_moving_sphere_packets,
+                                       PrimKind::MovingSphere, ray, hit, nodes);
     if (instance == kConesInstance)
         return packets_closest<kCount>(m_cone_bvh, m_cone_packets, PrimKind::Cone, ray, hit, nodes);
     if (instance == kDisksInstance)
@@ -449,6 +470,8 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
     }
     if (instance == kSpheresInstance)
         return packets_any(m_sphere_bvh, m_sphere_packets, ray, instance, blocked);
+    if (instance == kMovingSpheresInstance)
+        return packets_any(m_moving_sphere_bvh, m_moving_sphere_packets, ray, instance, blocked);
     if (instance == kConesInstance)
         return packets_any(m_cone_bvh, m_cone_packets, ray, instance, blocked);
     if (instance == kDisksInstance)
@@ -477,6 +500,9 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
         case kSpheresInstance:
             return within(m_sphere_packets.size()) &&
                    packet_leaf_any(m_sphere_packets, c.offset, c.count, ray, ray.t_max);
+        case kMovingSpheresInstance:
+            return within(m_moving_sphere_packets.size()) &&
+                   packet_leaf_any(m_moving_sphere_packets, c.offset, c.count, ray, ray.t_max);
         case kConesInstance:
             return within(m_cone_packets.size()) &&
                    packet_leaf_any(m_cone_packets, c.offset, c.count, ray, ray.t_max);
@@ -594,6 +620,8 @@ size_t BvhAccel::triangle_references() const {
 size_t BvhAccel::bytes() const {
     size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
                m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(TreeSpheres) +
+               m_moving_sphere_bvh.bytes() +
+               m_moving_sphere_packets.size() * sizeof(TreeMovingSpheres) +
                m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
                m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(MeshPacket);
@@ -601,7 +629,8 @@ size_t BvhAccel::bytes() const {
 }
 
 size_t BvhAccel::node_count() const {
-    size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() + m_cone_bvh.nodes.size() +
+    size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() +
+               m_moving_sphere_bvh.nodes.size() + m_cone_bvh.nodes.size() +
                m_disk_bvh.nodes.size() + m_top.nodes.size();
     for (const MeshTree& t : m_meshes) n += t.bvh.nodes.size();
     return n;

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
 // with packed triangle leaves (Triangle16 with AVX-512, Triangle8 with AVX, else Triangle4),
-// the spheres, cones and disks one each with Sphere8 (Sphere4 without AVX), Cone4 and Disk4
-// leaves, and the polygons
-// and moving spheres one with PrimRef leaves; a top-level tree over those instances joins them
+// the spheres, moving spheres, cones and disks one each with Sphere8 (Sphere4 without AVX),
+// moving Sphere8, Cone4 and Disk4 leaves, and the polygons one with PrimRef leaves; a top-level
+// tree over those instances joins them
 // (up to four are tested one after the other instead). Planes are unbounded and tested on
 // their own.
 #pragma once
@@ -87,6 +87,7 @@ private:
     static constexpr uint32_t kSpheresInstance = 0xFFFFFFFEu;
     static constexpr uint32_t kConesInstance = 0xFFFFFFFDu;
     static constexpr uint32_t kDisksInstance = 0xFFFFFFFCu;
+    static constexpr uint32_t kMovingSpheresInstance = 0xFFFFFFFAu;
     /// ShadowCache::tree of a plane (m_unbounded[offset]).
     static constexpr uint32_t kUnboundedTree = 0xFFFFFFFBu;
 
@@ -111,6 +112,8 @@ private:
     std::vector<PrimRef> m_shape_refs;
     WideBvh m_sphere_bvh;
     std::vector<TreeSpheres, HugePageAllocator<TreeSpheres>> m_sphere_packets;
+    WideBvh m_moving_sphere_bvh;
+    std::vector<TreeMovingSpheres, HugePageAllocator<TreeMovingSpheres>> m_moving_sphere_packets;
     WideBvh m_cone_bvh;
     std::vector<Cone4, HugePageAllocator<Cone4>> m_cone_packets;
     WideBvh m_disk_bvh;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Four or eight spheres packed for SIMD (SSE, AVX), tested with exactly the scalar
-// intersect(Sphere)'s arithmetic, lane by lane, so that the BVH and a brute-force scan agree to
-// the bit.
+// Four or eight spheres packed for SIMD (SSE, AVX), still or moving, tested with exactly the
+// scalar intersect(Sphere)'s (and sphere_at's) arithmetic, lane by lane, so that the BVH and a
+// brute-force scan agree to the bit.
 #pragma once
 
 #include <cmath>
@@ -37,6 +37,17 @@ inline constexpr int kSphereLanes = 4;
 #endif
 using TreeSpheres = SpherePacket<kSphereLanes>;
 
+/// W moving spheres: the centres at time 0 and at time 1 ([component][lane]) and the radii;
+/// unused lanes as in SpherePacket. Tested at the ray's time, with sphere_at's arithmetic.
+template <int W>
+struct alignas(4 * W) MovingSpherePacket {
+    static constexpr int kLanes = W;
+    float c0[3][W], c1[3][W];
+    float r[W];
+    uint32_t prim[W];
+};
+using TreeMovingSpheres = MovingSpherePacket<kSphereLanes>;
+
 /// The scalar test of lane i, the reference the SIMD test follows.
 template <int W>
 inline bool intersect_sphere_lane(const SpherePacket<W>& s, int i, const Ray& ray, float& t_far,
@@ -52,6 +63,69 @@ inline bool intersect_sphere_lane(const SpherePacket<W>& s, int i, const Ray& ra
     return true;
 }
 
+/// The scalar test of lane i of a moving packet: intersect(MovingSphere), the reference.
+template <int W>
+inline bool intersect_moving_sphere_lane(const MovingSpherePacket<W>& s, int i, const Ray& ray,
+                                         float& t_far, uint32_t* prim) {
+    if (s.prim[i] == kInvalidPrim) return false;
+    MovingSphere sphere{Point3f(s.c0[0][i], s.c0[1][i], s.c0[2][i]),
+                        Point3f(s.c1[0][i], s.c1[1][i], s.c1[2][i]), s.r[i], 0, false};
+    float t;
+    if (!lucent::intersect(sphere, ray, std::nextafter(t_far, kInfinity), &t)) return false;
+    if (!(t < t_far || (t == t_far && s.prim[i] < *prim))) return false;
+    t_far = t;
+    *prim = s.prim[i];
+    return true;
+}
+
+#if defined(__SSE2__)
+/// The SIMD sphere test on centres (cx, cy, cz) and radii already in lanes: the scalar
+/// intersect(Sphere)'s arithmetic, then take_closest.
+template <int W>
+LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typename Lanes<W>::V cy,
+                                                 typename Lanes<W>::V cz,
+                                                 typename Lanes<W>::V radius,
+                                                 const uint32_t* prims, const Ray& ray,
+                                                 float& t_far, uint32_t* prim) {
+    using L = Lanes<W>;
+    using V = typename L::V;
+    const V dx = L::set1(ray.d.x), dy = L::set1(ray.d.y), dz = L::set1(ray.d.z);
+    V fx = L::sub(L::set1(ray.o.x), cx);
+    V fy = L::sub(L::set1(ray.o.y), cy);
+    V fz = L::sub(L::set1(ray.o.z), cz);
+    // Dot products summed in the scalar code's order: (x x' + y y') + z z'.
+    auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
+        return L::add(L::add(L::mul(ax, bx), L::mul(ay, by)), L::mul(az, bz));
+    };
+    const V sign_mask = L::set1(-0.0f);
+    V b = L::bit_xor(dot(fx, fy, fz, dx, dy, dz), sign_mask);  // -dot(f, d)
+    V px = L::add(fx, L::mul(dx, b));
+    V py = L::add(fy, L::mul(dy, b));
+    V pz = L::add(fz, L::mul(dz, b));
+    V r2 = L::mul(radius, radius);
+    V disc = L::sub(r2, dot(px, py, pz, px, py, pz));
+    const V zero = L::zero();
+    V valid = L::ge(disc, zero);
+    if (L::mask(valid) == 0) return false;
+    V c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
+    V root = L::sqrt(L::max(disc, zero));
+    V q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
+    V t0 = L::bit_and(L::div(c, q), L::ne(q, zero));  // c / q, or 0 when q == 0
+    V t1 = q;
+    V near = L::min(t0, t1), far = L::max(t0, t1);
+    V t_min = L::set1(ray.t_min), t_max = L::set1(t_far);
+    // Up to t_far inclusive: take_closest settles a root at exactly t_far (a tie).
+    V near_ok = L::bit_and(L::gt(near, t_min), L::le(near, t_max));
+    V far_ok = L::bit_and(L::gt(far, t_min), L::le(far, t_max));
+    V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
+    int mask = L::mask(L::bit_and(valid, L::bit_or(near_ok, far_ok)));
+    if (mask == 0) return false;
+    alignas(64) float ts[W];
+    L::store(ts, t);
+    return take_closest(mask, ts, prims, t_far, prim);
+}
+#endif
+
 /// Closest hit among the packet's spheres with t in (t_min, t_far), or at t_far with a prim below
 /// *prim (take_closest's rule for ties); lowers t_far and sets *prim.
 template <int W>
@@ -60,46 +134,35 @@ LUCENT_ALWAYS_INLINE bool intersect(const SpherePacket<W>& s, const Ray& ray, fl
 #if defined(__SSE2__)
     if constexpr (W == 4 || kSphereLanes >= W) {
         using L = Lanes<W>;
-        using V = typename L::V;
-        const V dx = L::set1(ray.d.x), dy = L::set1(ray.d.y), dz = L::set1(ray.d.z);
-        V fx = L::sub(L::set1(ray.o.x), L::load(s.c[0]));
-        V fy = L::sub(L::set1(ray.o.y), L::load(s.c[1]));
-        V fz = L::sub(L::set1(ray.o.z), L::load(s.c[2]));
-        // Dot products summed in the scalar code's order: (x x' + y y') + z z'.
-        auto dot = [](V ax, V ay, V az, V bx, V by, V bz) {
-            return L::add(L::add(L::mul(ax, bx), L::mul(ay, by)), L::mul(az, bz));
-        };
-        const V sign_mask = L::set1(-0.0f);
-        V b = L::bit_xor(dot(fx, fy, fz, dx, dy, dz), sign_mask);  // -dot(f, d)
-        V px = L::add(fx, L::mul(dx, b));
-        V py = L::add(fy, L::mul(dy, b));
-        V pz = L::add(fz, L::mul(dz, b));
-        V radius = L::load(s.r);
-        V r2 = L::mul(radius, radius);
-        V disc = L::sub(r2, dot(px, py, pz, px, py, pz));
-        const V zero = L::zero();
-        V valid = L::ge(disc, zero);
-        if (L::mask(valid) == 0) return false;
-        V c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
-        V root = L::sqrt(L::max(disc, zero));
-        V q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
-        V t0 = L::bit_and(L::div(c, q), L::ne(q, zero));  // c / q, or 0 when q == 0
-        V t1 = q;
-        V near = L::min(t0, t1), far = L::max(t0, t1);
-        V t_min = L::set1(ray.t_min), t_max = L::set1(t_far);
-        // Up to t_far inclusive: take_closest settles a root at exactly t_far (a tie).
-        V near_ok = L::bit_and(L::gt(near, t_min), L::le(near, t_max));
-        V far_ok = L::bit_and(L::gt(far, t_min), L::le(far, t_max));
-        V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
-        int mask = L::mask(L::bit_and(valid, L::bit_or(near_ok, far_ok)));
-        if (mask == 0) return false;
-        alignas(64) float ts[W];
-        L::store(ts, t);
-        return take_closest(mask, ts, s.prim, t_far, prim);
+        return intersect_sphere_lanes<W>(L::load(s.c[0]), L::load(s.c[1]), L::load(s.c[2]),
+                                         L::load(s.r), s.prim, ray, t_far, prim);
     }
 #endif
     bool found = false;
     for (int i = 0; i < W; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
+    return found;
+}
+
+/// The same for moving spheres, each where it is at the ray's time (clamped to [0, 1]).
+template <int W>
+LUCENT_ALWAYS_INLINE bool intersect(const MovingSpherePacket<W>& s, const Ray& ray, float& t_far,
+                                    uint32_t* prim) {
+#if defined(__SSE2__)
+    if constexpr (W == 4 || kSphereLanes >= W) {
+        using L = Lanes<W>;
+        using V = typename L::V;
+        // sphere_at's (1 - t) a + t b per coordinate, operation for operation.
+        const float time = clamp(ray.time, 0.0f, 1.0f);
+        const V t = L::set1(time), u = L::set1(1 - time);
+        auto at = [&](int k) {
+            return L::add(L::mul(u, L::load(s.c0[k])), L::mul(t, L::load(s.c1[k])));
+        };
+        return intersect_sphere_lanes<W>(at(0), at(1), at(2), L::load(s.r), s.prim, ray, t_far,
+                                         prim);
+    }
+#endif
+    bool found = false;
+    for (int i = 0; i < W; ++i) found |= intersect_moving_sphere_lane(s, i, ray, t_far, prim);
     return found;
 }
 

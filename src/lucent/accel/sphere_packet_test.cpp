@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-// Sphere4 and Sphere8 against the scalar sphere test, bit for bit: the same t and the same
-// sphere for rays from outside, from inside, grazing and missing, with unused lanes.
+// Sphere4 and Sphere8, still and moving, against the scalar sphere test, bit for bit: the same t
+// and the same sphere for rays from outside, from inside, grazing and missing, with unused lanes.
 #include "lucent/accel/sphere_packet.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +12,20 @@
 
 namespace lucent {
 namespace {
+
+// The packet's answer against the scalar lanes': same hit, same t to the bit, same sphere.
+// Returns whether there was a hit.
+bool same_answer(bool hp, bool hs, float t_packet, float t_scalar, uint32_t p_packet,
+                 uint32_t p_scalar, int n, int k) {
+    EXPECT_EQ(hp, hs) << n << " " << k;
+    if (!hs || hp != hs) return false;
+    uint32_t a, b;
+    std::memcpy(&a, &t_packet, 4);
+    std::memcpy(&b, &t_scalar, 4);
+    EXPECT_EQ(a, b) << n << " " << k;
+    EXPECT_EQ(p_packet, p_scalar) << n << " " << k;
+    return true;
+}
 
 template <typename Packet>
 void check_against_scalar(uint32_t seed) {
@@ -41,15 +55,9 @@ void check_against_scalar(uint32_t seed) {
             bool hp = intersect(s, ray, t_packet, &p_packet);
             bool hs = false;
             for (int i = 0; i < W; ++i) hs |= intersect_sphere_lane(s, i, ray, t_scalar, &p_scalar);
-            ASSERT_EQ(hp, hs) << n << " " << k;
-            if (!hs) continue;
+            if (!same_answer(hp, hs, t_packet, t_scalar, p_packet, p_scalar, n, k)) continue;
             ++hits;
             inside += k == 0;
-            uint32_t a, b;
-            std::memcpy(&a, &t_packet, 4);
-            std::memcpy(&b, &t_scalar, 4);
-            EXPECT_EQ(a, b) << n << " " << k;
-            EXPECT_EQ(p_packet, p_scalar) << n << " " << k;
         }
     }
     EXPECT_GT(hits, 3000);
@@ -59,6 +67,49 @@ void check_against_scalar(uint32_t seed) {
 TEST(SpherePacket, FourLanesMatchTheScalarTestBitForBit) { check_against_scalar<Sphere4>(1); }
 
 TEST(SpherePacket, EightLanesMatchTheScalarTestBitForBit) { check_against_scalar<Sphere8>(2); }
+
+// Moving spheres at random times, some outside [0, 1] (clamped) and at its ends exactly.
+template <typename Packet>
+void check_moving_against_scalar(uint32_t seed) {
+    constexpr int W = Packet::kLanes;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-3, 3), radius(0.05f, 1.5f), u(0, 1);
+    std::uniform_real_distribution<float> time(-0.5f, 1.5f);
+    std::normal_distribution<float> g;
+    int hits = 0;
+    for (int n = 0; n < 3000; ++n) {
+        Packet s{};
+        for (int i = 0; i < W; ++i) {
+            bool used = (n + i) % 7 != 3;
+            for (int k = 0; k < 3; ++k) {
+                s.c0[k][i] = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
+                s.c1[k][i] = used ? s.c0[k][i] + 0.5f * g(rng) : s.c0[k][i];
+            }
+            s.r[i] = used ? radius(rng) : 0;
+            s.prim[i] = used ? uint32_t(100 + i) : kInvalidPrim;
+        }
+        for (int k = 0; k < 8; ++k) {
+            Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
+            Point3f o(pos(rng), pos(rng), pos(rng));
+            float t_max = k == 1 ? 2.0f * u(rng) : 100.0f;
+            Ray ray{o, d, 0.001f, t_max, k == 2 ? 0.0f : k == 3 ? 1.0f : time(rng)};
+            float t_packet = t_max, t_scalar = t_max;
+            uint32_t p_packet = 0, p_scalar = 0;
+            bool hp = intersect(s, ray, t_packet, &p_packet);
+            bool hs = false;
+            for (int i = 0; i < W; ++i)
+                hs |= intersect_moving_sphere_lane(s, i, ray, t_scalar, &p_scalar);
+            if (!same_answer(hp, hs, t_packet, t_scalar, p_packet, p_scalar, n, k)) continue;
+            ++hits;
+        }
+    }
+    EXPECT_GT(hits, 2000);
+}
+
+TEST(SpherePacket, MovingSpheresMatchTheScalarTestBitForBit) {
+    check_moving_against_scalar<MovingSpherePacket<4>>(3);
+    check_moving_against_scalar<MovingSpherePacket<8>>(4);
+}
 
 }  // namespace
 }  // namespace lucent
