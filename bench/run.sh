@@ -22,6 +22,10 @@ echo
 python3 "$(dirname "$0")/rings_nff.py" 5 >"$out/rings.nff"
 "$build/lucent-bench" "$out/rings.nff" --size 512 --json "$out/rings.json"
 echo
+# 1,936 moving spheres (bench/bouncing_balls.py): the moving spheres' SIMD leaves.
+python3 "$(dirname "$0")/bouncing_balls.py" >"$out/bounce.yaml"
+"$build/lucent-bench" "$out/bounce.yaml" --json "$out/bounce.json"
+echo
 "$(dirname "$0")/scenes.sh" "$build"
 echo
 # The polygon inside tests: crossings against the lecture's angle sum (docs/tutorial.md).
