@@ -19,7 +19,8 @@ namespace {
 
 
 // Adds the sample at image position p with the filter's weight for pixel (x, y).
-inline void add_sample(PixelSum& pixel, const FilterTable& filter, int x, int y, Point2f p,
+template <typename Sum>
+inline void add_sample(Sum& pixel, const FilterTable& filter, int x, int y, Point2f p,
                        const Color& L) {
     float wy = filter.evaluate_1d(y + 0.5f - p.y);
     if (wy == 0) return;
@@ -322,7 +323,7 @@ Film DistributionIntegrator::render_finished_pixels(const Scene& scene,
     // The reach == 0 branch of render_passes, with the sums and progress in registers.
     for_each_tile_pixel(all, tiles_x, width, height, plan, threads, per_thread, progress,
                         [&](int x, int y, Sampler& sampler, RayStats& local) {
-                            PixelSum sum;
+                            PixelAccumulator sum;
                             PixelProgress pixel;
                             sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr,
                                         local, [&](Point2f p, const Color& L) {

@@ -69,6 +69,58 @@ struct PixelSum {
     }
 };
 
+/// A pixel's samples, developed to the value PixelSum gives for them, bit for bit, without the
+/// fixed-point sums while there is one sample whose values to_fixed holds exactly (nearly
+/// always): a sum of one then divides as the floats themselves do. For renders that finish a
+/// pixel at once (one sample, a filter within the pixel), where the sums cost 4% of a render.
+class PixelAccumulator {
+public:
+    void add(const Color& L, float w) {
+        if (m_count++ == 0) {
+            m_c = L * w;  // PixelSum::add's product
+            m_w = w;
+            m_first = L;
+            return;
+        }
+        if (m_count == 2) m_sum.add(m_first, m_w);
+        m_sum.add(L, w);
+    }
+    Color value() const {
+        if (m_count == 1 && exact(m_c.r) && exact(m_c.g) && exact(m_c.b) && exact(m_w)) {
+            // to_fixed(x) is x * 2^64 here (0 for a zero exponent), and quotients of values
+            // scaled alike by 2^64 round alike.
+            double w = flushed(m_w);
+            if (!(std::fabs(w) > 1e-12)) return Color(0);
+            return Color(float(flushed(m_c.r) / w), float(flushed(m_c.g) / w),
+                         float(flushed(m_c.b) / w));
+        }
+        if (m_count == 1) {
+            PixelSum one;
+            one.add(m_first, m_w);
+            return one.value();
+        }
+        return m_sum.value();
+    }
+
+private:
+    static int exponent(float x) {
+        uint32_t bits;
+        std::memcpy(&bits, &x, sizeof bits);
+        return int((bits >> 23) & 0xff);
+    }
+    // to_fixed keeps every bit of x: zero exponents (0), or 2^-41 <= |x| < 2^40.
+    static bool exact(float x) {
+        const int e = exponent(x);
+        return e == 0 || (e >= 86 && e < 127 + 40);
+    }
+    static double flushed(float x) { return exponent(x) == 0 ? 0.0 : double(x); }
+
+    int m_count = 0;
+    Color m_c, m_first;
+    float m_w = 0;
+    PixelSum m_sum;
+};
+
 class Film;
 
 /// Bytes a render of width x height pixels holds at its peak, for the memory check.

@@ -1,10 +1,14 @@
 // SPDX-License-Identifier: MIT
-// Film::hash: equal for equal images, different for any changed bit, pixel or size.
+// Film::hash: equal for equal images, different for any changed bit, pixel or size; and
+// PixelAccumulator, which must develop to PixelSum's value bit for bit.
 #include "lucent/render/film.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstring>
+#include <limits>
+#include <random>
 #include <set>
 
 namespace lucent {
@@ -64,6 +68,47 @@ TEST(FilmHash, SwappedPixelsAndSizesDiffer) {
     Film zero(1, 1), negative_zero(1, 1);
     negative_zero.at(0, 0) = Color(-0.0f, 0, 0);
     EXPECT_NE(zero.hash(), negative_zero.hash());
+}
+
+uint32_t bits_of(float x) {
+    uint32_t b;
+    std::memcpy(&b, &x, sizeof b);
+    return b;
+}
+
+TEST(PixelAccumulator, DevelopsToThePixelSumsValueBitForBit) {
+    // Values of every magnitude to_fixed meets: ordinary, tiny (truncated), subnormal, zero and
+    // negative zero, huge (saturated), infinite and NaN; weights positive, negative (Mitchell's
+    // lobes), tiny and zero.
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<float> u(0, 1), e(-140, 140);
+    const float special[] = {0.0f, -0.0f, 1e-40f, 3e-13f, 1e-12f, 1.5f, 1e12f, 2e12f, 1e30f,
+                             std::numeric_limits<float>::infinity(),
+                             std::numeric_limits<float>::quiet_NaN()};
+    auto value = [&](int i) {
+        if (i % 5 == 0) return special[rng() % std::size(special)] * (rng() & 1 ? 1.0f : -1.0f);
+        return (rng() & 1 ? 1.0f : -1.0f) * u(rng) * std::exp2(e(rng));
+    };
+    int fast = 0;
+    for (int n = 0; n < 200000; ++n) {
+        const int samples = 1 + n % 3;
+        PixelAccumulator acc;
+        PixelSum sum;
+        for (int k = 0; k < samples; ++k) {
+            Color L(value(n + k), value(n + k + 1), value(n + k + 2));
+            float w = n % 4 == 0 ? value(n) : (n % 4 == 1 ? -0.1f : 1.0f) * u(rng);
+            if (n % 11 == 0) L = Color(u(rng), u(rng), u(rng)), w = 1;  // the common case
+            acc.add(L, w);
+            sum.add(L, w);
+        }
+        const Color a = acc.value(), b = sum.value();
+        ASSERT_EQ(bits_of(a.r), bits_of(b.r)) << n << ": " << a.r << " " << b.r;
+        ASSERT_EQ(bits_of(a.g), bits_of(b.g)) << n;
+        ASSERT_EQ(bits_of(a.b), bits_of(b.b)) << n;
+        fast += samples == 1 && std::isfinite(a.r) && a.r != 0;
+    }
+    EXPECT_GT(fast, 20000);
+    EXPECT_EQ(bits_of(PixelAccumulator().value().r), bits_of(PixelSum().value().r));
 }
 
 }  // namespace
