@@ -181,11 +181,18 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
             encode_row(film, y, scale, bit_depth, cur.data());
             unsigned char* dst = filtered.data() + (row + 1) * y;
             dst[0] = y == 0 ? 0 : 2;  // none for the first row, then "up"
-            if (y == 0)
+            if (y == 0) {
                 std::memcpy(dst + 1, cur.data(), row);
-            else
-                for (size_t i = 0; i < row; ++i)
-                    dst[1 + i] = static_cast<unsigned char>(cur[i] - prev[i]);
+            } else {
+                // Local pointers and length: a store through unsigned char* may alias what the
+                // lambda captures by reference, which kept this loop scalar, reloading the
+                // length at every byte.
+                const unsigned char* __restrict c = cur.data();
+                const unsigned char* __restrict a = prev.data();
+                unsigned char* __restrict out = dst + 1;
+                const size_t n = row;
+                for (size_t i = 0; i < n; ++i) out[i] = static_cast<unsigned char>(c[i] - a[i]);
+            }
             std::swap(prev, cur);
         }
     });
