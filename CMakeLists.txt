@@ -151,11 +151,27 @@ endif()
 add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/frames.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp src/lucent/app/session.cpp)
 target_link_libraries(lucent_app PUBLIC lucent_core)
 if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
-    target_link_libraries(lucent_app PUBLIC MPI::MPI_CXX)
-    # Lucent calls MPI's C interface: without the C++ bindings' header, their library is not
-    # needed at run time (and --as-needed leaves it out of the program).
-    target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1 OMPI_SKIP_MPICXX=1
-                                                 MPICH_SKIP_MPICXX=1)
+    # MPI's headers only: farm/mpi.cpp opens libmpi by its soname under mpirun, so other runs
+    # do not load it. The soname is the file's name up to its major version (libmpi.so.40 for
+    # libmpi.so.40.30.4; CMake 3.25's READ_ELF gives no SONAME). Lucent calls MPI's C interface.
+    set(LUCENT_MPI_SONAME "")
+    foreach(library IN LISTS MPI_CXX_LIBRARIES)
+        if(library MATCHES "/lib(mpi|mpich)\\.so$")
+            file(REAL_PATH "${library}" real)
+            get_filename_component(real "${real}" NAME)
+            if(real MATCHES "^(lib[a-z]+\\.so\\.[0-9]+)")
+                set(LUCENT_MPI_SONAME "${CMAKE_MATCH_1}")
+            endif()
+        endif()
+    endforeach()
+    if(NOT LUCENT_MPI_SONAME)
+        message(FATAL_ERROR "no libmpi among MPI's libraries (${MPI_CXX_LIBRARIES})")
+    endif()
+    target_include_directories(lucent_app PRIVATE
+                               $<TARGET_PROPERTY:MPI::MPI_CXX,INTERFACE_INCLUDE_DIRECTORIES>)
+    target_compile_definitions(lucent_app PUBLIC LUCENT_WITH_MPI=1
+        PRIVATE OMPI_SKIP_MPICXX=1 MPICH_SKIP_MPICXX=1 LUCENT_MPI_SONAME="${LUCENT_MPI_SONAME}"
+                LUCENT_MPI_PACKAGE="libopenmpi3")
 endif()
 
 # The Python module `lucent` (docs/python.md), into build/python: optional, built where Debian's
@@ -404,11 +420,17 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # Depends: the Debian packages of the shared libraries lucent links, found by dpkg-shlibdeps.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Opened only when used (core/shared_library.h), so dpkg-shlibdeps does not see them: assimp
-# reads PLY, STL and glTF meshes; Embree is the optional reference backend.
+# reads PLY, STL and glTF meshes; Embree is the optional reference backend, and OpenMPI runs
+# renders under mpirun.
 set(CPACK_DEBIAN_PACKAGE_DEPENDS "libassimp5")
+set(recommends "")
 if(LUCENT_WITH_EMBREE)
-    set(CPACK_DEBIAN_PACKAGE_RECOMMENDS "libembree3-3")
+    list(APPEND recommends libembree3-3)
 endif()
+if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
+    list(APPEND recommends libopenmpi3)
+endif()
+list(JOIN recommends ", " CPACK_DEBIAN_PACKAGE_RECOMMENDS)
 include(CPack)
 
 if(LUCENT_BUILD_TESTS)

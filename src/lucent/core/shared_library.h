@@ -10,7 +10,10 @@ namespace lucent {
 
 /// Opens a shared library by its soname, once per process; it stays loaded until exit. Throws
 /// Error naming the library, why it cannot be loaded, and the Debian package that has it.
-void* open_shared_library(const std::string& soname, const std::string& package);
+/// `global` makes its symbols visible to the libraries it opens in turn (OpenMPI's plugins
+/// need libmpi's).
+void* open_shared_library(const std::string& soname, const std::string& package,
+                          bool global = false);
 
 /// The address of a symbol in a library open_shared_library gave. Throws Error if it is missing.
 void* shared_library_symbol(void* library, const std::string& soname, const char* name);
@@ -25,10 +28,10 @@ void bind_symbol(F& function, void* library, const std::string& soname, const ch
 /// soname) on first use. Throws as open_shared_library does (and again on the next call).
 template <typename Api>
 const Api& library_functions(const char* soname, const char* package,
-                             void (*bind)(Api&, void*, const char*)) {
+                             void (*bind)(Api&, void*, const char*), bool global = false) {
     static const Api table = [&] {
         Api api;
-        bind(api, open_shared_library(soname, package), soname);
+        bind(api, open_shared_library(soname, package, global), soname);
         return api;
     }();
     return table;

@@ -16,6 +16,7 @@
 #endif
 
 #include "lucent/core/error.h"
+#include "lucent/core/shared_library.h"
 #include "lucent/scene/scene.h"
 
 namespace lucent {
@@ -52,23 +53,66 @@ std::string mpi_report(const MpiRender& run) {
 
 namespace {
 
+// MPI's functions and the handles Lucent passes, from libmpi opened (RTLD_GLOBAL, for
+// OpenMPI's plugins) when a render runs under mpirun: the program does not link MPI, which
+// took 2 ms of every start. OpenMPI's handles are the addresses of its predefined objects;
+// other MPIs' are constants.
+#define LUCENT_MPI_FUNCTIONS(X) \
+    X(MPI_Comm_rank) \
+    X(MPI_Comm_size) \
+    X(MPI_Finalize) \
+    X(MPI_Get_count) \
+    X(MPI_Init) \
+    X(MPI_Initialized) \
+    X(MPI_Iprobe) \
+    X(MPI_Probe) \
+    X(MPI_Recv) \
+    X(MPI_Send)
+
+struct MpiApi {
+    LUCENT_MPI_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
+    MPI_Comm world{};
+    MPI_Datatype byte{}, integer{};
+};
+
+const MpiApi& mpi() {
+    auto bind = [](MpiApi& api, void* library, const char* soname) {
+        LUCENT_MPI_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
+#if defined(OPEN_MPI)
+        api.world = static_cast<MPI_Comm>(shared_library_symbol(library, soname,
+                                                                "ompi_mpi_comm_world"));
+        api.byte = static_cast<MPI_Datatype>(shared_library_symbol(library, soname,
+                                                                   "ompi_mpi_byte"));
+        api.integer = static_cast<MPI_Datatype>(shared_library_symbol(library, soname,
+                                                                      "ompi_mpi_int"));
+#else
+        api.world = MPI_COMM_WORLD;
+        api.byte = MPI_BYTE;
+        api.integer = MPI_INT;
+#endif
+    };
+    return library_functions<MpiApi>(LUCENT_MPI_SONAME, LUCENT_MPI_PACKAGE, +bind, true);
+}
+
 constexpr int kTagRequest = 1, kTagTiles = 2, kTagReport = 3, kTagStats = 4, kTagFilm = 5;
 
 // Large buffers go in pieces: MPI counts are ints.
 void send_bytes(const void* data, size_t size, int to) {
+    const MpiApi& m = mpi();
     const char* p = static_cast<const char*>(data);
     for (size_t at = 0; at < size;) {
         int n = int(std::min<size_t>(size - at, size_t(1) << 30));
-        MPI_Send(p + at, n, MPI_BYTE, to, kTagFilm, MPI_COMM_WORLD);
+        m.MPI_Send(p + at, n, m.byte, to, kTagFilm, m.world);
         at += size_t(n);
     }
 }
 
 void receive_bytes(void* data, size_t size, int from) {
+    const MpiApi& m = mpi();
     char* p = static_cast<char*>(data);
     for (size_t at = 0; at < size;) {
         int n = int(std::min<size_t>(size - at, size_t(1) << 30));
-        MPI_Recv(p + at, n, MPI_BYTE, from, kTagFilm, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        m.MPI_Recv(p + at, n, m.byte, from, kTagFilm, m.world, MPI_STATUS_IGNORE);
         at += size_t(n);
     }
 }
@@ -76,11 +120,12 @@ void receive_bytes(void* data, size_t size, int from) {
 // MPI lives as long as the process: an animation renders frame after frame over it, and MPI
 // may be initialised only once.
 void start_mpi() {
+    const MpiApi& m = mpi();
     int started = 0;
-    MPI_Initialized(&started);
+    m.MPI_Initialized(&started);
     if (started) return;
-    MPI_Init(nullptr, nullptr);
-    std::atexit([] { MPI_Finalize(); });
+    m.MPI_Init(nullptr, nullptr);
+    std::atexit([] { mpi().MPI_Finalize(); });
 }
 
 }  // namespace
@@ -88,9 +133,10 @@ void start_mpi() {
 MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOptions& options,
                           RayStats* stats) {
     start_mpi();
+    const MpiApi& m = mpi();
     int rank = 0, size = 1;
-    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-    MPI_Comm_size(MPI_COMM_WORLD, &size);
+    m.MPI_Comm_rank(m.world, &rank);
+    m.MPI_Comm_size(m.world, &size);
     MpiRender run;
     run.root = rank == 0;
     const int width = state.film.width(), height = state.film.height();
@@ -109,30 +155,30 @@ MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOp
             MPI_Status status;
             // Wait without spinning: OpenMPI's blocking receive polls and would take a core from
             // the ranks that render on the same machine.
-            MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, MPI_COMM_WORLD, &arrived, &status);
+            m.MPI_Iprobe(MPI_ANY_SOURCE, kTagRequest, m.world, &arrived, &status);
             if (!arrived) {
                 std::this_thread::sleep_for(std::chrono::microseconds(500));
                 continue;
             }
-            MPI_Recv(&wanted, 1, MPI_INT, status.MPI_SOURCE, kTagRequest, MPI_COMM_WORLD, &status);
+            m.MPI_Recv(&wanted, 1, m.integer, status.MPI_SOURCE, kTagRequest, m.world, &status);
             std::vector<int> given;
             for (int i = 0; i < wanted && next < tiles; ++i) given.push_back(next++);
             if (given.empty()) --working;
-            MPI_Send(given.data(), int(given.size()), MPI_INT, status.MPI_SOURCE, kTagTiles,
-                     MPI_COMM_WORLD);
+            m.MPI_Send(given.data(), int(given.size()), m.integer, status.MPI_SOURCE, kTagTiles,
+                       m.world);
         }
         // The films, in rank order (any order would give the same sums).
         run.ranks.resize(size);
         SampleFilm part(width, height);
         for (int r = 1; r < size; ++r) {
             for (int arrived = 0; !arrived;) {
-                MPI_Iprobe(r, kTagReport, MPI_COMM_WORLD, &arrived, MPI_STATUS_IGNORE);
+                m.MPI_Iprobe(r, kTagReport, m.world, &arrived, MPI_STATUS_IGNORE);
                 if (!arrived) std::this_thread::sleep_for(std::chrono::microseconds(500));
             }
-            MPI_Recv(&run.ranks[r], sizeof(RankReport), MPI_BYTE, r, kTagReport, MPI_COMM_WORLD,
-                     MPI_STATUS_IGNORE);
+            m.MPI_Recv(&run.ranks[r], sizeof(RankReport), m.byte, r, kTagReport, m.world,
+                       MPI_STATUS_IGNORE);
             RayStats s;
-            MPI_Recv(&s, sizeof s, MPI_BYTE, r, kTagStats, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            m.MPI_Recv(&s, sizeof s, m.byte, r, kTagStats, m.world, MPI_STATUS_IGNORE);
             if (stats) stats->add(s);
             receive_bytes(const_cast<PixelSum*>(part.pixels().data()), film_bytes, r);
             state.film.merge(part);
@@ -148,13 +194,13 @@ MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOp
         for (PixelProgress& p : state.pixels) p.done = 1;
         const int tiles_x = (width + kTileSize - 1) / kTileSize;
         for (;;) {
-            MPI_Send(&wanted, 1, MPI_INT, 0, kTagRequest, MPI_COMM_WORLD);
+            m.MPI_Send(&wanted, 1, m.integer, 0, kTagRequest, m.world);
             MPI_Status status;
-            MPI_Probe(0, kTagTiles, MPI_COMM_WORLD, &status);
+            m.MPI_Probe(0, kTagTiles, m.world, &status);
             int count = 0;
-            MPI_Get_count(&status, MPI_INT, &count);
+            m.MPI_Get_count(&status, m.integer, &count);
             std::vector<int> given(size_t(std::max(count, 0)));
-            MPI_Recv(given.data(), count, MPI_INT, 0, kTagTiles, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+            m.MPI_Recv(given.data(), count, m.integer, 0, kTagTiles, m.world, MPI_STATUS_IGNORE);
             if (given.empty()) break;
             for (int tile : given) {
                 int x0 = (tile % tiles_x) * kTileSize, y0 = (tile / tiles_x) * kTileSize;
@@ -168,8 +214,8 @@ MpiRender render_with_mpi(const Scene& scene, RenderState& state, const RenderOp
         }
         report.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
         report.samples = state.samples();
-        MPI_Send(&report, sizeof report, MPI_BYTE, 0, kTagReport, MPI_COMM_WORLD);
-        MPI_Send(&rays, sizeof rays, MPI_BYTE, 0, kTagStats, MPI_COMM_WORLD);
+        m.MPI_Send(&report, sizeof report, m.byte, 0, kTagReport, m.world);
+        m.MPI_Send(&rays, sizeof rays, m.byte, 0, kTagStats, m.world);
         send_bytes(state.film.pixels().data(), film_bytes, 0);
         if (stats) stats->add(rays);
     }
