@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // Optional libraries opened when first needed (dlopen), so that a render that never uses them
-// does not pay for loading them at every start: Embree (--accel embree) and assimp (PLY, STL
-// and glTF meshes). The program links neither.
+// does not pay for loading them at every start: Embree (--accel embree), assimp (PLY, STL and
+// glTF meshes) and OpenMPI (under mpirun). The program links none of them.
 #pragma once
 
 #include <string>

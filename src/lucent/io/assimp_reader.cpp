@@ -84,7 +84,6 @@ bool material_get(const aiMaterial* mat, const char* key, unsigned type, unsigne
            AI_SUCCESS;
 }
 
-
 std::string trimmed(std::string s) {
     auto is_space = [](unsigned char c) { return std::isspace(c) != 0; };
     while (!s.empty() && is_space(s.back())) s.pop_back();
