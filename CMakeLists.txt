@@ -145,6 +145,13 @@ if(LUCENT_WITH_EMBREE)
                                $<TARGET_PROPERTY:embree,INTERFACE_INCLUDE_DIRECTORIES>)
     target_compile_definitions(lucent_core PRIVATE
                                LUCENT_EMBREE_SONAME="$<TARGET_SONAME_FILE_NAME:embree>")
+    if(LUCENT_SANITIZE)
+        # GCC 12's LeakSanitizer can crash at exit ("Tracer caught signal 11") reading the
+        # dynamic TLS of the threads that a dlopened Embree's oneTBB leaves running (once in a
+        # run of the tests). The sanitized build loads Embree at start, so its TLS is static;
+        # the dlopen then finds it loaded.
+        target_link_libraries(lucent_core PUBLIC embree)
+    endif()
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
@@ -240,7 +247,9 @@ if(TARGET lucent_serve)
 endif()
 # Only the shared libraries the program calls are loaded: each costs start-up time (relocation),
 # and OpenMPI's C++ bindings, which Lucent does not use, are one.
-target_link_options(lucent PRIVATE -Wl,--as-needed)
+if(NOT LUCENT_SANITIZE)  # the sanitized build keeps Embree loaded at start (above)
+    target_link_options(lucent PRIVATE -Wl,--as-needed)
+endif()
 
 add_executable(lucent-bench bench/lucent_bench.cpp)
 target_link_libraries(lucent-bench PRIVATE lucent_app CLI11::CLI11)
