@@ -2,7 +2,7 @@
 // Interrupted and resumed renders: a time limit or Ctrl-C writes the image so far and a
 // checkpoint, --resume ends with the image of a render never stopped (whatever the thread
 // counts), a second Ctrl-C ends at once and leaves earlier files whole, and a checkpoint that
-// does not fit is refused.
+// does not fit (or is of another version) is refused.
 #include <fcntl.h>
 #include <gtest/gtest.h>
 #include <sys/wait.h>
@@ -166,7 +166,16 @@ TEST_F(ResumeCli, ACheckpointThatDoesNotFitIsRefused) {
     EXPECT_TRUE(contains(edited.err, "another scene")) << edited.err;
     write_file(m_work / "scene.yaml", kScene);
 
+    // Another version (the 4 bytes after the 8-byte magic) is named, not taken for corrupt:
+    // an older version's checksum was computed otherwise.
     std::string bytes = read_file(m_work / "x.pfm.checkpoint");
+    std::string older = bytes;
+    older[8] = 2;
+    write_file(m_work / "x.pfm.checkpoint", older);
+    RunResult version = run("render scene.yaml -o x.pfm --resume");
+    EXPECT_EQ(version.exit_code, 1);
+    EXPECT_TRUE(contains(version.err, "checkpoint version 2 (this Lucent reads 3)")) << version.err;
+
     bytes[bytes.size() / 2] ^= 0x5a;
     write_file(m_work / "x.pfm.checkpoint", bytes);
     RunResult corrupt = run("render scene.yaml -o x.pfm --resume");
