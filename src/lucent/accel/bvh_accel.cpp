@@ -175,11 +175,12 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // costed as four packets. Measured with lucent-bench against leaves of two and a cost of
     // one: on SPD's shells (5,761 spheres that overlap) camera rays 1.22x, shadow 1.05x and
     // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory.
+    constexpr int kSphereLeafPackets = 6;
+    BuildSettings sphere_settings = settings;
+    sphere_settings.traversal_cost = 4;
     if (!shapes.spheres.empty()) {
-        BuildSettings sphere_settings = settings;
-        sphere_settings.traversal_cost = 4;
         m_sphere_bvh = build_packet_tree(
-            shapes.spheres.size(), sphere_settings, 6,
+            shapes.spheres.size(), sphere_settings, kSphereLeafPackets,
             [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Sphere, i)); },
             [&](TreeSpheres& block, int lane, int64_t index) {
                 bool used = index >= 0;
@@ -194,10 +195,8 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // Bottom level, moving spheres: the same packets with both ends of each centre, in the
     // boxes of their whole motion, built as the still spheres' tree is.
     if (!shapes.moving_spheres.empty()) {
-        BuildSettings sphere_settings = settings;
-        sphere_settings.traversal_cost = 4;
         m_moving_sphere_bvh = build_packet_tree(
-            shapes.moving_spheres.size(), sphere_settings, 6,
+            shapes.moving_spheres.size(), sphere_settings, kSphereLeafPackets,
             [&](uint32_t i) {
                 return shape_bounds(shapes, make_prim_ref(PrimKind::MovingSphere, i));
             },

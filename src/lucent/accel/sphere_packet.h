@@ -21,6 +21,7 @@ namespace lucent {
 template <int W>
 struct alignas(4 * W) SpherePacket {
     static constexpr int kLanes = W;
+    static constexpr bool kSpheres = true;  ///< Tested by the sphere packets' intersect.
     float c[3][W];
     float r[W];
     uint32_t prim[W];
@@ -42,36 +43,37 @@ using TreeSpheres = SpherePacket<kSphereLanes>;
 template <int W>
 struct alignas(4 * W) MovingSpherePacket {
     static constexpr int kLanes = W;
+    static constexpr bool kSpheres = true;
     float c0[3][W], c1[3][W];
     float r[W];
     uint32_t prim[W];
 };
 using TreeMovingSpheres = MovingSpherePacket<kSphereLanes>;
 
-/// The scalar test of lane i, the reference the SIMD test follows.
+/// Lane i's sphere where it is at `time` (a still one is where it is).
 template <int W>
-inline bool intersect_sphere_lane(const SpherePacket<W>& s, int i, const Ray& ray, float& t_far,
-                                  uint32_t* prim) {
-    if (s.prim[i] == kInvalidPrim) return false;
-    Sphere sphere{Point3f(s.c[0][i], s.c[1][i], s.c[2][i]), s.r[i], 0, false};
-    // Up to the float after t_far, for a hit at exactly t_far (a tie: take_closest's rule).
-    float t;
-    if (!lucent::intersect(sphere, ray, std::nextafter(t_far, kInfinity), &t)) return false;
-    if (!(t < t_far || (t == t_far && s.prim[i] < *prim))) return false;
-    t_far = t;
-    *prim = s.prim[i];
-    return true;
+inline Sphere lane_sphere(const SpherePacket<W>& s, int i, float) {
+    return Sphere{Point3f(s.c[0][i], s.c[1][i], s.c[2][i]), s.r[i], 0, false};
+}
+template <int W>
+inline Sphere lane_sphere(const MovingSpherePacket<W>& s, int i, float time) {
+    return sphere_at(MovingSphere{Point3f(s.c0[0][i], s.c0[1][i], s.c0[2][i]),
+                                  Point3f(s.c1[0][i], s.c1[1][i], s.c1[2][i]), s.r[i], 0, false},
+                     time);
 }
 
-/// The scalar test of lane i of a moving packet: intersect(MovingSphere), the reference.
-template <int W>
-inline bool intersect_moving_sphere_lane(const MovingSpherePacket<W>& s, int i, const Ray& ray,
-                                         float& t_far, uint32_t* prim) {
+/// The scalar test of lane i (intersect(Sphere), or intersect(MovingSphere) at the ray's time),
+/// the reference the SIMD test follows.
+template <typename Packet>
+    requires Packet::kSpheres
+inline bool intersect_sphere_lane(const Packet& s, int i, const Ray& ray, float& t_far,
+                                  uint32_t* prim) {
     if (s.prim[i] == kInvalidPrim) return false;
-    MovingSphere sphere{Point3f(s.c0[0][i], s.c0[1][i], s.c0[2][i]),
-                        Point3f(s.c1[0][i], s.c1[1][i], s.c1[2][i]), s.r[i], 0, false};
+    // Up to the float after t_far, for a hit at exactly t_far (a tie: take_closest's rule).
     float t;
-    if (!lucent::intersect(sphere, ray, std::nextafter(t_far, kInfinity), &t)) return false;
+    if (!lucent::intersect(lane_sphere(s, i, ray.time), ray, std::nextafter(t_far, kInfinity),
+                           &t))
+        return false;
     if (!(t < t_far || (t == t_far && s.prim[i] < *prim))) return false;
     t_far = t;
     *prim = s.prim[i];
@@ -126,43 +128,39 @@ LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typena
 }
 #endif
 
-/// Closest hit among the packet's spheres with t in (t_min, t_far), or at t_far with a prim below
-/// *prim (take_closest's rule for ties); lowers t_far and sets *prim.
+#if defined(__SSE2__)
+/// The lanes' centres where they are at the ray's time, with sphere_at's arithmetic, (1 - t) a
+/// + t b per coordinate, for moving ones.
 template <int W>
-LUCENT_ALWAYS_INLINE bool intersect(const SpherePacket<W>& s, const Ray& ray, float& t_far,
+LUCENT_ALWAYS_INLINE typename Lanes<W>::V lane_centres(const SpherePacket<W>& s, int k, float) {
+    return Lanes<W>::load(s.c[k]);
+}
+template <int W>
+LUCENT_ALWAYS_INLINE typename Lanes<W>::V lane_centres(const MovingSpherePacket<W>& s, int k,
+                                                       float time) {
+    using L = Lanes<W>;
+    const float t = clamp(time, 0.0f, 1.0f);
+    return L::add(L::mul(L::set1(1 - t), L::load(s.c0[k])), L::mul(L::set1(t), L::load(s.c1[k])));
+}
+#endif
+
+/// Closest hit among the packet's spheres (still, or moving and where they are at the ray's
+/// time) with t in (t_min, t_far), or at t_far with a prim below *prim (take_closest's rule for
+/// ties); lowers t_far and sets *prim.
+template <typename Packet>
+    requires Packet::kSpheres
+LUCENT_ALWAYS_INLINE bool intersect(const Packet& s, const Ray& ray, float& t_far,
                                     uint32_t* prim) {
+    constexpr int W = Packet::kLanes;
 #if defined(__SSE2__)
     if constexpr (W == 4 || kSphereLanes >= W) {
-        using L = Lanes<W>;
-        return intersect_sphere_lanes<W>(L::load(s.c[0]), L::load(s.c[1]), L::load(s.c[2]),
-                                         L::load(s.r), s.prim, ray, t_far, prim);
+        return intersect_sphere_lanes<W>(lane_centres(s, 0, ray.time), lane_centres(s, 1, ray.time),
+                                         lane_centres(s, 2, ray.time), Lanes<W>::load(s.r), s.prim,
+                                         ray, t_far, prim);
     }
 #endif
     bool found = false;
     for (int i = 0; i < W; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
-    return found;
-}
-
-/// The same for moving spheres, each where it is at the ray's time (clamped to [0, 1]).
-template <int W>
-LUCENT_ALWAYS_INLINE bool intersect(const MovingSpherePacket<W>& s, const Ray& ray, float& t_far,
-                                    uint32_t* prim) {
-#if defined(__SSE2__)
-    if constexpr (W == 4 || kSphereLanes >= W) {
-        using L = Lanes<W>;
-        using V = typename L::V;
-        // sphere_at's (1 - t) a + t b per coordinate, operation for operation.
-        const float time = clamp(ray.time, 0.0f, 1.0f);
-        const V t = L::set1(time), u = L::set1(1 - time);
-        auto at = [&](int k) {
-            return L::add(L::mul(u, L::load(s.c0[k])), L::mul(t, L::load(s.c1[k])));
-        };
-        return intersect_sphere_lanes<W>(at(0), at(1), at(2), L::load(s.r), s.prim, ray, t_far,
-                                         prim);
-    }
-#endif
-    bool found = false;
-    for (int i = 0; i < W; ++i) found |= intersect_moving_sphere_lane(s, i, ray, t_far, prim);
     return found;
 }
 

@@ -98,7 +98,7 @@ void check_moving_against_scalar(uint32_t seed) {
             bool hp = intersect(s, ray, t_packet, &p_packet);
             bool hs = false;
             for (int i = 0; i < W; ++i)
-                hs |= intersect_moving_sphere_lane(s, i, ray, t_scalar, &p_scalar);
+                hs |= intersect_sphere_lane(s, i, ray, t_scalar, &p_scalar);
             if (!same_answer(hp, hs, t_packet, t_scalar, p_packet, p_scalar, n, k)) continue;
             ++hits;
         }

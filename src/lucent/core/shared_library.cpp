@@ -3,26 +3,19 @@
 
 #include <dlfcn.h>
 
-#include <map>
-#include <mutex>
-
 #include "lucent/core/error.h"
 
 namespace lucent {
 
 void* open_shared_library(const std::string& soname, const std::string& package, bool global) {
-    static std::mutex mutex;
-    static std::map<std::string, void*> opened;
-    std::lock_guard<std::mutex> lock(mutex);
-    if (auto it = opened.find(soname); it != opened.end()) return it->second;
-    // RTLD_LOCAL unless asked: the library's symbols serve only the pointers taken from it.
+    // dlopen gives the handle it gave before for a library already open. RTLD_LOCAL unless
+    // asked: the library's symbols serve only the pointers taken from it.
     void* library = ::dlopen(soname.c_str(), RTLD_NOW | (global ? RTLD_GLOBAL : RTLD_LOCAL));
     if (!library) {
         const char* why = ::dlerror();
         throw Error("cannot load " + soname + " (" + (why ? why : "unknown error") +
                     "): install Debian's " + package);
     }
-    opened[soname] = library;
     return library;
 }
 

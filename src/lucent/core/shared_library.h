@@ -8,9 +8,9 @@
 
 namespace lucent {
 
-/// Opens a shared library by its soname, once per process; it stays loaded until exit. Throws
-/// Error naming the library, why it cannot be loaded, and the Debian package that has it.
-/// `global` makes its symbols visible to the libraries it opens in turn (OpenMPI's plugins
+/// Opens a shared library by its soname (the same handle each time); it stays loaded until exit.
+/// Throws Error naming the library, why it cannot be loaded, and the Debian package that has
+/// it. `global` makes its symbols visible to the libraries it opens in turn (OpenMPI's plugins
 /// need libmpi's).
 void* open_shared_library(const std::string& soname, const std::string& package,
                           bool global = false);

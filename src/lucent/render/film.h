@@ -77,29 +77,26 @@ class PixelAccumulator {
 public:
     void add(const Color& L, float w) {
         if (m_count++ == 0) {
-            m_c = L * w;  // PixelSum::add's product
-            m_w = w;
             m_first = L;
+            m_w = w;
             return;
         }
         if (m_count == 2) m_sum.add(m_first, m_w);
         m_sum.add(L, w);
     }
     Color value() const {
-        if (m_count == 1 && exact(m_c.r) && exact(m_c.g) && exact(m_c.b) && exact(m_w)) {
+        if (m_count != 1) return m_sum.value();
+        const Color c = m_first * m_w;  // PixelSum::add's product
+        if (exact(c.r) && exact(c.g) && exact(c.b) && exact(m_w)) {
             // to_fixed(x) is x * 2^64 here (0 for a zero exponent), and quotients of values
             // scaled alike by 2^64 round alike.
             double w = flushed(m_w);
             if (!(std::fabs(w) > 1e-12)) return Color(0);
-            return Color(float(flushed(m_c.r) / w), float(flushed(m_c.g) / w),
-                         float(flushed(m_c.b) / w));
+            return Color(float(flushed(c.r) / w), float(flushed(c.g) / w), float(flushed(c.b) / w));
         }
-        if (m_count == 1) {
-            PixelSum one;
-            one.add(m_first, m_w);
-            return one.value();
-        }
-        return m_sum.value();
+        PixelSum one;
+        one.add(m_first, m_w);
+        return one.value();
     }
 
 private:
@@ -116,7 +113,7 @@ private:
     static double flushed(float x) { return exponent(x) == 0 ? 0.0 : double(x); }
 
     int m_count = 0;
-    Color m_c, m_first;
+    Color m_first;  ///< The first sample and its weight, until a second one goes to m_sum.
     float m_w = 0;
     PixelSum m_sum;
 };
