@@ -5,9 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <istream>
 #include <memory>
-#include <streambuf>
 #include <string_view>
 #include <unordered_map>
 
@@ -16,7 +14,6 @@
 
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
-#include "lucent/core/parallel.h"
 #include "lucent/io/assimp_reader.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/obj_check.h"
@@ -43,111 +40,14 @@ struct KeyHash {
 
 namespace {
 
-// What the mesh is made from, however the file was parsed: tinyobjloader's attribute arrays
-// (positions and normals xyz, uvs uv) and each corner's 0-based (position, normal, uv) indices
-// in file order, -1 for none.
+// What the mesh is made from, however the file was parsed: the attribute arrays (positions
+// and normals xyz, uvs uv) and the corners' 0-based indices, in file order (in chunks, joined
+// in order), -1 for none.
 struct ObjData {
-    std::vector<float> positions, normals, uvs;
-    std::vector<tinyobj::index_t> corners;
+    ObjValues::Array<float> positions, normals, uvs;
+    std::vector<ObjValues::Array<ObjCorner>> corners;
     std::vector<int> material_ids;  ///< A face's material (file order); empty without materials.
 };
-
-// A read-only stream over part of the file's text, for tinyobjloader's parser.
-struct TextBuffer : std::streambuf {
-    TextBuffer(const char* begin, const char* end) {
-        char* b = const_cast<char*>(begin);  // only read: the get area
-        setg(b, b, const_cast<char*>(end));
-    }
-};
-
-// One chunk of lines, parsed by tinyobjloader's callback parser. Indices are kept raw until
-// the counts of the chunks before are known: a negative (relative) one is stored as its
-// position among the chunk's own vertices, which may be below zero, and fixed up afterwards.
-struct ObjChunk {
-    std::vector<float> positions, normals, uvs;
-    std::vector<tinyobj::index_t> corners;
-    struct Relative {
-        size_t corner;
-        int kind;  ///< 0 position, 1 normal, 2 uv
-        int64_t local;
-    };
-    std::vector<Relative> relative;
-
-    static int resolve(ObjChunk& c, int raw, size_t count, int kind) {
-        if (raw > 0) return raw - 1;  // absolute: the same in every chunk
-        if (raw == 0) return -1;      // left out (tinyobjloader passes 0)
-        c.relative.push_back({c.corners.size(), kind, int64_t(count) + raw});
-        return 0;
-    }
-    static void vertex(void* self, float x, float y, float z, float) {
-        auto& c = *static_cast<ObjChunk*>(self);
-        c.positions.insert(c.positions.end(), {x, y, z});
-    }
-    static void normal(void* self, float x, float y, float z) {
-        auto& c = *static_cast<ObjChunk*>(self);
-        c.normals.insert(c.normals.end(), {x, y, z});
-    }
-    static void texcoord(void* self, float u, float v, float) {
-        auto& c = *static_cast<ObjChunk*>(self);
-        c.uvs.insert(c.uvs.end(), {u, v});
-    }
-    static void face(void* self, tinyobj::index_t* idx, int n) {
-        auto& c = *static_cast<ObjChunk*>(self);
-        for (int i = 0; i < n; ++i) {
-            tinyobj::index_t r;
-            r.vertex_index = resolve(c, idx[i].vertex_index, c.positions.size() / 3, 0);
-            r.normal_index = resolve(c, idx[i].normal_index, c.normals.size() / 3, 1);
-            r.texcoord_index = resolve(c, idx[i].texcoord_index, c.uvs.size() / 2, 2);
-            c.corners.push_back(r);
-        }
-    }
-};
-
-// An OBJ of triangles without materials, parsed in chunks on all cores: what tinyobjloader's
-// LoadObj makes of it (the same parser reads each line), without its per-face allocations.
-ObjData parse_triangles_in_chunks(std::string_view text, const ObjCounts& counts, int parts) {
-    std::vector<std::string_view> chunks = obj_line_chunks(text, parts);
-    std::vector<ObjChunk> parsed(chunks.size());
-    parallel_for(int(chunks.size()), hardware_threads(), [&](int i, int) {
-        ObjChunk& c = parsed[size_t(i)];
-        // Reserved from the chunk's share of the file: the arrays then rarely grow.
-        double share = double(chunks[size_t(i)].size()) / double(std::max<size_t>(1, text.size()));
-        c.positions.reserve(size_t(share * 3.1 * double(counts.positions)) + 16);
-        c.corners.reserve(size_t(share * 1.02 * double(counts.corners)) + 16);
-        tinyobj::callback_t cb;
-        cb.vertex_cb = ObjChunk::vertex;
-        cb.normal_cb = ObjChunk::normal;
-        cb.texcoord_cb = ObjChunk::texcoord;
-        cb.index_cb = ObjChunk::face;
-        const std::string_view chunk = chunks[size_t(i)];
-        TextBuffer buffer(chunk.data(), chunk.data() + chunk.size());
-        std::istream in(&buffer);
-        std::string warn, err;
-        tinyobj::LoadObjWithCallback(in, cb, &c, nullptr, &warn, &err);
-    });
-    ObjData d;
-    d.positions.reserve(3 * counts.positions);
-    d.normals.reserve(3 * counts.normals);
-    d.uvs.reserve(2 * counts.uvs);
-    d.corners.reserve(counts.corners);
-    for (ObjChunk& c : parsed) {
-        const int64_t base[3] = {int64_t(d.positions.size() / 3), int64_t(d.normals.size() / 3),
-                                 int64_t(d.uvs.size() / 2)};
-        const size_t first = d.corners.size();
-        d.positions.insert(d.positions.end(), c.positions.begin(), c.positions.end());
-        d.normals.insert(d.normals.end(), c.normals.begin(), c.normals.end());
-        d.uvs.insert(d.uvs.end(), c.uvs.begin(), c.uvs.end());
-        d.corners.insert(d.corners.end(), c.corners.begin(), c.corners.end());
-        for (const ObjChunk::Relative& r : c.relative) {
-            tinyobj::index_t& idx = d.corners[first + r.corner];
-            int value = int(base[r.kind] + r.local);
-            (r.kind == 0 ? idx.vertex_index : r.kind == 1 ? idx.normal_index : idx.texcoord_index) =
-                value;
-        }
-        c = ObjChunk();  // freed as it is merged
-    }
-    return d;
-}
 
 // Builds the mesh from the parsed attributes and corners (the same for either parser).
 TriangleMesh assemble_mesh(const std::string& path, const ObjData& d, TriangleMesh mesh) {
@@ -160,15 +60,19 @@ TriangleMesh assemble_mesh(const std::string& path, const ObjData& d, TriangleMe
 
     // Normals and uvs are kept only if every corner of every face has them.
     bool all_normals = n_normals > 0, all_uvs = n_uvs > 0;
-    for (const tinyobj::index_t& idx : d.corners) {
-        if (idx.vertex_index < 0 || size_t(idx.vertex_index) >= n_positions)
-            throw Error(loc, fmt::format("face refers to vertex {} of {}", idx.vertex_index + 1,
-                                         n_positions));
-        if (idx.normal_index < 0 || size_t(idx.normal_index) >= n_normals) all_normals = false;
-        if (idx.texcoord_index < 0 || size_t(idx.texcoord_index) >= n_uvs) all_uvs = false;
+    size_t n_corners = 0;
+    for (const ObjValues::Array<ObjCorner>& chunk : d.corners) {
+        n_corners += chunk.size();
+        for (const ObjCorner& c : chunk) {
+            if (c.position < 0 || size_t(c.position) >= n_positions)
+                throw Error(loc, fmt::format("face refers to vertex {} of {}", c.position + 1,
+                                             n_positions));
+            if (c.normal < 0 || size_t(c.normal) >= n_normals) all_normals = false;
+            if (c.uv < 0 || size_t(c.uv) >= n_uvs) all_uvs = false;
+        }
     }
-    if (d.corners.empty()) throw Error(loc, "the OBJ file has no faces");
-    if (d.corners.size() % 3 != 0) throw Error(loc, "faces did not triangulate");
+    if (n_corners == 0) throw Error(loc, "the OBJ file has no faces");
+    if (n_corners % 3 != 0) throw Error(loc, "faces did not triangulate");
 
     // Corners become shared vertices, numbered in the order they are first met. Nearly every
     // position is met with one (normal, uv) pair: the first is kept beside the position, and
@@ -178,9 +82,9 @@ TriangleMesh assemble_mesh(const std::string& path, const ObjData& d, TriangleMe
         uint32_t vertex = kUnseen;
         int normal = -1, uv = -1;
     };
-    std::vector<First> first(n_positions);
+    ObjValues::Array<First> first(n_positions);
     std::unordered_map<std::array<int, 3>, uint32_t, KeyHash> others;
-    mesh.indices.reserve(d.corners.size());
+    mesh.indices.reserve(n_corners);
     mesh.positions.reserve(n_positions);
     auto add_vertex = [&](int v, int n, int t) {
         auto index = static_cast<uint32_t>(mesh.positions.size());
@@ -202,19 +106,20 @@ TriangleMesh assemble_mesh(const std::string& path, const ObjData& d, TriangleMe
     if (!mesh.file_materials.empty())
         for (int id : d.material_ids)
             mesh.materials.push_back(id >= 0 && size_t(id) < mesh.file_materials.size() ? id : -1);
-    for (const tinyobj::index_t& idx : d.corners) {
-        const int v = idx.vertex_index, n = all_normals ? idx.normal_index : -1,
-                  t = all_uvs ? idx.texcoord_index : -1;
-        First& f = first[size_t(v)];
-        if (f.vertex == kUnseen) {
-            f = First{add_vertex(v, n, t), n, t};
-            mesh.indices.push_back(f.vertex);
-        } else if (f.normal == n && f.uv == t) {
-            mesh.indices.push_back(f.vertex);
-        } else {
-            auto [it, inserted] = others.try_emplace(std::array<int, 3>{v, n, t}, 0);
-            if (inserted) it->second = add_vertex(v, n, t);
-            mesh.indices.push_back(it->second);
+    for (const ObjValues::Array<ObjCorner>& chunk : d.corners) {
+        for (const ObjCorner& c : chunk) {
+            const int v = c.position, n = all_normals ? c.normal : -1, t = all_uvs ? c.uv : -1;
+            First& f = first[size_t(v)];
+            if (f.vertex == kUnseen) {
+                f = First{add_vertex(v, n, t), n, t};
+                mesh.indices.push_back(f.vertex);
+            } else if (f.normal == n && f.uv == t) {
+                mesh.indices.push_back(f.vertex);
+            } else {
+                auto [it, inserted] = others.try_emplace(std::array<int, 3>{v, n, t}, 0);
+                if (inserted) it->second = add_vertex(v, n, t);
+                mesh.indices.push_back(it->second);
+            }
         }
     }
     if (!mesh.file_materials.empty() && mesh.materials.size() != mesh.triangle_count())
@@ -235,7 +140,13 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
     std::string_view text = file->view();
     // Chunks for files over a MiB; always, when asked for (tests).
     const int parts = parser == ObjParser::Chunks || text.size() > (1 << 20) ? kObjChunks : 1;
-    ObjCounts counts = check_obj(text, path, parts);
+    // A file of triangles without materials (most large meshes) is read as it is checked: its
+    // values (12 bytes a vertex and 36 a triangle) are kept then, inside the budget below.
+    ObjData d;
+    ObjValues values;
+    ObjCounts counts =
+        check_obj(text, path, parts, parser == ObjParser::LoadObj ? nullptr : &values);
+    file.reset();
     // Measured: the peak RSS of reading OBJ grids and triangle soups fits 48 bytes a vertex
     // and 160 a triangle (tinyobjloader's face lists and attributes, then the TriangleMesh).
     check_memory(loc,
@@ -244,18 +155,18 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
                  48 * counts.positions + 160 * counts.triangles);
     TriangleMesh mesh;
     mesh.name = fs::path(path).filename().string();
-    // Triangles without materials (most large meshes) are parsed in chunks on all cores; any
-    // other file by tinyobjloader's LoadObj, which triangulates polygons and reads materials.
+    // Any other file goes to tinyobjloader's LoadObj, which triangulates polygons and reads
+    // materials.
     const bool triangles_only = counts.corners == 3 * counts.triangles && !counts.materials;
-    if (parser == ObjParser::Chunks ||
-        (parser == ObjParser::Auto && triangles_only)) {
-        if (!triangles_only)
-            throw Error(loc, "the chunked OBJ parser reads triangles without materials only");
-        ObjData d = parse_triangles_in_chunks(text, counts, parts);
-        file.reset();
+    if (parser == ObjParser::Chunks && !triangles_only)
+        throw Error(loc, "the chunked OBJ reader reads triangles without materials only");
+    if (parser != ObjParser::LoadObj && triangles_only) {
+        d.positions = std::move(values.positions);
+        d.normals = std::move(values.normals);
+        d.uvs = std::move(values.uvs);
+        d.corners = std::move(values.corners);
         return assemble_mesh(path, d, std::move(mesh));
     }
-    file.reset();
     // LoadObj as tinyobj::ObjReader::ParseFromFile calls it (materials beside the file), into
     // arrays of our own, so that they move into ObjData instead of being copied.
     tinyobj::attrib_t attrib;
@@ -274,18 +185,15 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
         while (!warn.empty() && (warn.back() == '\n' || warn.back() == '\r')) warn.pop_back();
         warnings->push_back(path + ": warning: " + warn);
     }
-    ObjData d;
-    d.positions = std::move(attrib.vertices);
-    d.normals = std::move(attrib.normals);
-    d.uvs = std::move(attrib.texcoords);
+    d.positions.assign(attrib.vertices.begin(), attrib.vertices.end());
+    d.normals.assign(attrib.normals.begin(), attrib.normals.end());
+    d.uvs.assign(attrib.texcoords.begin(), attrib.texcoords.end());
     attrib = tinyobj::attrib_t();
-    if (shapes.size() == 1) {  // most files: one shape, whose arrays move too
-        d.corners = std::move(shapes[0].mesh.indices);
-        d.material_ids = std::move(shapes[0].mesh.material_ids);
-        shapes.clear();
-    }
     for (tinyobj::shape_t& shape : shapes) {
-        d.corners.insert(d.corners.end(), shape.mesh.indices.begin(), shape.mesh.indices.end());
+        ObjValues::Array<ObjCorner>& corners = d.corners.emplace_back();
+        corners.reserve(shape.mesh.indices.size());
+        for (const tinyobj::index_t& i : shape.mesh.indices)
+            corners.push_back({i.vertex_index, i.texcoord_index, i.normal_index});
         d.material_ids.insert(d.material_ids.end(), shape.mesh.material_ids.begin(),
                               shape.mesh.material_ids.end());
         shape = tinyobj::shape_t();  // freed as it is joined

@@ -18,9 +18,10 @@ TriangleMesh read_any_mesh(const std::string& path, std::vector<std::string>* wa
 /// True for the extensions read_any_mesh accepts.
 bool is_any_mesh_file(const std::string& path);
 
-/// How read_mesh parses an OBJ: Auto reads files of triangles without materials in chunks on
-/// all cores (tinyobjloader's callback parser) and the others with tinyobjloader's LoadObj;
-/// the other two force one (Chunks only for such files), for tests and benchmarks.
+/// How read_mesh parses an OBJ: Auto keeps the values of a file of triangles without materials
+/// as the strict check reads them, in chunks of lines on all cores (check_obj), and reads the
+/// others with tinyobjloader's LoadObj; the other two force one (Chunks only for such files,
+/// in chunks whatever the size), for tests and benchmarks.
 enum class ObjParser { Auto, Chunks, LoadObj };
 
 /// Reads an OBJ file into one mesh: polygons are triangulated, normals and uvs kept when every

@@ -59,9 +59,30 @@ TEST(ObjVertices, PositionsAloneAreSharedWhateverTheUvsOfSomeCorners) {
     EXPECT_EQ(m.indices, (std::vector<uint32_t>{0, 1, 2, 1, 3, 2}));
 }
 
-// The chunked parser against tinyobjloader's LoadObj on the same file: the same mesh, number
-// for number, with negative indices into earlier chunks, creases, uvs, groups, comments and
-// mixed line ends. A file of quads or with materials is LoadObj's alone.
+// Both meshes, number for number.
+void expect_same_mesh(const TriangleMesh& a, const TriangleMesh& b) {
+    EXPECT_EQ(a.indices, b.indices);
+    ASSERT_EQ(a.positions.size(), b.positions.size());
+    ASSERT_EQ(a.normals.size(), b.normals.size());
+    ASSERT_EQ(a.uvs.size(), b.uvs.size());
+    for (size_t i = 0; i < a.positions.size(); ++i) {
+        EXPECT_EQ(a.positions[i], b.positions[i]) << i;
+        if (!a.normals.empty()) {
+            EXPECT_EQ(a.normals[i].x, b.normals[i].x) << i;
+            EXPECT_EQ(a.normals[i].y, b.normals[i].y) << i;
+            EXPECT_EQ(a.normals[i].z, b.normals[i].z) << i;
+        }
+        if (!a.uvs.empty()) {
+            EXPECT_EQ(a.uvs[i][0], b.uvs[i][0]) << i;
+            EXPECT_EQ(a.uvs[i][1], b.uvs[i][1]) << i;
+        }
+    }
+}
+
+// The values the strict check keeps, read in chunks, against tinyobjloader's LoadObj on the
+// same file: the same mesh, number for number, with negative indices into earlier chunks,
+// creases, uvs, groups, comments and mixed line ends. A file of quads or with materials is
+// LoadObj's alone.
 TEST(ObjChunks, GiveLoadObjsMeshExactly) {
     std::string t = "# generated\r\no strips\n";
     for (int s = 0; s < 300; ++s) {
@@ -77,24 +98,24 @@ TEST(ObjChunks, GiveLoadObjsMeshExactly) {
     std::ofstream(p) << t;
     TriangleMesh chunked = read_mesh(p.string(), nullptr, ObjParser::Chunks);
     TriangleMesh loadobj = read_mesh(p.string(), nullptr, ObjParser::LoadObj);
-    EXPECT_EQ(chunked.indices, loadobj.indices);
-    ASSERT_EQ(chunked.positions.size(), loadobj.positions.size());
-    ASSERT_EQ(chunked.normals.size(), loadobj.normals.size());
-    ASSERT_EQ(chunked.uvs.size(), loadobj.uvs.size());
+    expect_same_mesh(chunked, loadobj);
     EXPECT_GT(chunked.normals.size(), 0u);
     EXPECT_GT(chunked.uvs.size(), 0u);
-    for (size_t i = 0; i < chunked.positions.size(); ++i) {
-        EXPECT_EQ(chunked.positions[i], loadobj.positions[i]) << i;
-        EXPECT_EQ(chunked.normals[i].x, loadobj.normals[i].x) << i;
-        EXPECT_EQ(chunked.normals[i].y, loadobj.normals[i].y) << i;
-        EXPECT_EQ(chunked.uvs[i][0], loadobj.uvs[i][0]) << i;
-        EXPECT_EQ(chunked.uvs[i][1], loadobj.uvs[i][1]) << i;
-    }
     EXPECT_EQ(chunked.triangle_count(), 300u * 2 + 33);
     std::ofstream(p) << "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n";
     EXPECT_THROW(read_mesh(p.string(), nullptr, ObjParser::Chunks), Error);
     EXPECT_EQ(read_mesh(p.string()).triangle_count(), 2u);
     fs::remove(p);
+}
+
+// The same on the meshes that ship, as their authors' tools wrote them.
+TEST(ObjChunks, GiveLoadObjsMeshOnTheShippedMeshes) {
+    for (const char* name : {"bunny-npm-lowres.obj", "stanford-bunny.obj"}) {  // triangles
+        const std::string path = std::string(LUCENT_SOURCE_DIR) + "/scenes/meshes/" + name;
+        SCOPED_TRACE(name);
+        expect_same_mesh(read_mesh(path, nullptr, ObjParser::Chunks),
+                         read_mesh(path, nullptr, ObjParser::LoadObj));
+    }
 }
 
 }  // namespace

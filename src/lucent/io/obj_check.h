@@ -7,6 +7,8 @@
 #include <string_view>
 #include <vector>
 
+#include "lucent/core/huge_page_allocator.h"
+
 namespace lucent {
 
 /// What an OBJ file declares, counted while check_obj reads it.
@@ -17,13 +19,32 @@ struct ObjCounts {
     bool materials = false;  ///< A usemtl or mtllib line.
 };
 
+/// A face corner's 0-based indices (OBJ's v/vt/vn), -1 where the corner has none.
+struct ObjCorner {
+    int position = -1, uv = -1, normal = -1;
+};
+
+/// The values of a file of triangles without materials, read by check_obj as it checks them,
+/// so that such a file (most large meshes) is read once: xyz, uv and xyz in file order, and
+/// the corners of each chunk of lines (joined in file order, they are the file's).
+struct ObjValues {
+    template <typename T>
+    using Array = std::vector<T, HugePageAllocator<T>>;  ///< Fewer page faults as it fills.
+    Array<float> positions, uvs, normals;
+    std::vector<Array<ObjCorner>> corners;
+};
+
 /// Checks every number of the v, vt, vn and f lines, which tinyobjloader would otherwise turn
 /// into 0 (a word, a missing number) or infinity (1e999), or accept out of range (an index past
 /// the vertices): coordinates must be finite floats, face indices must name defined vertices,
 /// uvs and normals. Throws Error at the offending line; `path` names the file in errors.
 /// Files over a MiB are checked in kObjChunks chunks of lines on all cores, with the same
-/// result; parts > 0 asks for that many chunks whatever the size (for tests).
-ObjCounts check_obj(std::string_view text, const std::string& path, int parts = 0);
+/// result; parts > 0 asks for that many chunks whatever the size (for tests). With `values`,
+/// a file whose faces are all triangles, without usemtl or mtllib, has its values kept there
+/// (a coordinate as the float nearest its double, as tinyobjloader rounds it); any other file
+/// leaves `values` empty.
+ObjCounts check_obj(std::string_view text, const std::string& path, int parts = 0,
+                    ObjValues* values = nullptr);
 
 /// Chunks of whole lines that check_obj and the OBJ parser split a large file into.
 inline constexpr int kObjChunks = 8;

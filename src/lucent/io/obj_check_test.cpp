@@ -5,6 +5,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -157,6 +159,80 @@ TEST(ObjCheck, ChunksGiveTheOneChunkCountsAndFirstError) {
     std::string late = check_result(files[10], 8);
     EXPECT_NE(late.find("face refers to vertex -99999, but only"), std::string::npos) << late;
     EXPECT_GT(std::stoi(late.substr(late.find(':') + 1)), 150) << late;
+}
+
+// The corners the strip file's faces name, worked out from how strip_file writes them.
+std::vector<std::array<int, 3>> strip_corners(int strips) {
+    std::vector<std::array<int, 3>> c;  // position, uv, normal; 0-based, -1 for none
+    for (int s = 0; s < strips; ++s) {
+        int v = 4 * s;
+        for (int i = 0; i < 3; ++i) c.push_back({v + i, s, s});
+        for (int i : {0, 2, 3}) c.push_back({v + i, -1, -1});
+        if (s > 0 && s % 7 == 0)
+            for (int i : {3, -1, -5}) c.push_back({v + i, -1, -1});
+    }
+    return c;
+}
+
+std::vector<float> floats(const ObjValues::Array<float>& a) { return {a.begin(), a.end()}; }
+
+TEST(ObjCheck, KeepsTheValuesOfTrianglesWhateverTheChunks) {
+    const int strips = 60;
+    const std::string text = strip_file(strips);
+    const std::vector<std::array<int, 3>> expected = strip_corners(strips);
+    for (int parts : {1, 2, 3, 8, 13, 50}) {
+        ObjValues v;
+        ObjCounts c = check_obj(text, "m.obj", parts, &v);
+        ASSERT_EQ(v.positions.size(), 3u * c.positions) << parts;
+        for (int s = 0; s < strips; ++s)
+            for (int i = 0; i < 4; ++i) {
+                const float* p = &v.positions[3 * size_t(4 * s + i)];
+                EXPECT_EQ(p[0], float(s));
+                EXPECT_EQ(p[1], float(i));
+                EXPECT_EQ(p[2], 0.0f);
+            }
+        ASSERT_EQ(floats(v.uvs), std::vector<float>(2 * strips, 0.0f));
+        ASSERT_EQ(v.normals.size(), 3u * strips);
+        EXPECT_EQ(v.normals[3 * 17 + 2], 1.0f);
+        std::vector<std::array<int, 3>> corners;
+        for (const ObjValues::Array<ObjCorner>& chunk : v.corners)
+            for (const ObjCorner& k : chunk) corners.push_back({k.position, k.uv, k.normal});
+        EXPECT_EQ(corners, expected) << parts;
+        EXPECT_EQ(corners.size(), c.corners);
+    }
+}
+
+TEST(ObjCheck, KeepsEachCoordinateAsTheFloatNearestItsValue) {
+    ObjValues v;
+    check_obj("v 0.1 -0 1e-999\nv +2.5e3 .5 1.\nvt 0.25\nvt 1 0.75 9\nvn 0 0 -1\n"
+              "f 1/1/1 2/2/1 1//1\n",
+              "m.obj", 1, &v);
+    EXPECT_EQ(floats(v.positions), (std::vector<float>{0.1f, -0.0f, 0, 2500, 0.5f, 1}));
+    EXPECT_TRUE(std::signbit(v.positions[1]));
+    EXPECT_EQ(floats(v.uvs), (std::vector<float>{0.25f, 0, 1, 0.75f}));  // a missing v is 0; w dropped
+    EXPECT_EQ(floats(v.normals), (std::vector<float>{0, 0, -1}));
+    ASSERT_EQ(v.corners.size(), 1u);
+    ASSERT_EQ(v.corners[0].size(), 3u);
+    EXPECT_EQ(v.corners[0][2].uv, -1);
+    EXPECT_EQ(v.corners[0][1].uv, 1);
+}
+
+TEST(ObjCheck, KeepsNoValuesForPolygonsOrMaterials) {
+    // Such files go to tinyobjloader's LoadObj: nothing is kept, in one chunk or many.
+    const std::string tri = strip_file(30);
+    for (const std::string& extra : {std::string("f 1 2 3 4\n"), std::string("usemtl red\n"),
+                                     std::string("mtllib m.mtl\n")}) {
+        for (size_t at : {size_t(0), tri.size() / 2, tri.size()}) {
+            std::string t = tri;
+            t.insert(t.find('\n', at) == std::string::npos ? t.size() : t.find('\n', at) + 1,
+                     extra);
+            for (int parts : {1, 8}) {
+                ObjValues v;
+                check_obj(t, "m.obj", parts, &v);
+                EXPECT_TRUE(v.positions.empty() && v.corners.empty()) << extra << at << parts;
+            }
+        }
+    }
 }
 
 }  // namespace
