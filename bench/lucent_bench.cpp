@@ -24,21 +24,16 @@
 #include "lucent/scene/build_scene.h"
 #if defined(LUCENT_WITH_EMBREE)
 #include "lucent/accel/embree_accel.h"
+#include "bench_timing.h"
 #endif
 
 using namespace lucent;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::Clock;
+using bench::median;
+using bench::seconds;
 
 struct Workload {
     ShapeSet shapes;

@@ -14,18 +14,15 @@
 #include <fmt/format.h>
 
 #include "lucent/geometry/polygon.h"
+#include "bench_timing.h"
 
 using namespace lucent;
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::Clock;
+using bench::median;
+using bench::seconds;
 
 struct Outline {
     std::string name;
@@ -67,7 +64,7 @@ double time_test(Test test, const std::vector<float>& uv, size_t* inside) {
     auto t0 = Clock::now();
     size_t n = 0;
     for (size_t i = 0; i + 1 < uv.size(); i += 2) n += test(uv[i], uv[i + 1]);
-    double s = std::chrono::duration<double>(Clock::now() - t0).count();
+    double s = seconds(t0);
     *inside = n;
     return s;
 }

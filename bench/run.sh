@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # `make bench`: Lucent's BVH against Embree on the Stanford bunny, on about a million
-# triangles (15 copies of the bunny), then whole renders against POV-Ray 3.7 when it is installed,
+# triangles (15 copies of the bunny), reading them as OBJ, then whole renders against POV-Ray 3.7 when it is installed,
 # then the cost per sample of distribution ray tracing, photon mapping (bench/sppm.sh), and last
 # path tracing against Blender Cycles and Embree's path tracer when either is installed
 # (bench/pathtracer.sh).
@@ -17,6 +17,10 @@ fi
 "$build/lucent-bench" "$bunny" --json "$out/bunny.json"
 echo
 "$build/lucent-bench" "$bunny" --copies 15 --json "$out/bunny-x15.json"
+echo
+# Reading OBJ: the bunny and a million triangles (15 copies), against tinyobjloader's LoadObj.
+"$build/lucent-obj-bench" "$bunny" --json "$out/obj-bunny.json"
+"$build/lucent-obj-bench" "$bunny" --copies 15 --json "$out/obj-bunny-x15.json"
 echo
 # Many cylinders and spheres (840 pentagonal rings, bench/rings_nff.py): the SIMD cone leaves.
 python3 "$(dirname "$0")/rings_nff.py" 5 >"$out/rings.nff"

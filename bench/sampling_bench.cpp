@@ -16,21 +16,14 @@
 #include "lucent/io/file_io.h"
 #include "lucent/render/distribution.h"
 #include "lucent/scene/build_scene.h"
+#include "bench_timing.h"
 
 namespace {
 
-using Clock = std::chrono::steady_clock;
 using namespace lucent;
-
-double seconds(Clock::time_point t0) {
-    return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-    std::sort(v.begin(), v.end());
-    size_t n = v.size();
-    return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+using bench::Clock;
+using bench::median;
+using bench::seconds;
 
 // Draws `dimensions` numbers per sample for every sample of the image, as the render did on
 // average, and returns a checksum so that the loop is not optimised away.
