@@ -293,7 +293,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         // Room for packets three quarters full (they are fuller: no regrowth, and what is not
         // written is never touched).
         tree.packets.reserve(4 * mesh.triangle_count() / (3 * kTriangleLanes) + 1);
-        tree.bvh = collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
+        tree.bvh = collapse_to_wide_sah(binary, settings, [&](uint32_t first, uint32_t count) {
             return pack_triangles(mesh, prims, first, count, tree.packets);
         });
     }

@@ -56,6 +56,14 @@ std::vector<BinaryNode> build_binary_bvh(BuildPrims& prims, const BuildSettings&
 template <typename MakeLeaf>
 WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, MakeLeaf&& make_leaf);
 
+/// Collapses a binary tree into the 8-wide tree of least SAH cost that keeps its subtrees
+/// (Ylitie, Karras and Laine 2017, section 3.1): each node is a leaf, a wide node, or opened into
+/// its children's slots, chosen bottom-up by dynamic programming; a subtree of at most
+/// max_leaf_size primitives may become one leaf. Costs as the binary builder counts them.
+template <typename MakeLeaf>
+WideBvh collapse_to_wide_sah(const std::vector<BinaryNode>& binary,
+                             const BuildSettings& settings, MakeLeaf&& make_leaf);
+
 }  // namespace lucent
 
 #include "lucent/accel/bvh_collapse.inl"

@@ -3,6 +3,8 @@
 #pragma once
 
 #include <algorithm>
+#include <array>
+#include <utility>
 
 namespace lucent {
 
@@ -71,6 +73,140 @@ WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, MakeLeaf&& make_
             }
         }
         wide.nodes[p.wide_index] = node;
+    }
+    return wide;
+}
+
+namespace detail {
+
+// Fills a wide node's child slots from binary nodes: leaves through make_leaf, inner nodes as new
+// wide nodes whose indices go to `inner` for the caller to fill in turn.
+template <typename IsLeaf, typename MakeLeaf>
+WideNode wide_node_of(const std::vector<BinaryNode>& binary, const uint32_t* children, int n,
+                      IsLeaf&& is_leaf_choice, MakeLeaf&& make_leaf, WideBvh& wide,
+                      std::vector<std::pair<uint32_t, uint32_t>>& inner) {
+    WideNode node;
+    for (int i = 0; i < kBvhWidth; ++i) {
+        node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
+        node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
+        node.child[i] = kEmptyRef;
+    }
+    for (int i = 0; i < n; ++i) {
+        const BinaryNode& c = binary[children[i]];
+        node.lo_x[i] = c.bounds.min.x;
+        node.lo_y[i] = c.bounds.min.y;
+        node.lo_z[i] = c.bounds.min.z;
+        node.hi_x[i] = c.bounds.max.x;
+        node.hi_y[i] = c.bounds.max.y;
+        node.hi_z[i] = c.bounds.max.z;
+        if (is_leaf_choice(children[i])) {
+            node.child[i] = make_leaf(children[i]);
+        } else {
+            auto index = static_cast<uint32_t>(wide.nodes.size());
+            wide.nodes.emplace_back();
+            node.child[i] = index;
+            inner.push_back({children[i], index});
+        }
+    }
+    return node;
+}
+
+}  // namespace detail
+
+template <typename MakeLeaf>
+WideBvh collapse_to_wide_sah(const std::vector<BinaryNode>& binary,
+                             const BuildSettings& settings, MakeLeaf&& make_leaf) {
+    WideBvh wide;
+    if (binary.empty()) return wide;
+    wide.bounds = binary[0].bounds;
+    const size_t n = binary.size();
+    // Each node's primitive range: a subtree's leaves are consecutive ranges, left then right.
+    std::vector<uint32_t> first(n), count(n);
+    // cost[i][k]: the least cost of node i's subtree as at most k + 1 subtrees side by side;
+    // split[i][k]: how many of those go left (0: fewer than k + 1 are better, or i is a leaf).
+    std::vector<std::array<float, kBvhWidth>> cost(n);
+    std::vector<std::array<uint8_t, kBvhWidth>> split(n);
+    std::vector<uint8_t> leaf(n, 0);  // the subtree as one leaf
+    const uint32_t max_leaf = uint32_t(settings.max_leaf_size);
+    const uint32_t block = uint32_t(std::max(1, settings.leaf_block));
+    auto leaf_cost = [&](size_t i) {
+        return binary[i].bounds.area() * float((count[i] + block - 1) / block);
+    };
+    // Children have higher indices than their parent: a reverse sweep sees them first.
+    for (size_t i = n; i-- > 0;) {
+        const BinaryNode& b = binary[i];
+        split[i].fill(0);
+        if (b.count > 0) {
+            first[i] = b.first;
+            count[i] = b.count;
+            leaf[i] = 1;
+            cost[i].fill(leaf_cost(i));
+            continue;
+        }
+        const uint32_t l = b.first, r = b.right;
+        first[i] = first[l];
+        count[i] = count[l] + count[r];
+        // The subtree's slots shared between its two children, for 2 to 8 slots.
+        float shared[kBvhWidth + 1];
+        uint8_t best_left[kBvhWidth + 1] = {};
+        for (int slots = 2; slots <= kBvhWidth; ++slots) {
+            shared[slots] = kInfinity;
+            for (int k = 1; k < slots; ++k) {
+                float c = cost[l][size_t(k - 1)] + cost[r][size_t(slots - k - 1)];
+                if (c < shared[slots]) {
+                    shared[slots] = c;
+                    best_left[slots] = uint8_t(k);
+                }
+            }
+        }
+        const float as_node = settings.traversal_cost * b.bounds.area() + shared[kBvhWidth];
+        const bool can_be_leaf = count[i] <= max_leaf && first[l] + count[l] == first[r];
+        const float as_leaf = can_be_leaf ? leaf_cost(i) : kInfinity;
+        leaf[i] = as_leaf <= as_node;
+        cost[i][0] = std::min(as_leaf, as_node);
+        split[i][0] = best_left[kBvhWidth];  // the split of its own wide node's 8 slots
+        for (int k = 1; k < kBvhWidth; ++k) {
+            if (shared[k + 1] < cost[i][size_t(k - 1)]) {
+                cost[i][size_t(k)] = shared[k + 1];
+                split[i][size_t(k)] = best_left[k + 1];
+            } else {
+                cost[i][size_t(k)] = cost[i][size_t(k - 1)];
+                split[i][size_t(k)] = 0;
+            }
+        }
+    }
+    auto make = [&](uint32_t i) { return make_leaf(first[i], count[i]); };
+    if (leaf[0]) {
+        wide.root = make(0);
+        return wide;
+    }
+    // The subtrees node i's subtree becomes in at most `slots` slots.
+    std::vector<uint32_t> out;
+    auto expand = [&](auto&& self, uint32_t i, int slots) -> void {
+        while (slots > 1 && !leaf[i] && split[i][size_t(slots - 1)] == 0) --slots;
+        if (slots == 1 || leaf[i]) {
+            out.push_back(i);
+            return;
+        }
+        int k = split[i][size_t(slots - 1)];
+        self(self, binary[i].first, k);
+        self(self, binary[i].right, slots - k);
+    };
+    std::vector<std::pair<uint32_t, uint32_t>> pending{{0, 0}};  // binary node, wide node
+    wide.nodes.reserve(n / 4 + 1);
+    wide.nodes.emplace_back();
+    wide.root = 0;
+    while (!pending.empty()) {
+        auto [b, w] = pending.back();
+        pending.pop_back();
+        out.clear();
+        const int k = split[b][0];
+        expand(expand, binary[b].first, k);
+        expand(expand, binary[b].right, kBvhWidth - k);
+        std::vector<uint32_t> children = out;
+        wide.nodes[w] = detail::wide_node_of(
+            binary, children.data(), int(children.size()), [&](uint32_t c) { return leaf[c] != 0; },
+            make, wide, pending);
     }
     return wide;
 }
