@@ -78,7 +78,7 @@ WideBvh build_packet_tree(size_t n, BuildSettings settings, int max_packets, Bou
     settings.leaf_block = kLanes;
     std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
     packets.reserve(4 * n / (3 * kLanes) + 1);
-    return collapse_to_wide(binary, [&](uint32_t first, uint32_t count) {
+    return collapse_to_wide(binary, settings, [&](uint32_t first, uint32_t count) {
         auto offset = static_cast<uint32_t>(packets.size());
         for (uint32_t i = 0; i < count; i += kLanes) {
             Packet block;
@@ -253,7 +253,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
         m_shape_refs.reserve(refs.size());
         for (const BuildPrim& p : prims) m_shape_refs.push_back(refs[p.id]);
-        m_shape_bvh = collapse_to_wide(binary, [](uint32_t first, uint32_t count) {
+        m_shape_bvh = collapse_to_wide(binary, settings, [](uint32_t first, uint32_t count) {
             return make_leaf_ref(first, count);
         });
     }
@@ -293,7 +293,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         // Room for packets three quarters full (they are fuller: no regrowth, and what is not
         // written is never touched).
         tree.packets.reserve(4 * mesh.triangle_count() / (3 * kTriangleLanes) + 1);
-        tree.bvh = collapse_to_wide_sah(binary, settings, [&](uint32_t first, uint32_t count) {
+        tree.bvh = collapse_to_wide(binary, settings, [&](uint32_t first, uint32_t count) {
             return pack_triangles(mesh, prims, first, count, tree.packets);
         });
     }
@@ -327,7 +327,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         std::vector<uint32_t> ordered;
         for (const BuildPrim& p : top) ordered.push_back(m_instances[p.id]);
         m_instances = std::move(ordered);
-        m_top = collapse_to_wide(binary, [](uint32_t first, uint32_t count) {
+        m_top = collapse_to_wide(binary, settings, [](uint32_t first, uint32_t count) {
             return make_leaf_ref(first, count);
         });
     }

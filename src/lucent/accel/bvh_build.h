@@ -51,17 +51,15 @@ using BuildPrims = std::vector<BuildPrim, HugePageAllocator<BuildPrim>>;
 
 std::vector<BinaryNode> build_binary_bvh(BuildPrims& prims, const BuildSettings& settings);
 
-/// Collapses a binary tree into 8-wide nodes, opening the child of largest surface area until a
-/// node has 8 children. make_leaf(first, count) turns a binary leaf into a leaf reference.
-template <typename MakeLeaf>
-WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, MakeLeaf&& make_leaf);
-
 /// Collapses a binary tree into the 8-wide tree of least SAH cost that keeps its subtrees
 /// (Ylitie, Karras and Laine 2017, section 3.1): each node is a leaf, a wide node, or opened into
 /// its children's slots, chosen bottom-up by dynamic programming; a subtree of at most
 /// max_leaf_size primitives may become one leaf. Costs as the binary builder counts them.
+/// make_leaf(first, count) turns prims[first, first + count) into a leaf reference. Measured
+/// against opening the child of largest area first until a node has eight: rays 3-7% faster on
+/// meshes, 5-10% on cylinders, the same on spheres (docs/performance.md).
 template <typename MakeLeaf>
-WideBvh collapse_to_wide_sah(const std::vector<BinaryNode>& binary,
+WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary,
                              const BuildSettings& settings, MakeLeaf&& make_leaf);
 
 }  // namespace lucent

@@ -1,121 +1,15 @@
 // SPDX-License-Identifier: MIT
-// Collapse of a binary BVH into 8-wide nodes (included from bvh_build.h).
+// Collapse of a binary BVH into 8-wide nodes by least SAH cost (included from bvh_build.h).
 #pragma once
 
 #include <algorithm>
 #include <array>
-#include <utility>
 
 namespace lucent {
 
 template <typename MakeLeaf>
-WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, MakeLeaf&& make_leaf) {
-    WideBvh wide;
-    if (binary.empty()) return wide;
-    wide.bounds = binary[0].bounds;
-    if (binary[0].count > 0) {
-        wide.root = make_leaf(binary[0].first, binary[0].count);
-        return wide;
-    }
-    wide.nodes.reserve(binary.size() / 4 + 1);
-    // Each pending entry: the binary node to expand and the wide node slot that receives it.
-    struct Pending {
-        uint32_t binary_index;
-        uint32_t wide_index;
-    };
-    std::vector<Pending> pending{{0, 0}};
-    wide.nodes.emplace_back();
-    wide.root = 0;
-    while (!pending.empty()) {
-        Pending p = pending.back();
-        pending.pop_back();
-        // Open children until eight remain or only leaves are left, widest area first.
-        uint32_t children[kBvhWidth];
-        int n = 2;
-        children[0] = binary[p.binary_index].first;
-        children[1] = binary[p.binary_index].right;
-        while (n < kBvhWidth) {
-            int best = -1;
-            float best_area = -1;
-            for (int i = 0; i < n; ++i) {
-                const BinaryNode& c = binary[children[i]];
-                if (c.count == 0 && c.bounds.area() > best_area) {
-                    best_area = c.bounds.area();
-                    best = i;
-                }
-            }
-            if (best < 0) break;
-            uint32_t opened = children[best];
-            children[best] = binary[opened].first;
-            children[n++] = binary[opened].right;
-        }
-        WideNode node;
-        for (int i = 0; i < kBvhWidth; ++i) {
-            node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
-            node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
-            node.child[i] = kEmptyRef;
-        }
-        for (int i = 0; i < n; ++i) {
-            const BinaryNode& c = binary[children[i]];
-            node.lo_x[i] = c.bounds.min.x;
-            node.lo_y[i] = c.bounds.min.y;
-            node.lo_z[i] = c.bounds.min.z;
-            node.hi_x[i] = c.bounds.max.x;
-            node.hi_y[i] = c.bounds.max.y;
-            node.hi_z[i] = c.bounds.max.z;
-            if (c.count > 0) {
-                node.child[i] = make_leaf(c.first, c.count);
-            } else {
-                auto index = static_cast<uint32_t>(wide.nodes.size());
-                wide.nodes.emplace_back();
-                node.child[i] = index;
-                pending.push_back({children[i], index});
-            }
-        }
-        wide.nodes[p.wide_index] = node;
-    }
-    return wide;
-}
-
-namespace detail {
-
-// Fills a wide node's child slots from binary nodes: leaves through make_leaf, inner nodes as new
-// wide nodes whose indices go to `inner` for the caller to fill in turn.
-template <typename IsLeaf, typename MakeLeaf>
-WideNode wide_node_of(const std::vector<BinaryNode>& binary, const uint32_t* children, int n,
-                      IsLeaf&& is_leaf_choice, MakeLeaf&& make_leaf, WideBvh& wide,
-                      std::vector<std::pair<uint32_t, uint32_t>>& inner) {
-    WideNode node;
-    for (int i = 0; i < kBvhWidth; ++i) {
-        node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
-        node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
-        node.child[i] = kEmptyRef;
-    }
-    for (int i = 0; i < n; ++i) {
-        const BinaryNode& c = binary[children[i]];
-        node.lo_x[i] = c.bounds.min.x;
-        node.lo_y[i] = c.bounds.min.y;
-        node.lo_z[i] = c.bounds.min.z;
-        node.hi_x[i] = c.bounds.max.x;
-        node.hi_y[i] = c.bounds.max.y;
-        node.hi_z[i] = c.bounds.max.z;
-        if (is_leaf_choice(children[i])) {
-            node.child[i] = make_leaf(children[i]);
-        } else {
-            auto index = static_cast<uint32_t>(wide.nodes.size());
-            wide.nodes.emplace_back();
-            node.child[i] = index;
-            inner.push_back({children[i], index});
-        }
-    }
-    return node;
-}
-
-}  // namespace detail
-
-template <typename MakeLeaf>
-WideBvh collapse_to_wide_sah(const std::vector<BinaryNode>& binary,
-                             const BuildSettings& settings, MakeLeaf&& make_leaf) {
+WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, const BuildSettings& settings,
+                         MakeLeaf&& make_leaf) {
     WideBvh wide;
     if (binary.empty()) return wide;
     wide.bounds = binary[0].bounds;
@@ -175,38 +69,64 @@ WideBvh collapse_to_wide_sah(const std::vector<BinaryNode>& binary,
             }
         }
     }
-    auto make = [&](uint32_t i) { return make_leaf(first[i], count[i]); };
     if (leaf[0]) {
-        wide.root = make(0);
+        wide.root = make_leaf(first[0], count[0]);
         return wide;
     }
-    // The subtrees node i's subtree becomes in at most `slots` slots.
-    std::vector<uint32_t> out;
+    // The subtrees that node i's subtree becomes in at most `slots` slots, as the costs chose.
+    uint32_t children[kBvhWidth];
+    int n_children = 0;
     auto expand = [&](auto&& self, uint32_t i, int slots) -> void {
         while (slots > 1 && !leaf[i] && split[i][size_t(slots - 1)] == 0) --slots;
         if (slots == 1 || leaf[i]) {
-            out.push_back(i);
+            children[n_children++] = i;
             return;
         }
         int k = split[i][size_t(slots - 1)];
         self(self, binary[i].first, k);
         self(self, binary[i].right, slots - k);
     };
-    std::vector<std::pair<uint32_t, uint32_t>> pending{{0, 0}};  // binary node, wide node
+    struct Pending {
+        uint32_t binary_index;
+        uint32_t wide_index;
+    };
+    std::vector<Pending> pending{{0, 0}};
     wide.nodes.reserve(n / 4 + 1);
     wide.nodes.emplace_back();
     wide.root = 0;
     while (!pending.empty()) {
-        auto [b, w] = pending.back();
+        const Pending p = pending.back();
         pending.pop_back();
-        out.clear();
-        const int k = split[b][0];
-        expand(expand, binary[b].first, k);
-        expand(expand, binary[b].right, kBvhWidth - k);
-        std::vector<uint32_t> children = out;
-        wide.nodes[w] = detail::wide_node_of(
-            binary, children.data(), int(children.size()), [&](uint32_t c) { return leaf[c] != 0; },
-            make, wide, pending);
+        const BinaryNode& b = binary[p.binary_index];
+        n_children = 0;
+        const int k = split[p.binary_index][0];
+        expand(expand, b.first, k);
+        expand(expand, b.right, kBvhWidth - k);
+        WideNode node;
+        for (int i = 0; i < kBvhWidth; ++i) {
+            node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
+            node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
+            node.child[i] = kEmptyRef;
+        }
+        for (int i = 0; i < n_children; ++i) {
+            const uint32_t c = children[i];
+            const Bounds3f& box = binary[c].bounds;
+            node.lo_x[i] = box.min.x;
+            node.lo_y[i] = box.min.y;
+            node.lo_z[i] = box.min.z;
+            node.hi_x[i] = box.max.x;
+            node.hi_y[i] = box.max.y;
+            node.hi_z[i] = box.max.z;
+            if (leaf[c]) {
+                node.child[i] = make_leaf(first[c], count[c]);
+            } else {
+                auto index = static_cast<uint32_t>(wide.nodes.size());
+                wide.nodes.emplace_back();
+                node.child[i] = index;
+                pending.push_back({c, index});
+            }
+        }
+        wide.nodes[p.wide_index] = node;
     }
     return wide;
 }
