@@ -273,27 +273,32 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         // Two packets a leaf at most. Measured on the bunny (lucent-bench): with eight lanes, 16
         // triangles were as fast as 8, 24 or 32, and 10% smaller than 8; with sixteen lanes, 32
         // were within 3% of 16 and 7% smaller (46 bytes a triangle).
-        settings.max_leaf_size = 2 * kTriangleLanes;
-        settings.leaf_block = kTriangleLanes;
+        // A node costs half a packet test. Measured with the least-cost collapse (lucent-bench,
+        // three to six alternated rounds): against 1, rays 1-12% faster on the bunny, the teapot
+        // and 15 bunnies, for 46.9 bytes a triangle instead of 45.3; 0.25 and 2 were slower.
+        BuildSettings mesh_settings = settings;
+        mesh_settings.max_leaf_size = 2 * kTriangleLanes;
+        mesh_settings.leaf_block = kTriangleLanes;
+        mesh_settings.traversal_cost = 0.5f;
         std::vector<BinaryNode> binary;
         if (splits == BvhSplits::Spatial ||
             (splits == BvhSplits::Auto && has_large_triangles(mesh))) {
             SpatialSettings spatial;
             binary = build_spatial_bvh(
-                prims, settings, spatial,
+                prims, mesh_settings, spatial,
                 [&](uint32_t t, const Bounds3f& box, int axis, float pos, Bounds3f* l,
                     Bounds3f* r) {
                     split_triangle_bounds(mesh.vertex(t, 0), mesh.vertex(t, 1), mesh.vertex(t, 2),
                                           box, axis, pos, l, r);
                 });
         } else {
-            binary = build_binary_bvh(prims, settings);
+            binary = build_binary_bvh(prims, mesh_settings);
         }
         MeshTree& tree = m_meshes[m];
         // Room for packets three quarters full (they are fuller: no regrowth, and what is not
         // written is never touched).
         tree.packets.reserve(4 * mesh.triangle_count() / (3 * kTriangleLanes) + 1);
-        tree.bvh = collapse_to_wide(binary, settings, [&](uint32_t first, uint32_t count) {
+        tree.bvh = collapse_to_wide(binary, mesh_settings, [&](uint32_t first, uint32_t count) {
             return pack_triangles(mesh, prims, first, count, tree.packets);
         });
     }
