@@ -3,6 +3,7 @@
 #pragma once
 
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -102,7 +103,10 @@ struct Scene {
     bool intersect(const Ray& ray, SurfaceHit* hit) const {
         PrimHit ph;
         if (!accel->intersect(ray, &ph)) return false;
-        *hit = shapes.surface(ray, ph);
+        // Built in place, not assigned: a copy of the returned hit read it back in 64-byte loads
+        // right after its narrower stores, which the store buffer cannot forward (5% of a
+        // render of SPD's mount). SurfaceHit is trivially destructible, so *hit is replaced.
+        ::new (static_cast<void*>(hit)) SurfaceHit(shapes.surface(ray, ph));
         return true;
     }
 };
