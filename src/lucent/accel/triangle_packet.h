@@ -47,7 +47,8 @@ struct ShearedRay {
     float o[3];
     float t_min;
 
-    explicit ShearedRay(const Ray& ray) : t_min(ray.t_min) {
+    // Always inlined: out of line, shadow rays spent 3% of a render of SPD's balls calling it.
+    LUCENT_ALWAYS_INLINE explicit ShearedRay(const Ray& ray) : t_min(ray.t_min) {
         float ax = std::fabs(ray.d.x), ay = std::fabs(ray.d.y), az = std::fabs(ray.d.z);
         kz = (ax > ay && ax > az) ? 0 : (ay > az ? 1 : 2);
         kx = (kz + 1) % 3;

@@ -21,13 +21,16 @@ thread_local ShadowCache t_shadow_cache[kCachedLights];
 
 // Fraction of the light that reaches the end of the shadow ray: zero behind an opaque
 // occluder, the product of the transmission weights of transparent ones.
-Color transmittance(const Scene& scene, Ray ray, int light_index) {
+// The shadow ray by reference: a copy, read in wide loads just after the narrower stores
+// that made it, would wait on the store buffer.
+Color transmittance(const Scene& scene, const Ray& shadow, int light_index) {
     if (!scene.has_transmissive) {
         bool blocked = light_index < kCachedLights
-                           ? scene.accel->occluded_cached(ray, &t_shadow_cache[light_index])
-                           : scene.accel->occluded(ray);
+                           ? scene.accel->occluded_cached(shadow, &t_shadow_cache[light_index])
+                           : scene.accel->occluded(shadow);
         return blocked ? Color(0) : Color(1);
     }
+    Ray ray = shadow;
     Color through(1);
     for (int i = 0; i < kMaxShadowHits; ++i) {
         SurfaceHit hit;
