@@ -306,6 +306,7 @@ if(LUCENT_BUILD_TESTS)
         tests/sppm_images_test.cpp
         tests/explain_test.cpp
         src/lucent/app/report_test.cpp
+        src/lucent/app/frame_all_test.cpp
         src/lucent/io/nff_reader_test.cpp
         src/lucent/io/yaml_reader_test.cpp
         src/lucent/io/image_io_test.cpp

@@ -122,15 +122,32 @@ void frame_all(const std::vector<Point3f>& points, const Vector3f& view, CameraD
     // limiting image side; perspective makes it a fixed point, reached in a few steps.
     float dist = r / std::sin(std::atan(std::min(tan_x, tan_y))) * 1.05f;
     float shift_x = 0, shift_y = 0;
+    // The silhouette's extent, over blocks of points on all cores: minima and maxima are exact,
+    // so the frame is the same for any thread count.
+    constexpr size_t kBlock = size_t(1) << 16;
+    const int blocks = int((points.size() + kBlock - 1) / kBlock);
+    struct Extent {
+        float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f;
+    };
+    std::vector<Extent> extents(static_cast<size_t>(blocks));
     for (int step = 0; step < 12 && !points.empty(); ++step) {
         Point3f eye = c + w * dist + right * shift_x + up * shift_y;
+        parallel_for(blocks, hardware_threads(), [&](int b, int) {
+            Extent e;
+            const size_t end = std::min(points.size(), size_t(b + 1) * kBlock);
+            for (size_t i = size_t(b) * kBlock; i < end; ++i) {
+                Vector3f q = points[i] - eye;
+                float depth = std::max(-dot(q, w), 1e-6f * r);
+                float sx = dot(q, right) / (depth * tan_x), sy = dot(q, up) / (depth * tan_y);
+                e.lo_x = std::min(e.lo_x, sx), e.hi_x = std::max(e.hi_x, sx);
+                e.lo_y = std::min(e.lo_y, sy), e.hi_y = std::max(e.hi_y, sy);
+            }
+            extents[size_t(b)] = e;
+        });
         float lo_x = 1e30f, hi_x = -1e30f, lo_y = 1e30f, hi_y = -1e30f;
-        for (const Point3f& p : points) {
-            Vector3f q = p - eye;
-            float depth = std::max(-dot(q, w), 1e-6f * r);
-            float sx = dot(q, right) / (depth * tan_x), sy = dot(q, up) / (depth * tan_y);
-            lo_x = std::min(lo_x, sx), hi_x = std::max(hi_x, sx);
-            lo_y = std::min(lo_y, sy), hi_y = std::max(hi_y, sy);
+        for (const Extent& e : extents) {
+            lo_x = std::min(lo_x, e.lo_x), hi_x = std::max(hi_x, e.hi_x);
+            lo_y = std::min(lo_y, e.lo_y), hi_y = std::max(hi_y, e.hi_y);
         }
         float extent = std::max(hi_x - lo_x, hi_y - lo_y) / 2;  // of the image's [-1, 1]
         shift_x += 0.5f * (lo_x + hi_x) * tan_x * dist;
