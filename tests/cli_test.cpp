@@ -287,12 +287,19 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     EXPECT_EQ(film.err, "scene.nff:2: error: the film of 4000x4000 pixels needs 1.8 GiB, more "
                         "than --max-memory 512 MiB\n");
     EXPECT_FALSE(fs::exists(m_work / "out.png"));
-    // A 2-triangle OBJ: 3 * 48 + 2 * 160 bytes to read, 4 * 64 for the BVH.
+    // A 2-triangle OBJ: 3 * 48 + 2 * 160 bytes to read, 4 * 64 for the BVH. The lines are
+    // counted before any value is kept.
     write_file(m_work / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 3 2\n");
     RunResult mesh = run("info quad.obj --max-memory 400");
     EXPECT_EQ(mesh.exit_code, 1);
-    EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 triangles needs 464 bytes, "
+    EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 faces needs 464 bytes, "
                         "more than --max-memory 400 bytes\n");
+    // A quad is one face but two triangles: counted after the check, 4 * 48 + 2 * 160 = 512.
+    write_file(m_work / "square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
+    RunResult square = run("info square.obj --max-memory 500");
+    EXPECT_EQ(square.exit_code, 1);
+    EXPECT_EQ(square.err, "square.obj: error: reading 4 vertices and 2 triangles needs 512 "
+                          "bytes, more than --max-memory 500 bytes\n");
     // Four placements with four materials make four meshes: 4 * (3 * 12 + 6 * 4) bytes held,
     // 8 * 64 + 2 * 64 for the BVH and 2 * 96 for the spatial splits of the largest mesh: 1072.
     write_file(m_work / "four.yaml",

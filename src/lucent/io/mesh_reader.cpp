@@ -141,18 +141,17 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
     // Chunks for files over a MiB; always, when asked for (tests).
     const int parts = parser == ObjParser::Chunks || text.size() > (1 << 20) ? kObjChunks : 1;
     // A file of triangles without materials (most large meshes) is read as it is checked: its
-    // values (12 bytes a vertex and 36 a triangle) are kept then, inside the budget below.
+    // values (12 bytes a vertex and 36 a triangle) are kept then, once check_obj has checked
+    // the memory they need.
     ObjData d;
     ObjValues values;
     ObjCounts counts =
         check_obj(text, path, parts, parser == ObjParser::LoadObj ? nullptr : &values);
     file.reset();
-    // Measured: the peak RSS of reading OBJ grids and triangle soups fits 48 bytes a vertex
-    // and 160 a triangle (tinyobjloader's face lists and attributes, then the TriangleMesh).
     check_memory(loc,
                  fmt::format("reading {} vertices and {} triangles", counts.positions,
                              counts.triangles),
-                 48 * counts.positions + 160 * counts.triangles);
+                 kObjBytesPerVertex * counts.positions + kObjBytesPerTriangle * counts.triangles);
     TriangleMesh mesh;
     mesh.name = fs::path(path).filename().string();
     // Any other file goes to tinyobjloader's LoadObj, which triangulates polygons and reads

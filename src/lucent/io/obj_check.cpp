@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/core/parallel.h"
 #include "lucent/io/number_words.h"
 
@@ -70,10 +71,15 @@ struct ChunkCheck {
     ChunkValues values;
 };
 
-// Room for the chunk's values, from a quick look at each line's first letters: the arrays then
-// grow only where a line holds more than one of them.
-void reserve_values(std::string_view text, ChunkValues* v) {
+// What a quick look at each line's first letters finds: the room a chunk's values need (the
+// arrays then grow only where a line holds more than one of them), and what the memory check
+// is told before anything is kept.
+struct LineCount {
     size_t positions = 0, uvs = 0, normals = 0, faces = 0;
+};
+
+LineCount count_lines(std::string_view text) {
+    LineCount n;
     for (size_t pos = 0; pos < text.size();) {
         const char* nl = static_cast<const char*>(
             std::memchr(text.data() + pos, '\n', text.size() - pos));
@@ -81,18 +87,22 @@ void reserve_values(std::string_view text, ChunkValues* v) {
         if (end - pos >= 2) {
             const char a = text[pos], b = text[pos + 1];
             if (a == 'v') {
-                positions += b == ' ' || b == '\t';
-                uvs += b == 't';
-                normals += b == 'n';
+                n.positions += b == ' ' || b == '\t';
+                n.uvs += b == 't';
+                n.normals += b == 'n';
             }
-            faces += a == 'f';
+            n.faces += a == 'f';
         }
         pos = end + 1;
     }
-    v->positions.reserve(3 * positions);
-    v->uvs.reserve(2 * uvs);
-    v->normals.reserve(3 * normals);
-    v->corners.reserve(3 * faces);
+    return n;
+}
+
+void reserve_values(const LineCount& n, ChunkValues* v) {
+    v->positions.reserve(3 * n.positions);
+    v->uvs.reserve(2 * n.uvs);
+    v->normals.reserve(3 * n.normals);
+    v->corners.reserve(3 * n.faces);
 }
 
 class ObjChecker {
@@ -100,13 +110,14 @@ public:
     ObjChecker(std::string_view text, const std::string& path) : m_text(text), m_path(path) {}
 
     /// Checks the chunk's lines on their own; stops at the first error, which it records. With
-    /// `keep`, the values are kept while every face is a triangle and no material is named.
-    ChunkCheck check_chunk(bool keep) {
+    /// `keep` (the chunk's line count), the values are kept while every face is a triangle and
+    /// no material is named.
+    ChunkCheck check_chunk(const LineCount* keep) {
         ChunkCheck out;
         if (keep) {
             m_values = &out.values;
             m_values->kept = true;
-            reserve_values(m_text, m_values);
+            reserve_values(*keep, m_values);
         }
         try {
             read_lines();
@@ -330,9 +341,25 @@ ObjCounts check_obj(std::string_view text, const std::string& path, int parts,
     // file is the first of the first chunk that has one, its line counted from the file's start.
     if (parts <= 0) parts = text.size() > (1 << 20) ? kObjChunks : 1;
     std::vector<std::string_view> chunks = obj_line_chunks(text, parts);
+    // Before any value is kept, the memory they and the mesh will need is checked, from the
+    // lines that start with v and f (--max-memory; measured as read_mesh's estimate).
+    std::vector<LineCount> lines(values ? chunks.size() : 0);
+    if (values) {
+        parallel_for(int(chunks.size()), hardware_threads(),
+                     [&](int i, int) { lines[size_t(i)] = count_lines(chunks[size_t(i)]); });
+        uint64_t positions = 0, faces = 0;
+        for (const LineCount& n : lines) {
+            positions += n.positions;
+            faces += n.faces;
+        }
+        check_memory(SourceLoc{path, 0, 0},
+                     fmt::format("reading {} vertices and {} faces", positions, faces),
+                     kObjBytesPerVertex * positions + kObjBytesPerTriangle * faces);
+    }
     std::vector<ChunkCheck> checked(chunks.size());
     parallel_for(int(chunks.size()), hardware_threads(), [&](int i, int) {
-        checked[size_t(i)] = ObjChecker(chunks[size_t(i)], path).check_chunk(values != nullptr);
+        checked[size_t(i)] = ObjChecker(chunks[size_t(i)], path)
+                                 .check_chunk(values ? &lines[size_t(i)] : nullptr);
     });
     ObjCounts total;
     Largest largest[3];

@@ -42,9 +42,16 @@ struct ObjValues {
 /// result; parts > 0 asks for that many chunks whatever the size (for tests). With `values`,
 /// a file whose faces are all triangles, without usemtl or mtllib, has its values kept there
 /// (a coordinate as the float nearest its double, as tinyobjloader rounds it); any other file
-/// leaves `values` empty.
+/// leaves `values` empty. Before keeping anything it checks the memory that reading needs
+/// (check_memory, from the lines that start with v and f), and throws Error if it is too much.
 ObjCounts check_obj(std::string_view text, const std::string& path, int parts = 0,
                     ObjValues* values = nullptr);
+
+/// The peak memory of reading an OBJ file, a vertex and a triangle at a time, for the memory
+/// check: measured on OBJ grids and triangle soups (the values kept or tinyobjloader's arrays,
+/// then the TriangleMesh).
+inline constexpr uint64_t kObjBytesPerVertex = 48;
+inline constexpr uint64_t kObjBytesPerTriangle = 160;
 
 /// Chunks of whole lines that check_obj and the OBJ parser split a large file into.
 inline constexpr int kObjChunks = 8;
