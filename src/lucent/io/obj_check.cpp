@@ -5,7 +5,7 @@
 
 #include <algorithm>
 #include <array>
-#include <climits>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -53,7 +53,6 @@ struct ChunkValues {
         size_t corner;
         int kind;  ///< 0 position, 1 uv, 2 normal
     };
-    bool kept = false;
     ObjValues::Array<float> positions, uvs, normals;
     ObjValues::Array<ObjCorner> corners;
     std::vector<Relative> relative;
@@ -116,7 +115,6 @@ public:
         ChunkCheck out;
         if (keep) {
             m_values = &out.values;
-            m_values->kept = true;
             reserve_values(*keep, m_values);
         }
         try {
