@@ -62,7 +62,7 @@ int main(int argc, char** argv) {
     CLI::App app{"lucent-obj-bench: Lucent's OBJ reader against tinyobjloader's LoadObj"};
     std::string input, json_path;
     int runs = 5, copies = 1;
-    app.add_option("mesh", input, "An OBJ file")->required()->check(CLI::ExistingFile);
+    app.add_option("mesh", input, "An OBJ file")->required();
     app.add_option("--copies", copies, "Read a file of this many copies of the mesh")
         ->check(CLI::Range(1, 1000));
     app.add_option("--runs", runs, "Runs of each reader; the median is reported")
@@ -76,14 +76,20 @@ int main(int argc, char** argv) {
     try {
         namespace fs = std::filesystem;
         std::string path = input;
-        fs::path temporary;
+        // The file of copies, removed however the benchmark ends.
+        struct Temporary {
+            fs::path path;
+            ~Temporary() {
+                std::error_code ec;
+                if (!path.empty()) fs::remove(path, ec);
+            }
+        } temporary;
         if (copies > 1) {
-            temporary = fs::temp_directory_path() /
+            temporary.path = fs::temp_directory_path() /
                         fmt::format("lucent-obj-bench-{}.obj", static_cast<long>(::getpid()));
-            write_file_atomically(temporary.string(), copies_obj(read_mesh(input), copies));
-            path = temporary.string();
+            write_file_atomically(temporary.path.string(), copies_obj(read_mesh(input), copies));
+            path = temporary.path.string();
         }
-        const double megabytes = double(fs::file_size(path)) / (1 << 20);
         std::vector<double> lucent_s, tinyobj_s;
         size_t triangles = 0, tinyobj_corners = 0;
         for (int r = 0; r < runs; ++r) {
@@ -100,7 +106,7 @@ int main(int argc, char** argv) {
                 for (const tinyobj::shape_t& s : shapes) tinyobj_corners += s.mesh.indices.size();
             }));
         }
-        if (!temporary.empty()) fs::remove(temporary);
+        const double megabytes = double(fs::file_size(path)) / (1 << 20);
         if (tinyobj_corners != 3 * triangles)
             throw std::runtime_error(fmt::format("tinyobjloader read {} corners, Lucent {}",
                                                  tinyobj_corners, 3 * triangles));
@@ -119,8 +125,11 @@ int main(int argc, char** argv) {
                 fmt::format("{{\"mesh\": \"{}\", \"copies\": {}, \"triangles\": {}, \"mib\": "
                             "{:.2f}, \"lucent_s\": {:.4f}, \"tinyobj_loadobj_s\": {:.4f}}}\n",
                             input, copies, triangles, megabytes, l, t));
+    } catch (const Error& e) {
+        std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
+        return 1;
     } catch (const std::exception& e) {
-        std::fprintf(stderr, "lucent-obj-bench: %s\n", e.what());
+        std::fprintf(stderr, "lucent-obj-bench: error: %s\n", e.what());
         return 1;
     }
     return 0;
