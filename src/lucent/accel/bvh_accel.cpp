@@ -166,7 +166,21 @@ Bounds3f shape_bounds(const ShapeSet& s, PrimRef ref) {
     return b;
 }
 
+template <typename F>
+LUCENT_ALWAYS_INLINE auto BvhAccel::with_packet_tree(uint32_t instance, F&& f) const
+    -> std::optional<decltype(f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere))> {
+    switch (instance) {
+        case kSpheresInstance: return f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere);
+        case kMovingSpheresInstance:
+            return f(m_moving_sphere_bvh, m_moving_sphere_packets, PrimKind::MovingSphere);
+        case kConesInstance: return f(m_cone_bvh, m_cone_packets, PrimKind::Cone);
+        case kDisksInstance: return f(m_disk_bvh, m_disk_packets, PrimKind::Disk);
+        default: return std::nullopt;
+    }
+}
+
 BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_shapes(shapes) {
+    // What every tree shares; each kind takes a copy with its own leaves and costs.
     BuildSettings settings;
     settings.threads = threads > 0 ? threads : hardware_threads();
 
@@ -248,12 +262,12 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         prims.reserve(refs.size());
         for (uint32_t i = 0; i < refs.size(); ++i)
             prims.push_back(BuildPrim(shape_bounds(shapes, refs[i]), i));
-        settings.max_leaf_size = 4;
-        settings.leaf_block = 1;
-        std::vector<BinaryNode> binary = build_binary_bvh(prims, settings);
+        BuildSettings shape_settings = settings;
+        shape_settings.max_leaf_size = 4;
+        std::vector<BinaryNode> binary = build_binary_bvh(prims, shape_settings);
         m_shape_refs.reserve(refs.size());
         for (const BuildPrim& p : prims) m_shape_refs.push_back(refs[p.id]);
-        m_shape_bvh = collapse_to_wide(binary, settings, [](uint32_t first, uint32_t count) {
+        m_shape_bvh = collapse_to_wide(binary, shape_settings, [](uint32_t first, uint32_t count) {
             return make_leaf_ref(first, count);
         });
     }
@@ -309,13 +323,13 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         top.push_back(BuildPrim(m_shape_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
         m_instances.push_back(kShapesInstance);
     }
-    for (auto [bvh, id] : {std::pair{&m_sphere_bvh, kSpheresInstance},
-                           {&m_moving_sphere_bvh, kMovingSpheresInstance},
-                           {&m_cone_bvh, kConesInstance}, {&m_disk_bvh, kDisksInstance}}) {
-        if (bvh->root == kEmptyRef) continue;
-        top.push_back(BuildPrim(bvh->bounds, static_cast<uint32_t>(m_instances.size())));
-        m_instances.push_back(id);
-    }
+    for (uint32_t id : kPacketTrees)
+        with_packet_tree(id, [&](const WideBvh& bvh, const auto&, PrimKind) {
+            if (bvh.root == kEmptyRef) return false;
+            top.push_back(BuildPrim(bvh.bounds, static_cast<uint32_t>(m_instances.size())));
+            m_instances.push_back(id);
+            return true;
+        });
     for (uint32_t i = 0; i < shapes.instances.size(); ++i) {
         const MeshInstance& inst = shapes.instances[i];
         const WideBvh& bvh = m_meshes[inst.mesh].bvh;
@@ -326,13 +340,13 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
         m_instances.push_back(i);
     }
     if (!top.empty()) {
-        settings.max_leaf_size = 1;
-        settings.leaf_block = 1;
-        std::vector<BinaryNode> binary = build_binary_bvh(top, settings);
+        BuildSettings top_settings = settings;
+        top_settings.max_leaf_size = 1;
+        std::vector<BinaryNode> binary = build_binary_bvh(top, top_settings);
         std::vector<uint32_t> ordered;
         for (const BuildPrim& p : top) ordered.push_back(m_instances[p.id]);
         m_instances = std::move(ordered);
-        m_top = collapse_to_wide(binary, settings, [](uint32_t first, uint32_t count) {
+        m_top = collapse_to_wide(binary, top_settings, [](uint32_t first, uint32_t count) {
             return make_leaf_ref(first, count);
         });
     }
@@ -430,6 +444,8 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
         }, nodes));
         return found;
     }
+    // The packet trees by name, not through with_packet_tree: through its lambdas GCC's flatten
+    // stopped inlining the traversals (shadow rays 10% slower on SPD's balls).
     if (instance == kSpheresInstance)
         return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit, nodes);
     if (instance == kMovingSpheresInstance)
@@ -472,6 +488,7 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
                    remember(offset, count);
         });
     }
+    // By name, as in intersect_instance_with.
     if (instance == kSpheresInstance)
         return packets_any(m_sphere_bvh, m_sphere_packets, ray, instance, blocked);
     if (instance == kMovingSpheresInstance)
@@ -494,28 +511,18 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
                                   const ShearedRay& sheared) const {
     // Checked against this accelerator's arrays, so that no cache can make it read out of them.
     auto within = [&c](size_t size) { return size_t(c.offset) + c.count <= size; };
-    switch (c.tree) {
-        case kUnboundedTree:
-            return within(m_unbounded.size()) &&
-                   shape_leaf_any(m_shapes, m_unbounded, c.offset, c.count, ray, ray.t_max);
-        case kShapesInstance:
-            return within(m_shape_refs.size()) &&
-                   shape_leaf_any(m_shapes, m_shape_refs, c.offset, c.count, ray, ray.t_max);
-        case kSpheresInstance:
-            return within(m_sphere_packets.size()) &&
-                   packet_leaf_any(m_sphere_packets, c.offset, c.count, ray, ray.t_max);
-        case kMovingSpheresInstance:
-            return within(m_moving_sphere_packets.size()) &&
-                   packet_leaf_any(m_moving_sphere_packets, c.offset, c.count, ray, ray.t_max);
-        case kConesInstance:
-            return within(m_cone_packets.size()) &&
-                   packet_leaf_any(m_cone_packets, c.offset, c.count, ray, ray.t_max);
-        case kDisksInstance:
-            return within(m_disk_packets.size()) &&
-                   packet_leaf_any(m_disk_packets, c.offset, c.count, ray, ray.t_max);
-        default:
-            break;
-    }
+    if (c.tree == kUnboundedTree)
+        return within(m_unbounded.size()) &&
+               shape_leaf_any(m_shapes, m_unbounded, c.offset, c.count, ray, ray.t_max);
+    if (c.tree == kShapesInstance)
+        return within(m_shape_refs.size()) &&
+               shape_leaf_any(m_shapes, m_shape_refs, c.offset, c.count, ray, ray.t_max);
+    if (auto packet_hit = with_packet_tree(
+            c.tree, [&](const WideBvh&, const auto& packets, PrimKind) {
+                return within(packets.size()) &&
+                       packet_leaf_any(packets, c.offset, c.count, ray, ray.t_max);
+            }))
+        return *packet_hit;
     if (c.tree >= m_shapes.instances.size()) return false;
     const MeshInstance& inst = m_shapes.instances[c.tree];
     const MeshTree& tree = m_meshes[inst.mesh];
@@ -622,20 +629,23 @@ size_t BvhAccel::triangle_references() const {
 }
 
 size_t BvhAccel::bytes() const {
-    size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef) +
-               m_sphere_bvh.bytes() + m_sphere_packets.size() * sizeof(TreeSpheres) +
-               m_moving_sphere_bvh.bytes() +
-               m_moving_sphere_packets.size() * sizeof(TreeMovingSpheres) +
-               m_cone_bvh.bytes() + m_cone_packets.size() * sizeof(Cone4) +
-               m_disk_bvh.bytes() + m_disk_packets.size() * sizeof(Disk4);
+    size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef);
+    for (uint32_t id : kPacketTrees)
+        with_packet_tree(id, [&](const WideBvh& bvh, const auto& packets, PrimKind) {
+            b += bvh.bytes() + packets.size() * sizeof(packets[0]);
+            return true;
+        });
     for (const MeshTree& t : m_meshes) b += t.bvh.bytes() + t.packets.size() * sizeof(MeshPacket);
     return b;
 }
 
 size_t BvhAccel::node_count() const {
-    size_t n = m_shape_bvh.nodes.size() + m_sphere_bvh.nodes.size() +
-               m_moving_sphere_bvh.nodes.size() + m_cone_bvh.nodes.size() +
-               m_disk_bvh.nodes.size() + m_top.nodes.size();
+    size_t n = m_shape_bvh.nodes.size() + m_top.nodes.size();
+    for (uint32_t id : kPacketTrees)
+        with_packet_tree(id, [&](const WideBvh& bvh, const auto&, PrimKind) {
+            n += bvh.nodes.size();
+            return true;
+        });
     for (const MeshTree& t : m_meshes) n += t.bvh.nodes.size();
     return n;
 }

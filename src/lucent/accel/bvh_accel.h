@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "lucent/accel/accel.h"
@@ -122,6 +123,17 @@ private:
     WideBvh m_top;
     std::vector<uint32_t> m_instances;  ///< Leaves of m_top index this.
     std::vector<PrimRef> m_unbounded;
+
+    /// The trees of one kind's SIMD packets, named by their instance ids.
+    static constexpr uint32_t kPacketTrees[] = {kSpheresInstance, kMovingSpheresInstance,
+                                                kConesInstance, kDisksInstance};
+    /// Calls f(bvh, packets, kind) on the packet tree that `instance` names and gives its
+    /// answer; nothing for any other instance (a mesh, or the shapes' tree). The shadow cache,
+    /// the top level's build and the sizes go through it; the flattened traversals name the
+    /// trees themselves (bvh_accel.cpp says why).
+    template <typename F>
+    auto with_packet_tree(uint32_t instance, F&& f) const
+        -> std::optional<decltype(f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere))>;
 };
 
 }  // namespace lucent

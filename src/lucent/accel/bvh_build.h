@@ -59,8 +59,8 @@ std::vector<BinaryNode> build_binary_bvh(BuildPrims& prims, const BuildSettings&
 /// against opening the child of largest area first until a node has eight: rays 3-7% faster on
 /// meshes, 5-10% on cylinders, the same on spheres (docs/performance.md).
 template <typename MakeLeaf>
-WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary,
-                             const BuildSettings& settings, MakeLeaf&& make_leaf);
+WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, const BuildSettings& settings,
+                         MakeLeaf&& make_leaf);
 
 }  // namespace lucent
 

@@ -126,9 +126,7 @@ LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typena
     L::store(ts, t);
     return take_closest(mask, ts, prims, t_far, prim);
 }
-#endif
 
-#if defined(__SSE2__)
 /// The lanes' centres where they are at the ray's time, with sphere_at's arithmetic, (1 - t) a
 /// + t b per coordinate, for moving ones.
 template <int W>

@@ -36,16 +36,10 @@ struct KeyHash {
     }
 };
 
-}  // namespace
-
-namespace {
-
-// What the mesh is made from, however the file was parsed: the attribute arrays (positions
-// and normals xyz, uvs uv) and the corners' 0-based indices, in file order (in chunks, joined
-// in order), -1 for none.
-struct ObjData {
-    ObjValues::Array<float> positions, normals, uvs;
-    std::vector<ObjValues::Array<ObjCorner>> corners;
+// What the mesh is made from, however the file was parsed: the check's values (the attribute
+// arrays and the corners' 0-based indices, -1 for none, in chunks in file order), or LoadObj's
+// in the same form, and the faces' materials.
+struct ObjData : ObjValues {
     std::vector<int> material_ids;  ///< A face's material (file order); empty without materials.
 };
 
@@ -144,9 +138,7 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
     // values (12 bytes a vertex and 36 a triangle) are kept then, once check_obj has checked
     // the memory they need.
     ObjData d;
-    ObjValues values;
-    ObjCounts counts =
-        check_obj(text, path, parts, parser == ObjParser::LoadObj ? nullptr : &values);
+    ObjCounts counts = check_obj(text, path, parts, parser == ObjParser::LoadObj ? nullptr : &d);
     file.reset();
     check_memory(loc,
                  fmt::format("reading {} vertices and {} triangles", counts.positions,
@@ -154,20 +146,14 @@ TriangleMesh read_mesh(const std::string& path, std::vector<std::string>* warnin
                  kObjBytesPerVertex * counts.positions + kObjBytesPerTriangle * counts.triangles);
     TriangleMesh mesh;
     mesh.name = fs::path(path).filename().string();
-    // Any other file goes to tinyobjloader's LoadObj, which triangulates polygons and reads
-    // materials.
     const bool triangles_only = counts.corners == 3 * counts.triangles && !counts.materials;
     if (parser == ObjParser::Chunks && !triangles_only)
         throw Error(loc, "the chunked OBJ reader reads triangles without materials only");
-    if (parser != ObjParser::LoadObj && triangles_only) {
-        d.positions = std::move(values.positions);
-        d.normals = std::move(values.normals);
-        d.uvs = std::move(values.uvs);
-        d.corners = std::move(values.corners);
-        return assemble_mesh(path, d, std::move(mesh));
-    }
-    // LoadObj as tinyobj::ObjReader::ParseFromFile calls it (materials beside the file), into
-    // arrays of our own, so that they move into ObjData instead of being copied.
+    if (parser != ObjParser::LoadObj && triangles_only)
+        return assemble_mesh(path, d, std::move(mesh));  // the check kept the values in d
+    // Any other file goes to tinyobjloader's LoadObj, which triangulates polygons and reads
+    // materials, called as tinyobj::ObjReader::ParseFromFile calls it (materials beside the
+    // file). Its arrays are copied into ObjData's and freed as they are.
     tinyobj::attrib_t attrib;
     std::vector<tinyobj::shape_t> shapes;
     std::vector<tinyobj::material_t> materials;

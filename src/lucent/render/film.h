@@ -23,16 +23,27 @@ __extension__ typedef unsigned __int128 UFixed128;
 /// multiple of 2^-64, and magnitudes of 2^40 (1.1e12) or more saturate there, so that 2^23 such
 /// values still sum without overflow. Each value is converted on its own, so the sums of the
 /// converted values are exact and do not depend on their order.
+/// A float's biased exponent (0 for zero and subnormals).
+inline int float_exponent(float x) {
+    uint32_t bits;
+    std::memcpy(&bits, &x, sizeof bits);
+    return int((bits >> 23) & 0xff);
+}
+/// to_fixed keeps every bit of floats with exponents from kFixedExact (2^-41) up to, not
+/// including, kFixedSaturated (2^40), where it saturates.
+inline constexpr int kFixedExact = 86;
+inline constexpr int kFixedSaturated = 127 + 40;
+
 inline Fixed128 to_fixed(float x) {
     uint32_t bits;
     std::memcpy(&bits, &x, sizeof bits);
-    const int exponent = int((bits >> 23) & 0xff);
+    const int exponent = float_exponent(x);
     if (exponent == 0) return 0;  // zero and subnormals: below 2^-126
     // x = mantissa * 2^(exponent - 150); in units of 2^-64 the mantissa shifts by exponent - 86.
-    constexpr int kSaturated = 127 + 40;
-    const int shift = std::min(exponent, kSaturated) - 86;
-    const uint64_t mantissa =
-        exponent >= kSaturated ? uint64_t(1) << 23 : uint64_t((bits & 0x7fffff) | 0x800000);
+    const int shift = std::min(exponent, kFixedSaturated) - kFixedExact;
+    const uint64_t mantissa = exponent >= kFixedSaturated
+                                  ? uint64_t(1) << 23
+                                  : uint64_t((bits & 0x7fffff) | 0x800000);
     Fixed128 v = shift >= 0 ? Fixed128(mantissa) << shift
                             : (shift > -64 ? Fixed128(mantissa >> -shift) : 0);
     return (bits >> 31) ? -v : v;
@@ -56,10 +67,14 @@ struct PixelSum {
         for (int i = 0; i < 3; ++i) sum[i] += o.sum[i];
         weight += o.weight;
     }
-    /// The pixel's value. Mitchell's negative lobes can cancel a weight: such a pixel stays black.
+    /// A pixel whose weight is no more than this stays black: Mitchell's negative lobes can
+    /// cancel a weight.
+    static constexpr double kMinWeight = 1e-12;
+
+    /// The pixel's value (black where the weight is within kMinWeight of zero).
     Color value() const {
         double w = double(weight);
-        if (!(std::fabs(w) > 1e-12 * 0x1p64)) return Color(0);
+        if (!(std::fabs(w) > kMinWeight * 0x1p64)) return Color(0);
         return Color(float(double(sum[0]) / w), float(double(sum[1]) / w),
                      float(double(sum[2]) / w));
     }
@@ -91,7 +106,7 @@ public:
             // to_fixed(x) is x * 2^64 here (0 for a zero exponent), and quotients of values
             // scaled alike by 2^64 round alike.
             double w = flushed(m_w);
-            if (!(std::fabs(w) > 1e-12)) return Color(0);
+            if (!(std::fabs(w) > PixelSum::kMinWeight)) return Color(0);
             return Color(float(flushed(c.r) / w), float(flushed(c.g) / w), float(flushed(c.b) / w));
         }
         PixelSum one;
@@ -100,17 +115,12 @@ public:
     }
 
 private:
-    static int exponent(float x) {
-        uint32_t bits;
-        std::memcpy(&bits, &x, sizeof bits);
-        return int((bits >> 23) & 0xff);
-    }
     // to_fixed keeps every bit of x: zero exponents (0), or 2^-41 <= |x| < 2^40.
     static bool exact(float x) {
-        const int e = exponent(x);
-        return e == 0 || (e >= 86 && e < 127 + 40);
+        const int e = float_exponent(x);
+        return e == 0 || (e >= kFixedExact && e < kFixedSaturated);
     }
-    static double flushed(float x) { return exponent(x) == 0 ? 0.0 : double(x); }
+    static double flushed(float x) { return float_exponent(x) == 0 ? 0.0 : double(x); }
 
     int m_count = 0;
     Color m_first;  ///< The first sample and its weight, until a second one goes to m_sum.
