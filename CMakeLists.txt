@@ -290,6 +290,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/accel/cone4_test.cpp
         src/lucent/accel/triangle_packet_test.cpp
         src/lucent/accel/disk4_test.cpp
+        src/lucent/accel/polygon4_test.cpp
         src/lucent/render/whitted_test.cpp
         src/lucent/render/sampler_test.cpp
         src/lucent/render/filter_test.cpp

@@ -32,6 +32,14 @@ python3 "$(dirname "$0")/bouncing_balls.py" >"$out/bounce.yaml"
 echo
 "$(dirname "$0")/scenes.sh" "$build"
 echo
+# Polygons in the SIMD leaves (Polygon4): 3,000 in random planes (bench/polygon_scatter.py) and
+# 10,000 stars in one plane (bench/polygon_grid.py).
+python3 "$(dirname "$0")/polygon_scatter.py" 3000 >"$out/polygon-scatter.yaml"
+"$build/lucent-bench" "$out/polygon-scatter.yaml" --json "$out/polygon-scatter.json"
+echo
+python3 "$(dirname "$0")/polygon_grid.py" 100 >"$out/polygon-grid-100.yaml"
+"$build/lucent-bench" "$out/polygon-grid-100.yaml" --json "$out/polygon-grid-100.json"
+echo
 # The polygon inside tests: crossings against the lecture's angle sum (docs/tutorial.md).
 "$build/lucent-polygon-bench" --json "$out/polygon-tests.json"
 # ... and over a whole render of 400 stars filling the view, one thread.

@@ -170,6 +170,7 @@ template <typename F>
 LUCENT_ALWAYS_INLINE auto BvhAccel::with_packet_tree(uint32_t instance, F&& f) const
     -> std::optional<decltype(f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere))> {
     switch (instance) {
+        case kPolygonsInstance: return f(m_polygon_bvh, m_polygon_packets, PrimKind::Polygon);
         case kSpheresInstance: return f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere);
         case kMovingSpheresInstance:
             return f(m_moving_sphere_bvh, m_moving_sphere_packets, PrimKind::MovingSphere);
@@ -251,26 +252,34 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
             m_disk_packets);
     }
 
-    // Bottom level, polygons: PrimRef leaves of up to 4.
-    std::vector<PrimRef> refs;
-    for (uint32_t i = 0; i < shapes.polygons.size(); ++i)
-        refs.push_back(make_prim_ref(PrimKind::Polygon, i));
+    // Bottom level, polygons: Polygon4 leaves of one block. Measured with lucent-bench (three
+    // alternated rounds) on 3,000 polygons of 4 to 10 corners scattered in a cube and on the
+    // 10,000 stars of bench/polygon_grid.py 100: camera rays 1.2x and 1.3x faster than one
+    // polygon at a time in leaves of up to four; two blocks a leaf, or a node cost of 0.5, were
+    // no faster, and blocks costed by the polygon (leaves of mostly one) took 2.5 to 4 times
+    // the memory for a few per cent.
+    constexpr int kPolygonLeafPackets = 1;
+    if (!shapes.polygons.empty()) {
+        m_polygon_bvh = build_packet_tree(
+            shapes.polygons.size(), settings, kPolygonLeafPackets,
+            [&](uint32_t i) { return shape_bounds(shapes, make_prim_ref(PrimKind::Polygon, i)); },
+            [&](Polygon4& block, int lane, int64_t index) {
+                set_lane(block, lane, index >= 0 ? &shapes.polygons[index] : nullptr,
+                         uint32_t(index));
+                block.polygons = shapes.polygons.data();
+                block.vertices = shapes.polygon_vertices.data();
+            },
+            m_polygon_packets);
+        std::vector<size_t> offsets;
+        offsets.reserve(m_polygon_packets.size());
+        for (Polygon4& block : m_polygon_packets)
+            offsets.push_back(add_outline(block, m_polygon_outlines));
+        for (size_t i = 0; i < m_polygon_packets.size(); ++i)
+            if (m_polygon_packets[i].corners != 0)
+                m_polygon_packets[i].outline = m_polygon_outlines.data() + offsets[i];
+    }
     for (uint32_t i = 0; i < shapes.planes.size(); ++i)
         m_unbounded.push_back(make_prim_ref(PrimKind::Plane, i));
-    if (!refs.empty()) {
-        BuildPrims prims;
-        prims.reserve(refs.size());
-        for (uint32_t i = 0; i < refs.size(); ++i)
-            prims.push_back(BuildPrim(shape_bounds(shapes, refs[i]), i));
-        BuildSettings shape_settings = settings;
-        shape_settings.max_leaf_size = 4;
-        std::vector<BinaryNode> binary = build_binary_bvh(prims, shape_settings);
-        m_shape_refs.reserve(refs.size());
-        for (const BuildPrim& p : prims) m_shape_refs.push_back(refs[p.id]);
-        m_shape_bvh = collapse_to_wide(binary, shape_settings, [](uint32_t first, uint32_t count) {
-            return make_leaf_ref(first, count);
-        });
-    }
 
     // Bottom level, meshes: leaves of up to two triangle packets (MeshPacket: 16 lanes with
     // AVX-512, 8 with AVX).
@@ -319,10 +328,6 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
 
     // Top level over the bottom-level trees.
     BuildPrims top;
-    if (m_shape_bvh.root != kEmptyRef) {
-        top.push_back(BuildPrim(m_shape_bvh.bounds, static_cast<uint32_t>(m_instances.size())));
-        m_instances.push_back(kShapesInstance);
-    }
     for (uint32_t id : kPacketTrees)
         with_packet_tree(id, [&](const WideBvh& bvh, const auto&, PrimKind) {
             if (bvh.root == kEmptyRef) return false;
@@ -431,21 +436,11 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
                                               const ShearedRay& sheared, PrimHit* hit,
                                               uint32_t* nodes) const {
     bool found = false;
-    if (instance == kShapesInstance) {
-        traverse_closest(m_shape_bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
-            for (uint32_t i = 0; i < count; ++i) {
-                hit->t = t_far;
-                if (m_shapes.intersect(m_shape_refs[offset + i], ray, hit)) {
-                    t_far = hit->t;
-                    found = true;
-                }
-            }
-            hit->t = t_far;
-        }, nodes));
-        return found;
-    }
     // The packet trees by name, not through with_packet_tree: through its lambdas GCC's flatten
     // stopped inlining the traversals (shadow rays 10% slower on SPD's balls).
+    if (instance == kPolygonsInstance)
+        return packets_closest<kCount>(m_polygon_bvh, m_polygon_packets, PrimKind::Polygon, ray,
+                                       hit, nodes);
     if (instance == kSpheresInstance)
         return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit, nodes);
     if (instance == kMovingSpheresInstance)
@@ -482,13 +477,9 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
         if (blocked) *blocked = ShadowCache{nullptr, instance, offset, count};
         return true;
     };
-    if (instance == kShapesInstance) {
-        return traverse_any(m_shape_bvh, ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-            return shape_leaf_any(m_shapes, m_shape_refs, offset, count, ray, t_far) &&
-                   remember(offset, count);
-        });
-    }
     // By name, as in intersect_instance_with.
+    if (instance == kPolygonsInstance)
+        return packets_any(m_polygon_bvh, m_polygon_packets, ray, instance, blocked);
     if (instance == kSpheresInstance)
         return packets_any(m_sphere_bvh, m_sphere_packets, ray, instance, blocked);
     if (instance == kMovingSpheresInstance)
@@ -514,9 +505,6 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
     if (c.tree == kUnboundedTree)
         return within(m_unbounded.size()) &&
                shape_leaf_any(m_shapes, m_unbounded, c.offset, c.count, ray, ray.t_max);
-    if (c.tree == kShapesInstance)
-        return within(m_shape_refs.size()) &&
-               shape_leaf_any(m_shapes, m_shape_refs, c.offset, c.count, ray, ray.t_max);
     if (auto packet_hit = with_packet_tree(
             c.tree, [&](const WideBvh&, const auto& packets, PrimKind) {
                 return within(packets.size()) &&
@@ -629,7 +617,7 @@ size_t BvhAccel::triangle_references() const {
 }
 
 size_t BvhAccel::bytes() const {
-    size_t b = m_shape_bvh.bytes() + m_top.bytes() + m_shape_refs.size() * sizeof(PrimRef);
+    size_t b = m_top.bytes() + m_polygon_outlines.size() * sizeof(float);
     for (uint32_t id : kPacketTrees)
         with_packet_tree(id, [&](const WideBvh& bvh, const auto& packets, PrimKind) {
             b += bvh.bytes() + packets.size() * sizeof(packets[0]);
@@ -640,7 +628,7 @@ size_t BvhAccel::bytes() const {
 }
 
 size_t BvhAccel::node_count() const {
-    size_t n = m_shape_bvh.nodes.size() + m_top.nodes.size();
+    size_t n = m_top.nodes.size();
     for (uint32_t id : kPacketTrees)
         with_packet_tree(id, [&](const WideBvh& bvh, const auto&, PrimKind) {
             n += bvh.nodes.size();

@@ -1,11 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
 // with packed triangle leaves (Triangle16 with AVX-512, Triangle8 with AVX, else Triangle4),
-// the spheres, moving spheres, cones and disks one each with Sphere8 (Sphere4 without AVX),
-// moving Sphere8, Cone4 and Disk4 leaves, and the polygons one with PrimRef leaves; a top-level
-// tree over those instances joins them
-// (up to four are tested one after the other instead). Planes are unbounded and tested on
-// their own.
+// and the polygons, spheres, moving spheres, cones and disks one each with Polygon4, Sphere8
+// (Sphere4 without AVX), moving Sphere8, Cone4 and Disk4 leaves; a top-level tree over those
+// instances joins them (up to four are tested one after the other instead). Planes are
+// unbounded and tested on their own.
 #pragma once
 
 #include <algorithm>
@@ -17,6 +16,7 @@
 #include "lucent/accel/bvh_node.h"
 #include "lucent/accel/cone4.h"
 #include "lucent/accel/disk4.h"
+#include "lucent/accel/polygon4.h"
 #include "lucent/accel/sphere_packet.h"
 #include "lucent/accel/triangle_packet.h"
 #include "lucent/core/bounds.h"
@@ -84,7 +84,7 @@ private:
         std::vector<MeshPacket, HugePageAllocator<MeshPacket>> packets;
     };
     /// A bottom-level tree placed in the scene: a mesh instance index, or one of these.
-    static constexpr uint32_t kShapesInstance = 0xFFFFFFFFu;
+    static constexpr uint32_t kPolygonsInstance = 0xFFFFFFFFu;
     static constexpr uint32_t kSpheresInstance = 0xFFFFFFFEu;
     static constexpr uint32_t kConesInstance = 0xFFFFFFFDu;
     static constexpr uint32_t kDisksInstance = 0xFFFFFFFCu;
@@ -109,8 +109,9 @@ private:
                             const ShearedRay& sheared) const;
 
     const ShapeSet& m_shapes;
-    WideBvh m_shape_bvh;
-    std::vector<PrimRef> m_shape_refs;
+    WideBvh m_polygon_bvh;
+    std::vector<Polygon4, HugePageAllocator<Polygon4>> m_polygon_packets;
+    std::vector<float> m_polygon_outlines;  ///< The packets' outlines (Polygon4::outline).
     WideBvh m_sphere_bvh;
     std::vector<TreeSpheres, HugePageAllocator<TreeSpheres>> m_sphere_packets;
     WideBvh m_moving_sphere_bvh;
@@ -125,10 +126,11 @@ private:
     std::vector<PrimRef> m_unbounded;
 
     /// The trees of one kind's SIMD packets, named by their instance ids.
-    static constexpr uint32_t kPacketTrees[] = {kSpheresInstance, kMovingSpheresInstance,
-                                                kConesInstance, kDisksInstance};
+    static constexpr uint32_t kPacketTrees[] = {kPolygonsInstance, kSpheresInstance,
+                                                kMovingSpheresInstance, kConesInstance,
+                                                kDisksInstance};
     /// Calls f(bvh, packets, kind) on the packet tree that `instance` names and gives its
-    /// answer; nothing for any other instance (a mesh, or the shapes' tree). The shadow cache,
+    /// answer; nothing for any other instance (a mesh). The shadow cache,
     /// the top level's build and the sizes go through it; the flattened traversals name the
     /// trees themselves (bvh_accel.cpp says why).
     template <typename F>

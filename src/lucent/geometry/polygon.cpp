@@ -40,7 +40,10 @@ bool make_polygon(const std::vector<Point3f>& vertices, uint32_t first, uint32_t
     return true;
 }
 
-bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float v) {
+// Inlined into contains, which the packets call for every lane whose plane is hit.
+static inline __attribute__((always_inline)) bool crossings(const Polygon& polygon,
+                                                           const Point3f* vertices, float u,
+                                                           float v) {
     int iu = (polygon.drop_axis + 1) % 3;
     int iv = (polygon.drop_axis + 2) % 3;
     const Point3f* vert = vertices + polygon.first;
@@ -63,6 +66,10 @@ bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float
         }
     }
     return inside;
+}
+
+bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float v) {
+    return crossings(polygon, vertices, u, v);
 }
 
 bool contains_angle_sum(const Polygon& polygon, const Point3f* vertices, float u, float v) {
@@ -98,15 +105,17 @@ bool intersect(const Polygon& polygon, const Point3f* vertices, const Ray& ray, 
     if (denom == 0) return false;
     float th = -(dot(polygon.normal, to_vector(ray.o)) + polygon.d) / denom;
     if (!(th > ray.t_min && th < t_max)) return false;
-    Point3f p = ray.at(th);
-    int iu = (polygon.drop_axis + 1) % 3;
-    int iv = (polygon.drop_axis + 2) % 3;
-    bool inside = polygon.test == PolygonTest::AngleSum
-                      ? contains_angle_sum(polygon, vertices, p[iu], p[iv])
-                      : contains_2d(polygon, vertices, p[iu], p[iv]);
-    if (!inside) return false;
+    if (!contains(polygon, vertices, ray.at(th))) return false;
     *t = th;
     return true;
+}
+
+bool contains(const Polygon& polygon, const Point3f* vertices, const Point3f& p) {
+    int iu = (polygon.drop_axis + 1) % 3;
+    int iv = (polygon.drop_axis + 2) % 3;
+    return polygon.test == PolygonTest::AngleSum
+               ? contains_angle_sum(polygon, vertices, p[iu], p[iv])
+               : crossings(polygon, vertices, p[iu], p[iv]);
 }
 
 void surface(const Polygon& polygon, const Point3f* vertices, const Ray& ray, float t,

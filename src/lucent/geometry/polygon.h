@@ -44,6 +44,11 @@ bool contains_2d(const Polygon& polygon, const Point3f* vertices, float u, float
 /// (crossings calls them outside). Points on an edge are undefined: the sum jumps there.
 bool contains_angle_sum(const Polygon& polygon, const Point3f* vertices, float u, float v);
 
+/// Whether p, a point of the polygon's plane, lies inside its outline by the polygon's own test
+/// (in the plane that drops polygon.drop_axis): the second half of intersect, which the SIMD
+/// packets (Polygon4) call for the lanes whose plane the ray meets.
+bool contains(const Polygon& polygon, const Point3f* vertices, const Point3f& p);
+
 /// The name of a test in scene files and on the command line ("crossings", "angle_sum"); and
 /// the test of a name, false if it is none.
 const char* polygon_test_name(PolygonTest test);
