@@ -11,6 +11,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <random>
 #include <vector>
 
@@ -21,7 +22,6 @@
 #include "lucent/core/error.h"
 #include "lucent/core/math.h"
 #include "lucent/core/parallel.h"
-#include "lucent/core/zeroed_allocator.h"
 #include "lucent/io/exr_io.h"
 #include "lucent/io/file_io.h"
 
@@ -139,72 +139,95 @@ static void put_chunk(std::vector<unsigned char>& out, const char* type, const u
 constexpr size_t kPngStripBytes = size_t(256) << 10;
 constexpr int kPngLevel = 3;  // zlib's fast levels: rendered images gain little from more
 
-static ZeroedVector<unsigned char> deflate_strip(const unsigned char* data, size_t begin,
-                                                 size_t end, bool last, uLong* adler) {
+// Deflates data[begin, end) (what precedes begin, up to 32 KiB, primes the dictionary) into
+// out, which deflateBound sized, and returns the bytes written.
+static size_t deflate_strip(const unsigned char* data, size_t begin, size_t end, bool last,
+                            unsigned char* out, size_t out_size) {
     z_stream z{};
     if (deflateInit2(&z, kPngLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
         throw Error("PNG compression failed (zlib)");
     const size_t dictionary = std::min<size_t>(begin, 32768);
     if (dictionary > 0)
         deflateSetDictionary(&z, data + begin - dictionary, static_cast<uInt>(dictionary));
-    ZeroedVector<unsigned char> out(deflateBound(&z, static_cast<uLong>(end - begin)) + 64);
     z.next_in = const_cast<unsigned char*>(data + begin);
     z.avail_in = static_cast<uInt>(end - begin);
-    z.next_out = out.data();
-    z.avail_out = static_cast<uInt>(out.size());
+    z.next_out = out;
+    z.avail_out = static_cast<uInt>(out_size);
     const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
     const bool ok = z.avail_in == 0 && rc == (last ? Z_STREAM_END : Z_OK);
-    out.resize(out.size() - z.avail_out);
+    const size_t written = out_size - z.avail_out;
     deflateEnd(&z);
     if (!ok) throw Error("PNG compression failed (zlib)");
-    *adler = adler32(1L, data + begin, static_cast<uInt>(end - begin));
-    return out;
+    return written;
+}
+
+// Row y of the image, filtered for PNG into dst (row + 1 bytes): its filter type, then the row,
+// or for "up" its bytes less those of the row above (prev, encoded), mod 256.
+static void filter_row(int y, const unsigned char* cur, const unsigned char* prev, size_t row,
+                       unsigned char* dst) {
+    dst[0] = y == 0 ? 0 : 2;  // none for the first row, then "up"
+    if (y == 0) {
+        std::memcpy(dst + 1, cur, row);
+        return;
+    }
+    // Local pointers and length: a store through unsigned char* may alias what a caller's
+    // lambda captures by reference, which kept this loop scalar, reloading the length at every
+    // byte.
+    const unsigned char* __restrict c = cur;
+    const unsigned char* __restrict a = prev;
+    unsigned char* __restrict out = dst + 1;
+    const size_t n = row;
+    for (size_t i = 0; i < n; ++i) out[i] = static_cast<unsigned char>(c[i] - a[i]);
 }
 
 // PNG (RFC 2083) with zlib at a fast level and the "up" filter on every row: a quarter of the
 // time of stb's encoder on rendered images, for files of about the same size. The filters work
 // on bytes, so 16-bit samples take the same path with twice the bytes per row. Rows are
-// encoded, filtered and deflated in parallel strips.
+// encoded, filtered and deflated in parallel strips, each in its thread's own buffers: the
+// filtered image is never whole in memory, so that a render does not fault in (and the kernel
+// zero) 3 MiB of fresh pages for it at 1024x1024, nor 3 MiB more of deflate's output.
 static std::vector<unsigned char> encode_png(const Film& film, float scale, int bit_depth) {
     const int w = film.width(), h = film.height();
     const size_t row = row_bytes(film, bit_depth);
-    const int strip_rows = static_cast<int>(std::max<size_t>(1, kPngStripBytes / (row + 1)));
+    const size_t filtered_row = row + 1;
+    const int strip_rows = static_cast<int>(std::max<size_t>(1, kPngStripBytes / filtered_row));
     const int strips = (h + strip_rows - 1) / strip_rows;
     const int threads = std::min(strips, hardware_threads());
-    ZeroedVector<unsigned char> filtered((row + 1) * h);  // every byte is written below
-    // Each strip encodes the row above its first too, for the "up" filter.
-    parallel_for(strips, threads, [&](int s, int) {
-        const int y0 = s * strip_rows, y1 = std::min(h, y0 + strip_rows);
-        std::vector<unsigned char> prev(row), cur(row);
-        if (y0 > 0) encode_row(film, y0 - 1, scale, bit_depth, prev.data());
-        for (int y = y0; y < y1; ++y) {
-            encode_row(film, y, scale, bit_depth, cur.data());
-            unsigned char* dst = filtered.data() + (row + 1) * y;
-            dst[0] = y == 0 ? 0 : 2;  // none for the first row, then "up"
-            if (y == 0) {
-                std::memcpy(dst + 1, cur.data(), row);
-            } else {
-                // Local pointers and length: a store through unsigned char* may alias what the
-                // lambda captures by reference, which kept this loop scalar, reloading the
-                // length at every byte.
-                const unsigned char* __restrict c = cur.data();
-                const unsigned char* __restrict a = prev.data();
-                unsigned char* __restrict out = dst + 1;
-                const size_t n = row;
-                for (size_t i = 0; i < n; ++i) out[i] = static_cast<unsigned char>(c[i] - a[i]);
-            }
-            std::swap(prev, cur);
-        }
-    });
-    // Strip s holds the filtered bytes [strip_begin(s), strip_begin(s + 1)).
-    auto strip_begin = [&](int s) {
-        return std::min(filtered.size(), (row + 1) * size_t(s) * strip_rows);
+    // The rows before a strip that its dictionary (the 32 KiB of filtered bytes before it)
+    // reaches into: encoded again by the strip, to the same bytes.
+    const int dictionary_rows = static_cast<int>((32768 + filtered_row - 1) / filtered_row);
+    struct Scratch {
+        std::vector<unsigned char> filtered, prev, cur;
+        std::unique_ptr<unsigned char[]> out;  // not zeroed: deflate writes what is kept
+        size_t out_size = 0;
     };
-    std::vector<ZeroedVector<unsigned char>> pieces(strips);
+    std::vector<Scratch> scratch(threads);
+    std::vector<std::vector<unsigned char>> pieces(strips);
     std::vector<uLong> adlers(strips);
-    parallel_for(strips, threads, [&](int s, int) {
-        pieces[s] = deflate_strip(filtered.data(), strip_begin(s), strip_begin(s + 1),
-                                  s == strips - 1, &adlers[s]);
+    parallel_for(strips, threads, [&](int s, int thread) {
+        Scratch& k = scratch[thread];
+        const int y0 = s * strip_rows, y1 = std::min(h, y0 + strip_rows);
+        const int first = std::max(0, y0 - dictionary_rows);
+        k.filtered.resize(filtered_row * size_t(y1 - first));
+        k.prev.resize(row);
+        k.cur.resize(row);
+        if (first > 0) encode_row(film, first - 1, scale, bit_depth, k.prev.data());
+        for (int y = first; y < y1; ++y) {
+            encode_row(film, y, scale, bit_depth, k.cur.data());
+            filter_row(y, k.cur.data(), k.prev.data(), row,
+                       k.filtered.data() + filtered_row * size_t(y - first));
+            std::swap(k.prev, k.cur);
+        }
+        const size_t begin = filtered_row * size_t(y0 - first), end = k.filtered.size();
+        const size_t bound = compressBound(static_cast<uLong>(end - begin)) + 64;
+        if (k.out_size < bound) {
+            k.out.reset(new unsigned char[bound]);
+            k.out_size = bound;
+        }
+        const size_t n = deflate_strip(k.filtered.data(), begin, end, s == strips - 1,
+                                       k.out.get(), k.out_size);
+        pieces[s].assign(k.out.get(), k.out.get() + n);
+        adlers[s] = adler32(1L, k.filtered.data() + begin, static_cast<uInt>(end - begin));
     });
     // The zlib wrapper (RFC 1950): the header zlib writes at this level, the strips, and the
     // Adler-32 of all filtered bytes, combined from the strips'.
@@ -215,9 +238,11 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     uLong adler = adlers[0];
     for (int s = 0; s < strips; ++s) {
         packed.insert(packed.end(), pieces[s].begin(), pieces[s].end());
-        if (s > 0)
+        if (s > 0) {
+            const int rows = std::min(h, (s + 1) * strip_rows) - s * strip_rows;
             adler = adler32_combine(adler, adlers[s],
-                                    static_cast<z_off_t>(strip_begin(s + 1) - strip_begin(s)));
+                                    static_cast<z_off_t>(filtered_row * size_t(rows)));
+        }
     }
     put_u32(packed, static_cast<uint32_t>(adler));
     std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};

@@ -103,7 +103,9 @@ private:
         return m_buffer.size() > kept;
     }
 
-    static constexpr size_t kPiece = size_t(1) << 20;
+    // 64 KiB: the buffer is zeroed as it grows, and a MiB cost a scene of a few lines 256 page
+    // faults.
+    static constexpr size_t kPiece = size_t(64) << 10;
     std::istream* m_in = nullptr;
     std::string m_buffer;  // the piece m_text views when reading a stream
     std::string_view m_text;
