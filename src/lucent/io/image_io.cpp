@@ -139,13 +139,26 @@ static void put_chunk(std::vector<unsigned char>& out, const char* type, const u
 constexpr size_t kPngStripBytes = size_t(256) << 10;
 constexpr int kPngLevel = 3;  // zlib's fast levels: rendered images gain little from more
 
-// Deflates data[begin, end) (what precedes begin, up to 32 KiB, primes the dictionary) into
-// out, which deflateBound sized, and returns the bytes written.
-static size_t deflate_strip(const unsigned char* data, size_t begin, size_t end, bool last,
-                            unsigned char* out, size_t out_size) {
+// A raw deflate stream at kPngLevel, made once a thread: each new stream allocates about
+// 256 KiB, fresh pages that the kernel zeroes at every strip.
+struct Deflater {
     z_stream z{};
-    if (deflateInit2(&z, kPngLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
-        throw Error("PNG compression failed (zlib)");
+    Deflater() {
+        if (deflateInit2(&z, kPngLevel, Z_DEFLATED, -15, 8, Z_DEFAULT_STRATEGY) != Z_OK)
+            throw Error("PNG compression failed (zlib)");
+    }
+    ~Deflater() { deflateEnd(&z); }
+    Deflater(const Deflater&) = delete;
+    Deflater& operator=(const Deflater&) = delete;
+};
+
+// Deflates data[begin, end) (what precedes begin, up to 32 KiB, primes the dictionary) into
+// out, which compressBound sized, and returns the bytes written. The stream is reset first: the
+// bytes are those of a new one.
+static size_t deflate_strip(Deflater& deflater, const unsigned char* data, size_t begin,
+                            size_t end, bool last, unsigned char* out, size_t out_size) {
+    z_stream& z = deflater.z;
+    if (deflateReset(&z) != Z_OK) throw Error("PNG compression failed (zlib)");
     const size_t dictionary = std::min<size_t>(begin, 32768);
     if (dictionary > 0)
         deflateSetDictionary(&z, data + begin - dictionary, static_cast<uInt>(dictionary));
@@ -156,7 +169,6 @@ static size_t deflate_strip(const unsigned char* data, size_t begin, size_t end,
     const int rc = deflate(&z, last ? Z_FINISH : Z_SYNC_FLUSH);
     const bool ok = z.avail_in == 0 && rc == (last ? Z_STREAM_END : Z_OK);
     const size_t written = out_size - z.avail_out;
-    deflateEnd(&z);
     if (!ok) throw Error("PNG compression failed (zlib)");
     return written;
 }
@@ -196,38 +208,41 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     // The rows before a strip that its dictionary (the 32 KiB of filtered bytes before it)
     // reaches into: encoded again by the strip, to the same bytes.
     const int dictionary_rows = static_cast<int>((32768 + filtered_row - 1) / filtered_row);
+    // Sized once for the largest strip and never zeroed: only what is written is touched.
+    const size_t most_filtered = filtered_row * size_t(std::min(h, strip_rows + dictionary_rows));
+    const size_t most_out = compressBound(static_cast<uLong>(filtered_row * strip_rows)) + 64;
     struct Scratch {
-        std::vector<unsigned char> filtered, prev, cur;
-        std::unique_ptr<unsigned char[]> out;  // not zeroed: deflate writes what is kept
-        size_t out_size = 0;
+        std::unique_ptr<unsigned char[]> filtered, out;
+        std::vector<unsigned char> prev, cur;
+        std::unique_ptr<Deflater> deflater;
     };
     std::vector<Scratch> scratch(threads);
     std::vector<std::vector<unsigned char>> pieces(strips);
     std::vector<uLong> adlers(strips);
     parallel_for(strips, threads, [&](int s, int thread) {
         Scratch& k = scratch[thread];
+        if (!k.filtered) {
+            k.filtered.reset(new unsigned char[most_filtered]);
+            k.out.reset(new unsigned char[most_out]);
+            k.deflater = std::make_unique<Deflater>();
+            k.prev.resize(row);
+            k.cur.resize(row);
+        }
         const int y0 = s * strip_rows, y1 = std::min(h, y0 + strip_rows);
         const int first = std::max(0, y0 - dictionary_rows);
-        k.filtered.resize(filtered_row * size_t(y1 - first));
-        k.prev.resize(row);
-        k.cur.resize(row);
         if (first > 0) encode_row(film, first - 1, scale, bit_depth, k.prev.data());
         for (int y = first; y < y1; ++y) {
             encode_row(film, y, scale, bit_depth, k.cur.data());
             filter_row(y, k.cur.data(), k.prev.data(), row,
-                       k.filtered.data() + filtered_row * size_t(y - first));
+                       k.filtered.get() + filtered_row * size_t(y - first));
             std::swap(k.prev, k.cur);
         }
-        const size_t begin = filtered_row * size_t(y0 - first), end = k.filtered.size();
-        const size_t bound = compressBound(static_cast<uLong>(end - begin)) + 64;
-        if (k.out_size < bound) {
-            k.out.reset(new unsigned char[bound]);
-            k.out_size = bound;
-        }
-        const size_t n = deflate_strip(k.filtered.data(), begin, end, s == strips - 1,
-                                       k.out.get(), k.out_size);
+        const size_t begin = filtered_row * size_t(y0 - first);
+        const size_t end = filtered_row * size_t(y1 - first);
+        const size_t n = deflate_strip(*k.deflater, k.filtered.get(), begin, end,
+                                       s == strips - 1, k.out.get(), most_out);
         pieces[s].assign(k.out.get(), k.out.get() + n);
-        adlers[s] = adler32(1L, k.filtered.data() + begin, static_cast<uInt>(end - begin));
+        adlers[s] = adler32(1L, k.filtered.get() + begin, static_cast<uInt>(end - begin));
     });
     // The zlib wrapper (RFC 1950): the header zlib writes at this level, the strips, and the
     // Adler-32 of all filtered bytes, combined from the strips'.
