@@ -3,6 +3,7 @@
 #include "lucent/render/whitted.h"
 
 #include <cmath>
+#include <optional>
 
 #include "lucent/core/sampling.h"
 #include "lucent/geometry/offset.h"
@@ -145,14 +146,15 @@ Color trace_whitted(const Scene& scene, const Ray& ray, int depth, const Color& 
     Vector3f wo = -ray.d;
 
     Color base = m.color;
-    Material textured;  // a copy only when a texture changes a weight at this point
+    // A copy only when a texture changes a weight at this point, and made only then.
+    std::optional<Material> textured;
     const Material* mat = &m;
     if (m.texture >= 0 || m.has_weight_textures()) {
         TexCoord tc = scene.tex_coord(hit);
         if (m.texture >= 0) base = evaluate(scene.textures[m.texture], tc);
         if (m.has_weight_textures()) {
             textured = with_weight_textures(m, scene.textures, tc);
-            mat = &textured;
+            mat = &*textured;
         }
     }
     if (observer) observer->hit(hit, n, transmissive && hit.front_face);
