@@ -1203,7 +1203,8 @@ std::unique_ptr<Scene> build_scene_shapes(const SceneDesc& desc, AccelKind accel
         }
         check_memory(SourceLoc{desc.source, 0, 0},
                      fmt::format("building the BVH over {} primitives", primitives),
-                     meshes + bvh_bytes(primitives, largest));
+                     meshes + bvh_bytes(primitives, largest) +
+                         polygon_tree_bytes(s.polygons.size(), s.polygon_vertices.size()));
     }
     return scene;
 }
