@@ -189,10 +189,16 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // Bottom level, spheres: leaves of up to six sphere packets (Sphere8 with AVX), and a node
     // costed as four packets. Measured with lucent-bench against leaves of two and a cost of
     // one: on SPD's shells (5,761 spheres that overlap) camera rays 1.22x, shadow 1.05x and
-    // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory.
+    // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory. Since the
+    // least-cost collapse, a node cost of two: 1-3% faster on both (lucent-bench, three
+    // alternated rounds), for 23.6 bytes a sphere on balls instead of 22.7 (shells the same);
+    // moving spheres keep four (cost two was 3-4%
+    // slower on bench/bouncing_balls.py).
     constexpr int kSphereLeafPackets = 6;
     BuildSettings sphere_settings = settings;
-    sphere_settings.traversal_cost = 4;
+    sphere_settings.traversal_cost = 2;
+    BuildSettings moving_sphere_settings = settings;
+    moving_sphere_settings.traversal_cost = 4;
     if (!shapes.spheres.empty()) {
         m_sphere_bvh = build_packet_tree(
             shapes.spheres.size(), sphere_settings, kSphereLeafPackets,
@@ -211,7 +217,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // boxes of their whole motion, built as the still spheres' tree is.
     if (!shapes.moving_spheres.empty()) {
         m_moving_sphere_bvh = build_packet_tree(
-            shapes.moving_spheres.size(), sphere_settings, kSphereLeafPackets,
+            shapes.moving_spheres.size(), moving_sphere_settings, kSphereLeafPackets,
             [&](uint32_t i) {
                 return shape_bounds(shapes, make_prim_ref(PrimKind::MovingSphere, i));
             },
