@@ -192,8 +192,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory. Since the
     // least-cost collapse, a node cost of two: 1-3% faster on both (lucent-bench, three
     // alternated rounds), for 23.6 bytes a sphere on balls instead of 22.7 (shells the same);
-    // moving spheres keep four (cost two was 3-4%
-    // slower on bench/bouncing_balls.py).
+    // moving spheres keep four (cost two was 3-4% slower on bench/bouncing_balls.py).
     constexpr int kSphereLeafPackets = 6;
     BuildSettings sphere_settings = settings;
     sphere_settings.traversal_cost = 2;
