@@ -259,7 +259,7 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
 
     // Bottom level, polygons: Polygon4 leaves of one block. Measured with lucent-bench (three
     // alternated rounds) on 3,000 polygons of 4 to 10 corners scattered in a cube and on the
-    // 10,000 stars of bench/polygon_grid.py 100: camera rays 1.2x and 1.3x faster than one
+    // 10,000 stars of bench/polygon_grid.py 100: camera rays 1.2-1.4x and 1.25x faster than one
     // polygon at a time in leaves of up to four; two blocks a leaf, or a node cost of 0.5, were
     // no faster, and blocks costed by the polygon (leaves of mostly one) took 2.5 to 4 times
     // the memory for a few per cent.

@@ -72,6 +72,9 @@ public:
     /// Builds over the shapes, which must outlive the accelerator; threads = 0 uses all cores.
     explicit BvhAccel(const ShapeSet& shapes, int threads = 0,
                       BvhSplits splits = BvhSplits::Auto);
+    // Not copied: the polygon packets point into this accelerator's outlines.
+    BvhAccel(const BvhAccel&) = delete;
+    BvhAccel& operator=(const BvhAccel&) = delete;
     bool intersect(const Ray& ray, PrimHit* hit) const override;
     bool occluded(const Ray& ray) const override;
     bool occluded_cached(const Ray& ray, ShadowCache* cache) const override;
