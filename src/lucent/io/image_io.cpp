@@ -212,18 +212,23 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     const size_t most_filtered = filtered_row * size_t(std::min(h, strip_rows + dictionary_rows));
     const size_t most_out = compressBound(static_cast<uLong>(filtered_row * strip_rows)) + 64;
     struct Scratch {
-        std::unique_ptr<unsigned char[]> filtered, out;
+        std::unique_ptr<unsigned char[]> filtered;
         std::vector<unsigned char> prev, cur;
         std::unique_ptr<Deflater> deflater;
     };
     std::vector<Scratch> scratch(threads);
-    std::vector<std::vector<unsigned char>> pieces(strips);
+    // Each strip's deflated bytes, in a buffer of its own that is not zeroed (only the bytes
+    // deflate writes are touched), copied once into the file's bytes below.
+    struct Piece {
+        std::unique_ptr<unsigned char[]> bytes;
+        size_t size = 0;
+    };
+    std::vector<Piece> pieces(strips);
     std::vector<uLong> adlers(strips);
     parallel_for(strips, threads, [&](int s, int thread) {
         Scratch& k = scratch[thread];
         if (!k.filtered) {
             k.filtered.reset(new unsigned char[most_filtered]);
-            k.out.reset(new unsigned char[most_out]);
             k.deflater = std::make_unique<Deflater>();
             k.prev.resize(row);
             k.cur.resize(row);
@@ -239,28 +244,28 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
         }
         const size_t begin = filtered_row * size_t(y0 - first);
         const size_t end = filtered_row * size_t(y1 - first);
-        const size_t n = deflate_strip(*k.deflater, k.filtered.get(), begin, end,
-                                       s == strips - 1, k.out.get(), most_out);
-        pieces[s].assign(k.out.get(), k.out.get() + n);
+        pieces[s].bytes.reset(new unsigned char[most_out]);
+        pieces[s].size = deflate_strip(*k.deflater, k.filtered.get(), begin, end,
+                                       s == strips - 1, pieces[s].bytes.get(), most_out);
         adlers[s] = adler32(1L, k.filtered.get() + begin, static_cast<uInt>(end - begin));
     });
-    // The zlib wrapper (RFC 1950): the header zlib writes at this level, the strips, and the
-    // Adler-32 of all filtered bytes, combined from the strips'.
-    uint32_t zlib_header = (Z_DEFLATED + (7 << 4)) << 8 | (kPngLevel < 6 ? 1 : 2) << 6;
-    zlib_header += 31 - zlib_header % 31;
-    std::vector<unsigned char> packed = {static_cast<unsigned char>(zlib_header >> 8),
-                                         static_cast<unsigned char>(zlib_header & 0xff)};
+    // The Adler-32 of all filtered bytes, combined from the strips'.
     uLong adler = adlers[0];
+    size_t deflated = 0;
     for (int s = 0; s < strips; ++s) {
-        packed.insert(packed.end(), pieces[s].begin(), pieces[s].end());
+        deflated += pieces[s].size;
         if (s > 0) {
             const int rows = std::min(h, (s + 1) * strip_rows) - s * strip_rows;
             adler = adler32_combine(adler, adlers[s],
                                     static_cast<z_off_t>(filtered_row * size_t(rows)));
         }
     }
-    put_u32(packed, static_cast<uint32_t>(adler));
-    std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
+    // The file's bytes in one buffer of their exact size: the signature, four small chunks,
+    // IDAT (the zlib stream: its header, the strips, the Adler-32) and IEND.
+    const size_t idat = 2 + deflated + 4;
+    std::vector<unsigned char> out;
+    out.reserve(8 + (12 + 13) + (12 + 1) + (12 + 4) + (12 + 32) + (12 + idat) + 12);
+    out.insert(out.end(), {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
     auto be32 = [](unsigned char* at, uint32_t v) {
         for (int b = 0; b < 4; ++b) at[b] = static_cast<unsigned char>(v >> (24 - 8 * b));
     };
@@ -284,7 +289,20 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     unsigned char chrm[32];
     for (int i = 0; i < 8; ++i) be32(chrm + 4 * i, chromaticities[i]);
     put_chunk(out, "cHRM", chrm, sizeof chrm);
-    put_chunk(out, "IDAT", packed.data(), packed.size());
+    // IDAT, written in place: the zlib wrapper (RFC 1950) with the header zlib writes at this
+    // level, and the CRC over the chunk's type and data.
+    put_u32(out, static_cast<uint32_t>(idat));
+    const size_t idat_start = out.size();
+    out.insert(out.end(), {'I', 'D', 'A', 'T'});
+    uint32_t zlib_header = (Z_DEFLATED + (7 << 4)) << 8 | (kPngLevel < 6 ? 1 : 2) << 6;
+    zlib_header += 31 - zlib_header % 31;
+    out.push_back(static_cast<unsigned char>(zlib_header >> 8));
+    out.push_back(static_cast<unsigned char>(zlib_header & 0xff));
+    for (const Piece& piece : pieces)
+        out.insert(out.end(), piece.bytes.get(), piece.bytes.get() + piece.size);
+    put_u32(out, static_cast<uint32_t>(adler));
+    put_u32(out, static_cast<uint32_t>(crc32(crc32(0L, Z_NULL, 0), out.data() + idat_start,
+                                             static_cast<uInt>(out.size() - idat_start))));
     put_chunk(out, "IEND", nullptr, 0);
     return out;
 }
