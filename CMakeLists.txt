@@ -268,6 +268,7 @@ if(LUCENT_BUILD_TESTS)
     find_package(GTest REQUIRED)
     add_executable(lucent_tests
         src/lucent/core/vector_test.cpp
+        src/lucent/core/parallel_test.cpp
         src/lucent/core/memory_budget_test.cpp
         src/lucent/core/transform_test.cpp
         src/lucent/core/hash_test.cpp

@@ -263,9 +263,8 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     // The file's bytes in one buffer of their exact size: the signature, four small chunks,
     // IDAT (the zlib stream: its header, the strips, the Adler-32) and IEND.
     const size_t idat = 2 + deflated + 4;
-    std::vector<unsigned char> out;
+    std::vector<unsigned char> out = {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'};
     out.reserve(8 + (12 + 13) + (12 + 1) + (12 + 4) + (12 + 32) + (12 + idat) + 12);
-    out.insert(out.end(), {0x89, 'P', 'N', 'G', '\r', '\n', 0x1A, '\n'});
     auto be32 = [](unsigned char* at, uint32_t v) {
         for (int b = 0; b < 4; ++b) at[b] = static_cast<unsigned char>(v >> (24 - 8 * b));
     };
