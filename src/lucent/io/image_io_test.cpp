@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+#include <utility>
 
 #include <zlib.h>
 
@@ -142,11 +143,16 @@ std::string png_samples(const std::string& path, size_t row) {
 }
 
 // The PNG encoder deflates strips of about 256 KiB on several threads and joins them into one
-// zlib stream. An image of several strips, with rows unlike their neighbours, must decode to
-// exactly the codes the PPM writer stores: through zlib here, and at 8 bits through stb_image.
-TEST(ImageIo, PngOfManyStripsDecodesToThePpmCodes) {
-    fs::path dir = fresh_dir("png-strips");
-    const int w = 700, h = 500;  // 2101 bytes a row at 8 bits: 124 rows a strip, 5 strips
+// zlib stream, each strip primed with the 32 KiB before it (rows it encodes again). An image of
+// several strips, with rows unlike their neighbours, must decode to exactly the codes the PPM
+// writer stores: through zlib here, and at 8 bits through stb_image. 700 x 500: 2101 bytes a
+// row at 8 bits, 124 rows a strip, 5 strips, 16 rows of dictionary; 12000 x 10: rows of 36,001
+// and 72,001 bytes, longer than the dictionary, 7 and 3 rows a strip.
+class PngStrips : public testing::TestWithParam<std::pair<int, int>> {};
+
+TEST_P(PngStrips, DecodeToThePpmCodes) {
+    const int w = GetParam().first, h = GetParam().second;
+    fs::path dir = fresh_dir("png-strips-" + std::to_string(w));  // ctest runs both at once
     Film film(w, h);
     uint32_t state = 12345;
     for (int y = 0; y < h; ++y)
@@ -179,6 +185,10 @@ TEST(ImageIo, PngOfManyStripsDecodesToThePpmCodes) {
             }
     }
 }
+
+INSTANTIATE_TEST_SUITE_P(ImageIo, PngStrips,
+                         testing::Values(std::pair<int, int>{700, 500},
+                                         std::pair<int, int>{12000, 10}));
 
 TEST(ImageIo, ExposureScalesByPowersOfTwo) {
     fs::path dir = fresh_dir("exposure");
