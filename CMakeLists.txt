@@ -258,7 +258,7 @@ add_executable(lucent-sampling-bench bench/sampling_bench.cpp)
 target_link_libraries(lucent-sampling-bench PRIVATE lucent_app CLI11::CLI11)
 
 add_executable(lucent-obj-bench bench/obj_bench.cpp)
-target_link_libraries(lucent-obj-bench PRIVATE lucent_core CLI11::CLI11)
+target_link_libraries(lucent-obj-bench PRIVATE lucent_app CLI11::CLI11)
 
 add_executable(lucent-polygon-bench bench/polygon_bench.cpp)
 target_link_libraries(lucent-polygon-bench PRIVATE lucent_core CLI11::CLI11)

@@ -24,8 +24,8 @@
 #include "lucent/scene/build_scene.h"
 #if defined(LUCENT_WITH_EMBREE)
 #include "lucent/accel/embree_accel.h"
-#include "bench_timing.h"
 #endif
+#include "bench_timing.h"
 
 using namespace lucent;
 

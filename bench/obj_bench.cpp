@@ -17,6 +17,7 @@
 #include <fmt/format.h>
 #include <tiny_obj_loader.h>
 
+#include "lucent/app/commands.h"
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/mesh_reader.h"
@@ -124,7 +125,7 @@ int main(int argc, char** argv) {
                 json_path,
                 fmt::format("{{\"mesh\": \"{}\", \"copies\": {}, \"triangles\": {}, \"mib\": "
                             "{:.2f}, \"lucent_s\": {:.4f}, \"tinyobj_loadobj_s\": {:.4f}}}\n",
-                            input, copies, triangles, megabytes, l, t));
+                            json_escape(input), copies, triangles, megabytes, l, t));
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return 1;

@@ -271,14 +271,17 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
             [&](Polygon4& block, int lane, int64_t index) {
                 set_lane(block, lane, index >= 0 ? &shapes.polygons[index] : nullptr,
                          uint32_t(index));
-                block.polygons = shapes.polygons.data();
-                block.vertices = shapes.polygon_vertices.data();
             },
             m_polygon_packets);
+        // The outlines once the packets are full; pointed at once they are all in (the array
+        // grows meanwhile).
         std::vector<size_t> offsets;
         offsets.reserve(m_polygon_packets.size());
-        for (Polygon4& block : m_polygon_packets)
+        for (Polygon4& block : m_polygon_packets) {
+            block.polygons = shapes.polygons.data();
+            block.vertices = shapes.polygon_vertices.data();
             offsets.push_back(add_outline(block, m_polygon_outlines));
+        }
         for (size_t i = 0; i < m_polygon_packets.size(); ++i)
             if (m_polygon_packets[i].corners != 0)
                 m_polygon_packets[i].outline = m_polygon_outlines.data() + offsets[i];

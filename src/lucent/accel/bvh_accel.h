@@ -59,10 +59,10 @@ inline uint64_t bvh_bytes(uint64_t primitives, uint64_t largest) {
     return 64 * primitives + 64 * largest + 96 * largest;
 }
 
-/// Bytes the polygons' tree takes beyond bvh_bytes' 64 a primitive: the 160-byte Polygon4 blocks
-/// and their outlines' 32 bytes a corner, both counted for blocks half full. Measured (all of
-/// the tree, over all its polygons): 123 bytes a polygon for outlines of 4 to 10 corners, 142
-/// for stars of 10; with bvh_bytes' 64, this estimate gives 244 and 304.
+/// Bytes the polygons' tree takes beyond bvh_bytes' 64 a primitive: the 144-byte Polygon4 blocks
+/// and their outlines' 32 bytes a corner, counted for blocks a little under half full. Measured
+/// (all of the tree, over all its polygons): 119 bytes a polygon for outlines of 4 to 10
+/// corners, 138 for stars of 10; with bvh_bytes' 64, this estimate gives 244 and 304.
 inline uint64_t polygon_tree_bytes(uint64_t polygons, uint64_t corners) {
     return 80 * polygons + 16 * corners;
 }

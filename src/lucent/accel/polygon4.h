@@ -34,7 +34,9 @@ struct alignas(16) Polygon4 {
     float normal[3][4];
     float d[4];
     uint32_t prim[4];
-    uint32_t drop[3][4];  ///< All bits set in row k for the lanes whose polygon drops axis k.
+    /// All bits set in row k for the lanes whose polygon drops axis k (x or y; a lane in
+    /// neither row drops z).
+    uint32_t drop[2][4];
     const float* outline = nullptr;
     uint32_t corners = 0;  ///< Of `outline`; 0 for the scalar test.
     const Polygon* polygons = nullptr;
@@ -42,20 +44,20 @@ struct alignas(16) Polygon4 {
 };
 
 /// Writes `polygon` (number `index` of its array) into a lane, or with nullptr marks the lane
-/// unused. The outline comes later (add_outline), once the packet is full.
+/// unused. The packet's arrays (polygons, vertices) and its outline come once it is full.
 inline void set_lane(Polygon4& p, int lane, const Polygon* polygon, uint32_t index) {
     const float nan = std::numeric_limits<float>::quiet_NaN();
     for (int k = 0; k < 3; ++k) p.normal[k][lane] = polygon ? polygon->normal[k] : nan;
     p.d[lane] = polygon ? polygon->d : nan;
     p.prim[lane] = polygon ? index : kInvalidPrim;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < 2; ++k)
         p.drop[k][lane] = polygon && polygon->drop_axis == k ? 0xFFFFFFFFu : 0;
 }
 
 /// Appends the packet's outline block to `outlines` and returns its offset there, setting
 /// p.corners; or leaves p.corners 0 (the scalar test) and returns 0 where a lane uses the angle
-/// sum or an outline is longer than kMaxPacketCorners. The caller points p.outline at
-/// outlines.data() + offset once every block is in.
+/// sum or an outline is longer than kMaxPacketCorners. p.polygons and p.vertices must be set.
+/// The caller points p.outline at outlines.data() + offset once every block is in.
 template <typename Floats>
 size_t add_outline(Polygon4& p, Floats& outlines) {
     p.corners = 0;
@@ -94,10 +96,13 @@ LUCENT_ALWAYS_INLINE int outline_crossings(const Polygon4& p, const Ray& ray, __
     __m128 pz = _mm_add_ps(_mm_set1_ps(ray.o.z), _mm_mul_ps(_mm_set1_ps(ray.d.z), th));
     const __m128 drop_x = _mm_load_ps(reinterpret_cast<const float*>(p.drop[0]));
     const __m128 drop_y = _mm_load_ps(reinterpret_cast<const float*>(p.drop[1]));
-    const __m128 drop_z = _mm_load_ps(reinterpret_cast<const float*>(p.drop[2]));
+    // a where the mask is set, else b.
+    auto select = [](__m128 mask, __m128 a, __m128 b) {
+        return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
+    };
+    // The coordinate of each lane's polygon that drops x, y or z.
     auto pick = [&](__m128 if_x, __m128 if_y, __m128 if_z) {
-        return _mm_or_ps(_mm_or_ps(_mm_and_ps(drop_x, if_x), _mm_and_ps(drop_y, if_y)),
-                         _mm_and_ps(drop_z, if_z));
+        return select(drop_x, if_x, select(drop_y, if_y, if_z));
     };
     const __m128 u = pick(py, pz, px), v = pick(pz, px, py);
     const float* corner = p.outline;
@@ -112,10 +117,8 @@ LUCENT_ALWAYS_INLINE int outline_crossings(const Polygon4& p, const Ray& ray, __
         if (_mm_movemask_ps(straddles) != 0) {
             // From the lower end, as contains_2d: (v - v0) * (u1 - u0) / (v1 - v0) + u0.
             __m128 swap = _mm_cmpgt_ps(vi, vj);
-            __m128 u0 = _mm_or_ps(_mm_and_ps(swap, uj), _mm_andnot_ps(swap, ui));
-            __m128 v0 = _mm_or_ps(_mm_and_ps(swap, vj), _mm_andnot_ps(swap, vi));
-            __m128 u1 = _mm_or_ps(_mm_and_ps(swap, ui), _mm_andnot_ps(swap, uj));
-            __m128 v1 = _mm_or_ps(_mm_and_ps(swap, vi), _mm_andnot_ps(swap, vj));
+            __m128 u0 = select(swap, uj, ui), v0 = select(swap, vj, vi);
+            __m128 u1 = select(swap, ui, uj), v1 = select(swap, vi, vj);
             __m128 cross_u = _mm_add_ps(
                 u0, _mm_div_ps(_mm_mul_ps(_mm_sub_ps(v, v0), _mm_sub_ps(u1, u0)),
                                _mm_sub_ps(v1, v0)));
@@ -144,7 +147,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const Polygon4& p, const Ray& ray, float& t_
     // -(dot(n, o) + d) / denom, negated exactly as the scalar code does.
     __m128 numer = _mm_xor_ps(_mm_add_ps(dot3(n, o), _mm_load_ps(p.d)), _mm_set1_ps(-0.0f));
     __m128 th = _mm_div_ps(numer, denom);
-    // Up to t_far inclusive: a polygon at exactly t_far may win the tie below.
+    // Up to t_far inclusive: take_closest settles a polygon at exactly t_far (a tie).
     __m128 ok = _mm_and_ps(_mm_cmpneq_ps(denom, _mm_setzero_ps()),
                            _mm_and_ps(_mm_cmpgt_ps(th, _mm_set1_ps(ray.t_min)),
                                       _mm_cmple_ps(th, _mm_set1_ps(t_far))));
@@ -153,30 +156,22 @@ LUCENT_ALWAYS_INLINE bool intersect(const Polygon4& p, const Ray& ray, float& t_
     _mm_store_ps(ts, th);
     if (p.corners != 0) {
         mask = outline_crossings(p, ray, th, mask);
-        return mask != 0 && take_closest(mask, ts, p.prim, t_far, prim);
+    } else {
+        // Angle sums or long outlines: the scalar outline test of each lane whose plane is hit.
+        for (int rest = mask; rest; rest &= rest - 1) {
+            const int i = __builtin_ctz(static_cast<unsigned>(rest));
+            if (!contains(p.polygons[p.prim[i]], p.vertices, ray.at(ts[i]))) mask &= ~(1 << i);
+        }
     }
 #else
-    // Without SSE: the scalar plane hit, lane by lane.
-    for (int i = 0; i < 4; ++i) {
-        if (p.prim[i] == kInvalidPrim) continue;
-        const Polygon& polygon = p.polygons[p.prim[i]];
-        float denom = dot(polygon.normal, ray.d);
-        if (denom == 0) continue;
-        ts[i] = -(dot(polygon.normal, to_vector(ray.o)) + polygon.d) / denom;
-        if (ts[i] > ray.t_min && ts[i] <= t_far) mask |= 1 << i;
-    }
+    // Without SSE: the scalar test, lane by lane, up to the float after t_far (for a tie).
+    for (int i = 0; i < 4; ++i)
+        if (p.prim[i] != kInvalidPrim &&
+            lucent::intersect(p.polygons[p.prim[i]], p.vertices, ray,
+                              std::nextafter(t_far, kInfinity), &ts[i]))
+            mask |= 1 << i;
 #endif
-    bool found = false;
-    while (mask) {
-        int i = __builtin_ctz(static_cast<unsigned>(mask));
-        mask &= mask - 1;
-        if (!(ts[i] < t_far || (ts[i] == t_far && p.prim[i] < *prim))) continue;
-        if (!contains(p.polygons[p.prim[i]], p.vertices, ray.at(ts[i]))) continue;
-        t_far = ts[i];
-        *prim = p.prim[i];
-        found = true;
-    }
-    return found;
+    return mask != 0 && take_closest(mask, ts, p.prim, t_far, prim);
 }
 
 }  // namespace lucent

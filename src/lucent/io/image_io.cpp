@@ -122,14 +122,25 @@ static void put_u32(std::vector<unsigned char>& out, uint32_t v) {
     for (int shift = 24; shift >= 0; shift -= 8) out.push_back(static_cast<unsigned char>(v >> shift));
 }
 
+// A chunk written in place: its length and type, then (the caller) its `size` bytes of data,
+// then end_chunk's CRC over the type and the data.
+static size_t begin_chunk(std::vector<unsigned char>& out, const char* type, size_t size) {
+    put_u32(out, static_cast<uint32_t>(size));
+    const size_t start = out.size();
+    out.insert(out.end(), type, type + 4);
+    return start;
+}
+
+static void end_chunk(std::vector<unsigned char>& out, size_t start) {
+    uLong crc = crc32(0L, out.data() + start, static_cast<uInt>(out.size() - start));
+    put_u32(out, static_cast<uint32_t>(crc));
+}
+
 static void put_chunk(std::vector<unsigned char>& out, const char* type, const unsigned char* data,
                       size_t size) {
-    put_u32(out, static_cast<uint32_t>(size));
-    size_t start = out.size();
-    out.insert(out.end(), type, type + 4);
+    const size_t start = begin_chunk(out, type, size);
     out.insert(out.end(), data, data + size);
-    uLong crc = crc32(0L, out.data() + start, static_cast<uInt>(size + 4));
-    put_u32(out, static_cast<uint32_t>(crc));
+    end_chunk(out, start);
 }
 
 // The PNG's zlib stream is deflated in strips of about 256 KiB of filtered rows, on all cores,
@@ -228,7 +239,7 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     parallel_for(strips, threads, [&](int s, int thread) {
         Scratch& k = scratch[thread];
         if (!k.filtered) {
-            k.filtered.reset(new unsigned char[most_filtered]);
+            k.filtered = std::make_unique_for_overwrite<unsigned char[]>(most_filtered);
             k.deflater = std::make_unique<Deflater>();
             k.prev.resize(row);
             k.cur.resize(row);
@@ -244,7 +255,7 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
         }
         const size_t begin = filtered_row * size_t(y0 - first);
         const size_t end = filtered_row * size_t(y1 - first);
-        pieces[s].bytes.reset(new unsigned char[most_out]);
+        pieces[s].bytes = std::make_unique_for_overwrite<unsigned char[]>(most_out);
         pieces[s].size = deflate_strip(*k.deflater, k.filtered.get(), begin, end,
                                        s == strips - 1, pieces[s].bytes.get(), most_out);
         adlers[s] = adler32(1L, k.filtered.get() + begin, static_cast<uInt>(end - begin));
@@ -289,10 +300,8 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     for (int i = 0; i < 8; ++i) be32(chrm + 4 * i, chromaticities[i]);
     put_chunk(out, "cHRM", chrm, sizeof chrm);
     // IDAT, written in place: the zlib wrapper (RFC 1950) with the header zlib writes at this
-    // level, and the CRC over the chunk's type and data.
-    put_u32(out, static_cast<uint32_t>(idat));
-    const size_t idat_start = out.size();
-    out.insert(out.end(), {'I', 'D', 'A', 'T'});
+    // level around the strips.
+    const size_t idat_start = begin_chunk(out, "IDAT", idat);
     uint32_t zlib_header = (Z_DEFLATED + (7 << 4)) << 8 | (kPngLevel < 6 ? 1 : 2) << 6;
     zlib_header += 31 - zlib_header % 31;
     out.push_back(static_cast<unsigned char>(zlib_header >> 8));
@@ -300,8 +309,7 @@ static std::vector<unsigned char> encode_png(const Film& film, float scale, int 
     for (const Piece& piece : pieces)
         out.insert(out.end(), piece.bytes.get(), piece.bytes.get() + piece.size);
     put_u32(out, static_cast<uint32_t>(adler));
-    put_u32(out, static_cast<uint32_t>(crc32(crc32(0L, Z_NULL, 0), out.data() + idat_start,
-                                             static_cast<uInt>(out.size() - idat_start))));
+    end_chunk(out, idat_start);
     put_chunk(out, "IEND", nullptr, 0);
     return out;
 }

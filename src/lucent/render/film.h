@@ -18,11 +18,6 @@ namespace lucent {
 __extension__ typedef __int128 Fixed128;
 __extension__ typedef unsigned __int128 UFixed128;
 
-/// Fixed point in units of 2^-64 of a float: exact for magnitudes from 2^-41 up (a float's
-/// lowest mantissa bit is then at least 2^-64); smaller ones are truncated towards zero to a
-/// multiple of 2^-64, and magnitudes of 2^40 (1.1e12) or more saturate there, so that 2^23 such
-/// values still sum without overflow. Each value is converted on its own, so the sums of the
-/// converted values are exact and do not depend on their order.
 /// A float's biased exponent (0 for zero and subnormals).
 inline int float_exponent(float x) {
     uint32_t bits;
@@ -34,12 +29,18 @@ inline int float_exponent(float x) {
 inline constexpr int kFixedExact = 86;
 inline constexpr int kFixedSaturated = 127 + 40;
 
+/// Fixed point in units of 2^-64 of a float: exact for magnitudes from 2^-41 up (a float's
+/// lowest mantissa bit is then at least 2^-64); smaller ones are truncated towards zero to a
+/// multiple of 2^-64, and magnitudes of 2^40 (1.1e12) or more saturate there, so that 2^23 such
+/// values still sum without overflow. Each value is converted on its own, so the sums of the
+/// converted values are exact and do not depend on their order.
 inline Fixed128 to_fixed(float x) {
     uint32_t bits;
     std::memcpy(&bits, &x, sizeof bits);
     const int exponent = float_exponent(x);
     if (exponent == 0) return 0;  // zero and subnormals: below 2^-126
-    // x = mantissa * 2^(exponent - 150); in units of 2^-64 the mantissa shifts by exponent - 86.
+    // x = mantissa * 2^(exponent - 150); in units of 2^-64 the mantissa shifts by
+    // exponent - kFixedExact.
     const int shift = std::min(exponent, kFixedSaturated) - kFixedExact;
     const uint64_t mantissa = exponent >= kFixedSaturated
                                   ? uint64_t(1) << 23
