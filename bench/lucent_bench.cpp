@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
-// lucent-bench: Lucent's BVH against Embree on the very same rays (camera, shadow, diffuse),
-// single-threaded and on all cores, with BVH build time and memory. Medians of several runs.
+// lucent-bench: Lucent's BVH against Embree on the very same rays (camera, shadow, diffuse, a
+// second diffuse bounce), single-threaded and on all cores, with BVH build time and memory.
+// Medians of several runs. The diffuse rays are traced also sorted as a ray stream would
+// trace them, to weigh streams against single rays for the path tracer's bounces.
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -90,11 +92,25 @@ Workload workload_from_scene(const std::string& path, int size) {
 }
 
 struct RaySets {
-    std::vector<Ray> camera, shadow, diffuse;
+    std::vector<Ray> camera, shadow, diffuse, bounce2;
 };
 
+// A cosine-distributed ray from a hit, on the side the ray came from.
+Ray diffuse_ray(const SurfaceHit& hit, const Vector3f& incoming, std::mt19937& rng) {
+    std::uniform_real_distribution<float> u01(0, 1);
+    Normal3f n = face_forward(hit.ng, -incoming);
+    Vector3f t, b;
+    coordinate_system(to_vector(n), &t, &b);
+    float r = std::sqrt(u01(rng)), phi = 2 * kPi * u01(rng);
+    float x = r * std::cos(phi), y = r * std::sin(phi);
+    float z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
+    return spawn_ray(hit, normalize(t * x + b * y + to_vector(n) * z));
+}
+
 // Camera rays, then from every camera hit a shadow ray to the light and a cosine-weighted
-// diffuse ray, made with Lucent's BVH once; both accelerators then trace the same arrays.
+// diffuse ray, and from every diffuse hit a second one (bounce2, in the order of the paths, as
+// a path tracer that follows one path at a time traces them), made with Lucent's BVH once;
+// both accelerators then trace the same arrays.
 RaySets make_rays(const Workload& w, const Accel& accel) {
     RaySets sets;
     int width = w.camera.width(), height = w.camera.height();
@@ -102,22 +118,73 @@ RaySets make_rays(const Workload& w, const Accel& accel) {
     for (int y = 0; y < height; ++y)
         for (int x = 0; x < width; ++x) sets.camera.push_back(w.camera.generate_ray(x + 0.5f, y + 0.5f));
     std::mt19937 rng(12111);
-    std::uniform_real_distribution<float> u01(0, 1);
     for (const Ray& ray : sets.camera) {
         PrimHit ph;
         if (!accel.intersect(ray, &ph)) continue;
         SurfaceHit hit = w.shapes.surface(ray, ph);
         sets.shadow.push_back(spawn_ray_to(hit, w.light));
-        Normal3f n = face_forward(hit.ng, -ray.d);
-        Vector3f t, b;
-        coordinate_system(to_vector(n), &t, &b);
-        float r = std::sqrt(u01(rng)), phi = 2 * kPi * u01(rng);
-        float x = r * std::cos(phi), y = r * std::sin(phi), z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
-        Vector3f d = normalize(t * x + b * y + to_vector(n) * z);
-        sets.diffuse.push_back(spawn_ray(hit, d));
+        sets.diffuse.push_back(diffuse_ray(hit, ray.d, rng));
+    }
+    for (const Ray& ray : sets.diffuse) {
+        PrimHit ph;
+        if (accel.intersect(ray, &ph))
+            sets.bounce2.push_back(diffuse_ray(w.shapes.surface(ray, ph), ray.d, rng));
     }
     return sets;
 }
+
+// Three 10-bit coordinates interleaved (z, y, x from the top bit down).
+uint32_t morton3(uint32_t x, uint32_t y, uint32_t z) {
+    auto spread = [](uint32_t v) {
+        v = (v | (v << 16)) & 0x030000FFu;
+        v = (v | (v << 8)) & 0x0300F00Fu;
+        v = (v | (v << 4)) & 0x030C30C3u;
+        return (v | (v << 2)) & 0x09249249u;
+    };
+    return spread(x) | (spread(y) << 1) | (spread(z) << 2);
+}
+
+// The rays reordered as a ray stream would trace them (Garanzha and Loop 2010; Pharr et al.
+// 1997): along a Morton curve through the origins' box, then by the octant of the direction.
+// A radix sort of the keys (four passes of 9 bits), then a gather into `out`. The buffers are
+// made before the clock starts, as a stream tracer keeps them: on this machine the first write
+// to a page costs about as much as sorting it.
+struct RaySorter {
+    std::vector<uint64_t> keys, scratch;
+    std::vector<Ray> out;
+
+    explicit RaySorter(size_t n) : keys(n), scratch(n), out(n) {}
+
+    // Returns the seconds the sort took.
+    double sort(const std::vector<Ray>& rays) {
+        auto t0 = Clock::now();
+        Bounds3f b;
+        for (const Ray& r : rays) b.extend(r.o);
+        Vector3f extent = b.diagonal();
+        auto cell = [](float v, float lo, float e) {
+            float u = e > 0 ? (v - lo) / e : 0;
+            return static_cast<uint32_t>(std::clamp(u * 1024.0f, 0.0f, 1023.0f));
+        };
+        // The key (30 + 3 bits) above the index (24 bits): equal keys keep their order.
+        for (size_t i = 0; i < rays.size(); ++i) {
+            const Ray& r = rays[i];
+            uint32_t octant =
+                uint32_t(r.d.x < 0) | uint32_t(r.d.y < 0) << 1 | uint32_t(r.d.z < 0) << 2;
+            uint32_t m = morton3(cell(r.o.x, b.min.x, extent.x), cell(r.o.y, b.min.y, extent.y),
+                                 cell(r.o.z, b.min.z, extent.z));
+            keys[i] = (uint64_t(m) << 3 | octant) << 24 | i;
+        }
+        for (int shift = 24; shift < 24 + 36; shift += 9) {
+            uint32_t count[513] = {};
+            for (uint64_t k : keys) ++count[((k >> shift) & 511) + 1];
+            for (int d = 0; d < 512; ++d) count[d + 1] += count[d];
+            for (uint64_t k : keys) scratch[count[(k >> shift) & 511]++] = k;
+            keys.swap(scratch);
+        }
+        for (size_t i = 0; i < rays.size(); ++i) out[i] = rays[keys[i] & 0xFFFFFF];
+        return seconds(t0);
+    }
+};
 
 // Traces all rays on `threads` threads; returns seconds and the hit count.
 double trace(const Accel& accel, const std::vector<Ray>& rays, bool shadow, int threads, size_t* hits) {
@@ -213,6 +280,23 @@ int main(int argc, char** argv) {
     double per = double(std::max<size_t>(1, triangles ? triangles : primitives));
 
     RaySets rays = make_rays(w, *bvh);
+    if (rays.diffuse.size() > (1u << 24)) {
+        std::fprintf(stderr, "lucent-bench: error: more than 2^24 rays; use a smaller --size\n");
+        return 2;
+    }
+    // The diffuse rays of both bounces also in the order of a ray stream, with the sort's time.
+    struct Stream {
+        RaySorter sorter;
+        double sort_s;
+    };
+    auto stream = [&](const std::vector<Ray>& in) {
+        Stream s{RaySorter(in.size()), 0};
+        std::vector<double> times;
+        for (int r = 0; r < runs; ++r) times.push_back(s.sorter.sort(in));
+        s.sort_s = median(times);
+        return s;
+    };
+    const Stream diffuse_stream = stream(rays.diffuse), bounce2_stream = stream(rays.bounce2);
     struct Row {
         const char* name;
         const std::vector<Ray>* rays;
@@ -221,7 +305,10 @@ int main(int argc, char** argv) {
     };
     Row rows[] = {{"camera", &rays.camera, false, {}, {}},
                   {"shadow", &rays.shadow, true, {}, {}},
-                  {"diffuse", &rays.diffuse, false, {}, {}}};
+                  {"diffuse", &rays.diffuse, false, {}, {}},
+                  {"diffuse_sorted", &diffuse_stream.sorter.out, false, {}, {}},
+                  {"bounce2", &rays.bounce2, false, {}, {}},
+                  {"bounce2_sorted", &bounce2_stream.sorter.out, false, {}, {}}};
     int mismatches = 0;
     for (Row& row : rows) {
         for (int pass = 0; pass < 2; ++pass) {
@@ -259,6 +346,11 @@ int main(int argc, char** argv) {
                     fmt::format("Mrays/s {} {}t", row.name, threads).c_str(), row.all.lucent,
                     row.all.embree, row.all.ratio());
     }
+    auto ns_a_ray = [](const Stream& s, const std::vector<Ray>& in) {
+        return 1e9 * s.sort_s / double(std::max<size_t>(1, in.size()));
+    };
+    std::printf("%-22s %12.1f\n", "sort ns/ray diffuse", ns_a_ray(diffuse_stream, rays.diffuse));
+    std::printf("%-22s %12.1f\n", "sort ns/ray bounce2", ns_a_ray(bounce2_stream, rays.bounce2));
     std::printf("(ratio: Lucent / Embree; for rays above 1 means Lucent is faster, for build time and "
                 "memory below 1 means Lucent is leaner)\n");
 
@@ -284,6 +376,9 @@ int main(int argc, char** argv) {
         add("rays_camera", double(rays.camera.size()));
         add("rays_shadow", double(rays.shadow.size()));
         add("rays_diffuse", double(rays.diffuse.size()));
+        add("rays_bounce2", double(rays.bounce2.size()));
+        add("sort_s_diffuse", diffuse_stream.sort_s);
+        add("sort_s_bounce2", bounce2_stream.sort_s);
         j += fmt::format("  \"hit_count_mismatches\": {}\n}}\n", mismatches);
         std::ofstream out(json_path);
         out << j;
