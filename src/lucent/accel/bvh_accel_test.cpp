@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <random>
 #include <vector>
@@ -206,6 +207,69 @@ TEST(BvhAccel, SpheresHitAtTheSameTGoToTheLowerIndexAsInTheScan) {
         }
     }
     EXPECT_GT(ties, 500);  // most of the rays that hit meet a tie
+}
+
+// Triangles hit at the same t: every triangle twice in one mesh (the same corners, as a mesh
+// with a doubled face has them), at shuffled indices, so that the tree meets the two copies in
+// either order, in one leaf or in two. Ties go to the lower index, as in the linear scan.
+TEST_P(BvhSplitsTest, TrianglesHitAtTheSameTGoToTheLowerIndexAsInTheScan) {
+    std::mt19937 rng(17);
+    std::uniform_real_distribution<float> pos(-10, 10), size(0.1f, 1.5f);
+    std::vector<std::array<Point3f, 3>> tris;
+    auto twice = [&](const std::array<Point3f, 3>& t) {
+        tris.push_back(t);
+        tris.push_back(t);
+    };
+    for (int i = 0; i < 3000; ++i) {
+        Point3f c(pos(rng), pos(rng), pos(rng));
+        twice({c, c + Vector3f(size(rng), size(rng), 0), c + Vector3f(0, size(rng), size(rng))});
+    }
+    // A few large ones, so that spatial splits cut some of the pairs' references apart.
+    for (int i = 0; i < 20; ++i)
+        twice({Point3f(pos(rng), pos(rng), pos(rng)), Point3f(pos(rng), pos(rng), pos(rng)),
+               Point3f(pos(rng), pos(rng), pos(rng))});
+    // Shuffled; copy[i] is the index of triangle i's copy.
+    std::vector<uint32_t> order(tris.size()), copy(tris.size());
+    for (uint32_t i = 0; i < order.size(); ++i) order[i] = i;
+    std::shuffle(order.begin(), order.end(), rng);
+    std::vector<uint32_t> at(tris.size());
+    for (uint32_t i = 0; i < order.size(); ++i) at[order[i]] = i;
+    for (uint32_t i = 0; i < order.size(); ++i) copy[i] = at[order[i] ^ 1];
+    std::vector<std::array<Point3f, 3>> shuffled(tris.size());
+    for (uint32_t i = 0; i < order.size(); ++i) shuffled[i] = tris[order[i]];
+    tris = std::move(shuffled);
+    TriangleMesh m;
+    for (const auto& t : tris) {
+        auto base = static_cast<uint32_t>(m.positions.size());
+        m.positions.insert(m.positions.end(), t.begin(), t.end());
+        m.indices.insert(m.indices.end(), {base, base + 1, base + 2});
+    }
+    ShapeSet shapes;
+    shapes.add_mesh(std::move(m));
+    BvhAccel bvh(shapes, 2, GetParam());
+    LinearAccel brute(shapes);
+    std::uniform_real_distribution<float> u(0, 1), origin(-14, 14);
+    int hits = 0, ties = 0;
+    for (int i = 0; i < 3000; ++i) {
+        // Towards a point of one of the triangles.
+        const auto& t = tris[rng() % tris.size()];
+        float a = u(rng), b = u(rng) * (1 - a);
+        Point3f o(origin(rng), origin(rng), origin(rng));
+        Ray ray{o, normalize(t[0] + (t[1] - t[0]) * a + (t[2] - t[0]) * b - o)};
+        PrimHit x, y;
+        bool hx = bvh.intersect(ray, &x), hy = brute.intersect(ray, &y);
+        ASSERT_EQ(hx, hy) << "ray " << i;
+        if (!hx) continue;
+        ++hits;
+        EXPECT_EQ(x.t, y.t);
+        EXPECT_EQ(x.prim.index, y.prim.index) << "ray " << i << " at t " << x.t;
+        // A tie: the other copy gives the same t.
+        const auto& c = tris[copy[y.prim.index]];
+        float tc, b1, b2;
+        ties += intersect_triangle(c[0], c[1], c[2], ray, kInfinity, &tc, &b1, &b2) && tc == y.t;
+    }
+    EXPECT_GT(hits, 2200);
+    EXPECT_GT(ties, hits * 9 / 10);  // nearly every hit is a tie (a closer triangle aside)
 }
 
 TEST(BvhAccel, RespectsTheRayInterval) {

@@ -22,39 +22,31 @@ inline constexpr uint32_t kInvalidPrim = 0xFFFFFFFFu;
 #define LUCENT_ALWAYS_INLINE inline
 #endif
 
-/// The nearest of the lanes in `mask` whose ts[i] is below t_far, in lane order (the first of
-/// equal ones): lowers t_far and returns the lane, or -1 when none is nearer.
-inline int closest_lane(int mask, const float* ts, float& t_far) {
+/// The nearest of the lanes in `mask` below t_far, the common end of the packet tests: lowers
+/// t_far, sets *prim to the lane's prim and returns the lane, or -1 when none is nearer. A lane
+/// at exactly t_far wins too if its prim is below *prim, so that of primitives hit at the same t
+/// the lowest index wins, in whatever order the tree visits them (as the linear scan, which
+/// tests them in index order). *prim is the best so far: 0 where no tie may win (t_far is the
+/// ray's end, or another tree's).
+inline int take_closest_lane(int mask, const float* ts, const uint32_t* prims, float& t_far,
+                             uint32_t* prim) {
     int best = -1;
-    while (mask) {
-        int i = __builtin_ctz(static_cast<unsigned>(mask));
-        mask &= mask - 1;
-        if (ts[i] < t_far) {
-            t_far = ts[i];
-            best = i;
-        }
-    }
-    return best;
-}
-
-/// The nearest of the lanes in `mask` below t_far, the common end of the sphere, cone and disk
-/// packet tests: lowers t_far and sets *prim to its prim. A lane at exactly t_far wins too if
-/// its prim is below *prim, so that of primitives hit at the same t the lowest index wins, in
-/// whatever order the tree visits them (as the linear scan, which tests them in index order).
-/// *prim is the best so far: 0 where no tie may win (t_far is the ray's end, or another tree's).
-inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
-                         uint32_t* prim) {
-    bool found = false;
     while (mask) {
         int i = __builtin_ctz(static_cast<unsigned>(mask));
         mask &= mask - 1;
         if (ts[i] < t_far || (ts[i] == t_far && prims[i] < *prim)) {
             t_far = ts[i];
             *prim = prims[i];
-            found = true;
+            best = i;
         }
     }
-    return found;
+    return best;
+}
+
+/// take_closest_lane for the packets that report no more than the prim.
+inline bool take_closest(int mask, const float* ts, const uint32_t* prims, float& t_far,
+                         uint32_t* prim) {
+    return take_closest_lane(mask, ts, prims, t_far, prim) >= 0;
 }
 
 #if defined(__SSE2__)

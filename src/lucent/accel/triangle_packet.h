@@ -63,7 +63,8 @@ struct ShearedRay {
     }
 };
 
-/// One lane through the scalar test (which falls back to double precision on a zero edge).
+/// One lane through the scalar test (which falls back to double precision on a zero edge), up
+/// to t_far inclusive; take_closest_lane's rule decides.
 template <int W>
 inline bool intersect_lane(const TrianglePacket<W>& tri, int i, const Ray& ray, float& t_far,
                            uint32_t* prim, float* b1, float* b2) {
@@ -71,18 +72,19 @@ inline bool intersect_lane(const TrianglePacket<W>& tri, int i, const Ray& ray, 
     Point3f p[3];
     for (int k = 0; k < 3; ++k) p[k] = Point3f(tri.v[k][0][i], tri.v[k][1][i], tri.v[k][2][i]);
     float t, c1, c2;
-    if (!intersect_triangle(p[0], p[1], p[2], ray, t_far, &t, &c1, &c2)) return false;
-    t_far = t;
-    *prim = tri.prim[i];
+    if (!intersect_triangle(p[0], p[1], p[2], ray, triangle_t_bound(t_far), &t, &c1, &c2) ||
+        take_closest_lane(1, &t, &tri.prim[i], t_far, prim) < 0)
+        return false;
     *b1 = c1;
     *b2 = c2;
     return true;
 }
 
-
-/// Closest hit among the packet's triangles with t in (t_min, t_far); lowers t_far and reports
-/// the lane's prim and barycentrics. The zero-edge case falls back to the scalar test, which
-/// recomputes in double precision exactly as intersect_triangle does.
+/// Closest hit among the packet's triangles with t in (t_min, t_far), or at t_far with a prim
+/// below *prim (take_closest_lane's rule: of triangles hit at the same t the lowest index wins,
+/// in any order of leaves); lowers t_far and reports the lane's prim and barycentrics. The
+/// zero-edge case falls back to the scalar test, which recomputes in double precision exactly
+/// as intersect_triangle does.
 template <int W>
 LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedRay& r,
                                     const Ray& ray, float& t_far, uint32_t* prim, float* b1,
@@ -123,7 +125,8 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
         V t_signed = L::bit_xor(t_scaled, det_sign);
         M valid = L::mandnot(L::mand(negative, positive), L::mne(det, zero));
         valid = L::mand(valid, L::mgt(t_signed, L::mul(L::set1(r.t_min), abs_det)));
-        valid = L::mand(valid, L::mlt(t_signed, L::mul(L::set1(t_far), abs_det)));
+        valid = L::mand(valid,
+                        L::mlt(t_signed, L::mul(L::set1(triangle_t_bound(t_far)), abs_det)));
         int mask = L::bits(valid) & ~zero_lanes;
         bool found = false;
         if (mask) {
@@ -132,8 +135,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
             L::store(t, L::mul(t_scaled, inv_det));
             L::store(bv, L::mul(v, inv_det));
             L::store(bw, L::mul(w, inv_det));
-            if (int i = closest_lane(mask, t, t_far); i >= 0) {
-                *prim = tri.prim[i];
+            if (int i = take_closest_lane(mask, t, tri.prim, t_far, prim); i >= 0) {
                 *b1 = bv[i];
                 *b2 = bw[i];
                 found = true;

@@ -2,7 +2,8 @@
 // The four-, eight- and sixteen-lane triangle packets (in SIMD where the build has the
 // instructions, else lane by lane) against the scalar watertight test, bit for bit: random
 // triangles, rays from everywhere, rays through shared edges and vertices of a grid (the
-// zero-edge case that recomputes in double precision), degenerate triangles and unused lanes.
+// zero-edge case that recomputes in double precision), degenerate triangles and unused lanes;
+// and ties, which go to the lower prim in any order of lanes and packets.
 #include "lucent/accel/triangle_packet.h"
 
 #include <gtest/gtest.h>
@@ -29,13 +30,16 @@ TrianglePacket<W> pack(const std::vector<Tri>& tris) {
     return p;
 }
 
-// The closest hit by the scalar test, lane after lane as a leaf would run it.
+// The closest hit by the scalar test, lane after lane as a leaf would run it: up to t_far
+// inclusive, then the t it returns decides, ties going to the lowest index.
 bool scalar(const std::vector<Tri>& tris, const Ray& ray, float& t_far, uint32_t* prim, float* b1,
             float* b2) {
     bool found = false;
     for (size_t i = 0; i < tris.size(); ++i) {
         float t, c1, c2;
-        if (intersect_triangle(tris[i][0], tris[i][1], tris[i][2], ray, t_far, &t, &c1, &c2)) {
+        if (intersect_triangle(tris[i][0], tris[i][1], tris[i][2], ray, triangle_t_bound(t_far),
+                               &t, &c1, &c2) &&
+            (t < t_far || (t == t_far && i < *prim))) {
             t_far = t;
             *prim = uint32_t(i);
             *b1 = c1;
@@ -50,7 +54,7 @@ template <int W>
 void expect_same(const std::vector<Tri>& tris, const Ray& ray, int* hits) {
     TrianglePacket<W> packet = pack<W>(tris);
     float ta = ray.t_max, tb = ray.t_max, a1 = 0, a2 = 0, s1 = 0, s2 = 0;
-    uint32_t pa = 99, pb = 99;
+    uint32_t pa = 0, pb = 0;  // no tie may win at the ray's end
     bool a = intersect(packet, ShearedRay(ray), ray, ta, &pa, &a1, &a2);
     bool b = scalar(tris, ray, tb, &pb, &s1, &s2);
     ASSERT_EQ(a, b) << W << " lanes";
@@ -131,6 +135,58 @@ void grid_edges() {
 TEST(TrianglePacket, FourLanesTakeTheScalarPathOnSharedEdges) { grid_edges<4>(); }
 TEST(TrianglePacket, EightLanesTakeTheScalarPathOnSharedEdges) { grid_edges<8>(); }
 TEST(TrianglePacket, SixteenLanesTakeTheScalarPathOnSharedEdges) { grid_edges<16>(); }
+
+// A triangle twice (the same corners), under prims whose order is not the lanes' or the
+// packets': the lower prim wins in one packet and across two tested either way round, also
+// where the ray passes through an edge (the zero-edge lanes, tested one by one).
+template <int W>
+void ties_go_to_the_lower_prim() {
+    std::mt19937 rng(31 + W);
+    std::uniform_real_distribution<float> pos(-3, 3), u(0, 1);
+    std::normal_distribution<float> g;
+    int ties = 0;
+    for (int trial = 0; trial < 400; ++trial) {
+        bool on_grid = trial % 4 == 0;  // whole-number corners, rays through an edge midpoint
+        Point3f c = on_grid ? Point3f(std::round(pos(rng)), std::round(pos(rng)), 0)
+                            : Point3f(pos(rng), pos(rng), pos(rng));
+        Tri t = on_grid ? Tri{c, c + Vector3f(2, 0, 0), c + Vector3f(0, 2, 0)}
+                        : Tri{c, c + Vector3f(g(rng), g(rng), g(rng)),
+                              c + Vector3f(g(rng), g(rng), g(rng))};
+        float a = on_grid ? 0.5f : u(rng), b = on_grid ? 0.0f : u(rng) * (1 - a);
+        Point3f target = t[0] + (t[1] - t[0]) * a + (t[2] - t[0]) * b;
+        // On the grid, straight down: the edge function is exactly zero.
+        Point3f o = on_grid ? target + Vector3f(0, 0, 3) : Point3f(pos(rng), pos(rng), 5);
+        Ray ray{o, normalize(target - o)};
+        // One packet: the copy of prim 2 in a later lane than the copy of prim 5.
+        TrianglePacket<W> one = pack<W>({t, t});
+        one.prim[0] = 5;
+        one.prim[1] = 2;
+        float t_one = kInfinity, b1, b2;
+        uint32_t prim_one = 0;
+        if (!intersect(one, ShearedRay(ray), ray, t_one, &prim_one, &b1, &b2)) continue;
+        ++ties;
+        EXPECT_EQ(prim_one, 2u);
+        // Two packets, one copy each, in both orders.
+        TrianglePacket<W> high = pack<W>({t}), low = pack<W>({t});
+        high.prim[0] = 5;
+        low.prim[0] = 2;
+        for (bool low_first : {false, true}) {
+            float t_far = kInfinity;
+            uint32_t prim = 0;
+            const TrianglePacket<W>& first = low_first ? low : high;
+            const TrianglePacket<W>& second = low_first ? high : low;
+            intersect(first, ShearedRay(ray), ray, t_far, &prim, &b1, &b2);
+            intersect(second, ShearedRay(ray), ray, t_far, &prim, &b1, &b2);
+            EXPECT_EQ(prim, 2u) << "low packet first: " << low_first;
+            EXPECT_EQ(t_far, t_one);
+        }
+    }
+    EXPECT_GT(ties, 200);
+}
+
+TEST(TrianglePacket, FourLanesGiveTiesToTheLowerPrim) { ties_go_to_the_lower_prim<4>(); }
+TEST(TrianglePacket, EightLanesGiveTiesToTheLowerPrim) { ties_go_to_the_lower_prim<8>(); }
+TEST(TrianglePacket, SixteenLanesGiveTiesToTheLowerPrim) { ties_go_to_the_lower_prim<16>(); }
 
 }  // namespace
 }  // namespace lucent

@@ -99,14 +99,18 @@ struct ShapeSet {
     }
 
     /// Tests one triangle of a mesh instance with the ray already in object space; on a hit
-    /// closer than hit->t, updates hit and returns true.
+    /// closer than hit->t, or as close and of a lower index in the same instance (the BVH's
+    /// rule for ties, take_closest_lane), updates hit and returns true.
     bool intersect_mesh_triangle(uint32_t instance, uint32_t tri, const Ray& object_ray,
                                  PrimHit* hit) const {
         const TriangleMesh& m = meshes[instances[instance].mesh];
         float t, b1, b2;
         if (!intersect_triangle(m.vertex(tri, 0), m.vertex(tri, 1), m.vertex(tri, 2), object_ray,
-                                hit->t, &t, &b1, &b2))
+                                triangle_t_bound(hit->t), &t, &b1, &b2))
             return false;
+        bool tie = t == hit->t && hit->instance == instance &&
+                   kind_of(hit->prim) == PrimKind::Triangle && tri < hit->prim.index;
+        if (!(t < hit->t || tie)) return false;
         *hit = PrimHit{t, make_prim_ref(PrimKind::Triangle, tri), instance, b1, b2};
         return true;
     }

@@ -52,6 +52,13 @@ inline bool intersect_triangle(const Point3f& p0, const Point3f& p1, const Point
     return true;
 }
 
+/// The t_max to give intersect_triangle for hits up to t_far inclusive. Its test of t is
+/// scaled by det and rounds otherwise than the t it returns, so a triangle whose t rounds to
+/// t_far, or just below, may fail a test against t_far itself; against a bound a few ulps above,
+/// every such triangle passes. The caller then compares the t returned with t_far, and settles
+/// ties by index (the lowest wins), so that no order of testing changes the hit.
+inline float triangle_t_bound(float t_far) { return t_far * (1.0f + 0x1p-20f); }
+
 /// Hit point from barycentrics (more accurate than o + t d), normals and error bound.
 inline void triangle_surface(const Point3f& p0, const Point3f& p1, const Point3f& p2,
                              const Normal3f* normals, float t, float b1, float b2,
