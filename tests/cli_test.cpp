@@ -292,9 +292,9 @@ TEST_F(Cli, MaxMemoryRefusesWhatWouldNotFit) {
     write_file(m_work / "quad.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1 2 3\nf 1 3 2\n");
     RunResult mesh = run("info quad.obj --max-memory 400");
     EXPECT_EQ(mesh.exit_code, 1);
-    EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 faces needs 464 bytes, "
+    EXPECT_EQ(mesh.err, "quad.obj: error: reading 3 vertices and 2 triangles needs 464 bytes, "
                         "more than --max-memory 400 bytes\n");
-    // A quad is one face but two triangles: counted after the check, 4 * 48 + 2 * 160 = 512.
+    // A quad is one face but two triangles: 4 * 48 + 2 * 160 = 512.
     write_file(m_work / "square.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n");
     RunResult square = run("info square.obj --max-memory 500");
     EXPECT_EQ(square.exit_code, 1);

@@ -74,8 +74,19 @@ struct ChunkCheck {
 // arrays then grow only where a line holds more than one of them), and what the memory check
 // is told before anything is kept.
 struct LineCount {
-    size_t positions = 0, uvs = 0, normals = 0, faces = 0;
+    size_t positions = 0, uvs = 0, normals = 0;
+    size_t corners = 0, triangles = 0;  ///< A face of n corners makes n - 2 triangles.
 };
+
+// The corners of a face line from its 'f' on: words that follow a space, a tab or a carriage
+// return. A comment's words count too, so the estimate may be high, never low. Written as a
+// sum over pairs of bytes, which the compiler vectorises.
+size_t face_corners(const char* p, const char* end) {
+    auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\r'; };
+    size_t words = 0;
+    for (const char* q = p + 1; q < end; ++q) words += blank(q[-1]) & !blank(q[0]);
+    return words;
+}
 
 LineCount count_lines(std::string_view text) {
     LineCount n;
@@ -90,7 +101,11 @@ LineCount count_lines(std::string_view text) {
                 n.uvs += b == 't';
                 n.normals += b == 'n';
             }
-            n.faces += a == 'f';
+            if (a == 'f' && (b == ' ' || b == '\t')) {
+                size_t corners = face_corners(text.data() + pos, text.data() + end);
+                n.corners += corners;
+                n.triangles += corners > 2 ? corners - 2 : 0;
+            }
         }
         pos = end + 1;
     }
@@ -101,7 +116,7 @@ void reserve_values(const LineCount& n, ChunkValues* v) {
     v->positions.reserve(3 * n.positions);
     v->uvs.reserve(2 * n.uvs);
     v->normals.reserve(3 * n.normals);
-    v->corners.reserve(3 * n.faces);
+    v->corners.reserve(n.corners);
 }
 
 class ObjChecker {
@@ -340,19 +355,20 @@ ObjCounts check_obj(std::string_view text, const std::string& path, int parts,
     if (parts <= 0) parts = text.size() > (1 << 20) ? kObjChunks : 1;
     std::vector<std::string_view> chunks = obj_line_chunks(text, parts);
     // Before any value is kept, the memory they and the mesh will need is checked, from the
-    // lines that start with v and f (--max-memory; measured as read_mesh's estimate).
+    // lines that start with v, and the triangles of those that start with f (--max-memory;
+    // measured as read_mesh's estimate).
     std::vector<LineCount> lines(values ? chunks.size() : 0);
     if (values) {
         parallel_for(int(chunks.size()), hardware_threads(),
                      [&](int i, int) { lines[size_t(i)] = count_lines(chunks[size_t(i)]); });
-        uint64_t positions = 0, faces = 0;
+        uint64_t positions = 0, triangles = 0;
         for (const LineCount& n : lines) {
             positions += n.positions;
-            faces += n.faces;
+            triangles += n.triangles;
         }
         check_memory(SourceLoc{path, 0, 0},
-                     fmt::format("reading {} vertices and {} faces", positions, faces),
-                     kObjBytesPerVertex * positions + kObjBytesPerTriangle * faces);
+                     fmt::format("reading {} vertices and {} triangles", positions, triangles),
+                     kObjBytesPerVertex * positions + kObjBytesPerTriangle * triangles);
     }
     std::vector<ChunkCheck> checked(chunks.size());
     parallel_for(int(chunks.size()), hardware_threads(), [&](int i, int) {

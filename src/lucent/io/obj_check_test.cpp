@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "test_helpers.h"
 
 namespace lucent {
@@ -175,6 +176,23 @@ std::vector<std::array<int, 3>> strip_corners(int strips) {
 }
 
 std::vector<float> floats(const ObjValues::Array<float>& a) { return {a.begin(), a.end()}; }
+
+// Before any value is kept, the memory is checked from the lines: a face of n corners is n - 2
+// triangles (the corners: the words after its f, however spaced), so a file of large faces is
+// refused there, not after its values are held.
+TEST(ObjCheck, CountsTheTrianglesOfLargeFacesBeforeKeepingValues) {
+    std::string text;
+    for (int i = 0; i < 10; ++i) text += fmt::format("v {} {} 0\n", i, i * i);
+    text += "f 1 2 3\t4 5 6 7 8 9  10\r\n";
+    set_memory_limit(1000);  // 10 * 48 + 8 * 160 = 1760 bytes (1 face alone: 640)
+    ObjValues v;
+    Error e = error_from([&] { check_obj(text, "m.obj", 1, &v); }, text);
+    set_memory_limit(0);
+    EXPECT_EQ(e.loc().file, "m.obj");
+    EXPECT_EQ(e.message(), "reading 10 vertices and 8 triangles needs 1.7 KiB, more than "
+                           "--max-memory 1000 bytes");
+    EXPECT_TRUE(v.positions.empty());
+}
 
 TEST(ObjCheck, KeepsTheValuesOfTrianglesWhateverTheChunks) {
     const int strips = 60;
