@@ -3,7 +3,7 @@ BUILD ?= build
 JOBS ?= $(shell nproc)
 CMAKE_FLAGS ?=
 
-.PHONY: all deps configure build python demo test bench install package sanitize fuzz clean
+.PHONY: all deps configure build python demo test bench compare install package sanitize fuzz clean
 PREFIX ?= /usr/local
 
 all: build
@@ -36,6 +36,11 @@ test: build
 
 bench: build
 	./bench/run.sh $(BUILD)
+
+# This checkout against another revision, runs alternated, images compared: make compare BASE=main
+BASE ?= main
+compare: build
+	python3 bench/compare.py $(BASE) --build $(BUILD)
 
 # bin/lucent, share/lucent/scenes, share/doc/lucent, the man page and bash completion under
 # PREFIX (DESTDIR=/tmp/root puts them under /tmp/root$(PREFIX)).
