@@ -13,7 +13,8 @@ machine (these machines drift by a fifth within minutes):
 * lucent-bench on each input (default: the Stanford bunny, SPD's balls-s4, 840 rings of
   cylinders and spheres, 3,000 polygons): Lucent's rays a second, camera, shadow, diffuse and
   second-bounce rays, on one thread and on all;
-* whole renders of the SPD scenes that ship in scenes/spd at --timed-size (render_s, wall_s);
+* whole renders of the SPD scenes that ship in scenes/spd at --timed-size (render_s, wall_s),
+  and the path tracer on the Cornell box (256 x 256, 16 samples a pixel);
 * the image hash of a set of small renders (SPD, Whitted, the path tracer, the gallery, a mesh).
 
 It prints, for every figure, the medians of both builds and after / before (above 1 is faster
@@ -48,6 +49,9 @@ HASH_RENDERS = [
     ("bunny-obj", "scenes/meshes/stanford-bunny.obj", ["--width", "160"]),
 ]
 TIMED_SCENES = ["balls-s4", "teapot-s2", "mount-s2", "tetra-s2"]
+# The path tracer on the Cornell box (bench/pathtracer.sh has it against Cycles and Embree).
+TIMED_PATHS = ("cornell-path", "scenes/cornell/cornell-path.yaml",
+               ["--width", "256", "--height", "256", "--spp", "16"])
 
 
 def run(cmd, stdout=subprocess.PIPE):
@@ -154,6 +158,9 @@ def compare(builds, work, a):
                                  ["--width", size, "--height", size], work)
                 for key in ("render_s", "wall_s"):
                     times.setdefault((scene, key), {}).setdefault(label, []).append(s[key])
+            name, scene, flags = TIMED_PATHS
+            s = render_stats(build, scene, flags, work)
+            times.setdefault((name, "render_s"), {}).setdefault(label, []).append(s["render_s"])
             if r == 0:
                 for name, scene, flags in HASH_RENDERS:
                     h = render_stats(build, scene, flags, work)["image_hash"]
