@@ -58,7 +58,8 @@ def run(cmd, stdout=subprocess.PIPE):
     """Runs cmd; on failure, says what failed and its message, and stops."""
     r = subprocess.run(cmd, text=True, stdout=stdout, stderr=subprocess.PIPE)
     if r.returncode != 0:
-        sys.exit(f"compare: error: {' '.join(cmd)} failed:\n{r.stderr}")
+        tail = "\n".join((r.stdout or "").splitlines()[-20:])  # ninja reports on stdout
+        sys.exit(f"compare: error: {' '.join(cmd)} failed:\n{tail}\n{r.stderr}")
     return r
 
 
@@ -74,14 +75,13 @@ def build_base(rev, build):
     if not os.path.exists(os.path.join(tree, "CMakeLists.txt")):
         os.makedirs(tree, exist_ok=True)
         archive = subprocess.Popen(["git", "-C", ROOT, "archive", sha], stdout=subprocess.PIPE)
-        subprocess.run(["tar", "-x", "-C", tree], stdin=archive.stdout, check=True)
-        if archive.wait() != 0:
-            sys.exit(f"compare: error: git archive {sha} failed")
+        untar = subprocess.run(["tar", "-x", "-C", tree], stdin=archive.stdout)
+        if archive.wait() != 0 or untar.returncode != 0:
+            sys.exit(f"compare: error: cannot export {sha} into {tree}")
     print(f"base {rev} = {sha[:12]}, built in {out}", flush=True)
-    subprocess.run(["cmake", "-S", tree, "-B", out, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
-                    "-DLUCENT_BUILD_TESTS=OFF"], check=True, stdout=subprocess.DEVNULL)
-    subprocess.run(["cmake", "--build", out, "--target", "lucent", "lucent-bench"], check=True,
-                   stdout=subprocess.DEVNULL)
+    run(["cmake", "-S", tree, "-B", out, "-G", "Ninja", "-DCMAKE_BUILD_TYPE=Release",
+         "-DLUCENT_BUILD_TESTS=OFF"])
+    run(["cmake", "--build", out, "--target", "lucent", "lucent-bench"])
     return out
 
 
