@@ -166,10 +166,6 @@ Bounds3f shape_bounds(const ShapeSet& s, PrimRef ref) {
     return b;
 }
 
-// Up to this many bottom-level trees are tested one after the other, without the top level:
-// SPD's balls (spheres, and the floor polygon) spent 14% of a render in a top-level node.
-constexpr size_t kFewInstances = 4;
-
 template <typename F>
 LUCENT_ALWAYS_INLINE auto BvhAccel::with_packet_tree(uint32_t instance, F&& f) const
     -> std::optional<decltype(f(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere))> {
@@ -367,19 +363,6 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
             return make_leaf_ref(first, count);
         });
     }
-    if (m_instances.size() <= kFewInstances) {
-        // Tested one after the other: the smallest tree first, so that its hit, cheaply found,
-        // bounds the larger trees' traversals (a ray inside a glass sphere on a mesh).
-        auto packets = [&](uint32_t id) -> size_t {
-            if (auto n = with_packet_tree(id, [](const WideBvh&, const auto& p, PrimKind) {
-                    return p.size();
-                }))
-                return *n;
-            return m_meshes[shapes.instances[id].mesh].packets.size();
-        };
-        std::stable_sort(m_instances.begin(), m_instances.end(),
-                         [&](uint32_t a, uint32_t b) { return packets(a) < packets(b); });
-    }
 }
 
 // The leaf test itself (a reference to the temporary, which lives through the traversal call),
@@ -546,6 +529,9 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
                              ray.t_max);
 }
 
+// Up to this many bottom-level trees are tested one after the other, without the top level:
+// SPD's balls (spheres, and the floor polygon) spent 14% of a render in a top-level node.
+constexpr size_t kFewInstances = 4;
 
 template <bool kCount>
 inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
