@@ -18,8 +18,10 @@ machine (these machines drift by a fifth within minutes):
 * the image hash of a set of small renders (SPD, Whitted, the path tracer, the gallery, a mesh).
 
 It prints, for every figure, the medians of both builds and after / before (above 1 is faster
-for rays a second, below 1 is faster for seconds), and for every image whether the hash is the
-same. --require-same-images exits with 1 when one differs: a change that is only speed must
+for rays a second, below 1 is faster for seconds), with the range of that ratio over the rounds,
+and for every image whether the hash is the same. A difference is real only where the range
+stays clear of 1 and is narrower than that of figures the change cannot touch: on this
+project's machine, medians of seven rounds once differed by 9% for a change that did nothing. --require-same-images exits with 1 when one differs: a change that is only speed must
 keep the images bit for bit (docs/performance.md).
 """
 import argparse
@@ -166,14 +168,19 @@ def compare(builds, work, a):
                     h = render_stats(build, scene, flags, work)["image_hash"]
                     hashes.setdefault(name, {})[label] = h
 
+    # Each round's after / before as well: where their range holds 1, or is as wide as that of
+    # a figure the change cannot touch, the difference of the medians is the machine's noise.
     def rows(table, unit):
         for (what, fig), v in table.items():
             if "before" not in v or "after" not in v:
                 continue  # a figure one of the builds does not report
             b, n = statistics.median(v["before"]), statistics.median(v["after"])
-            print(f"{what:18s} {fig:24s} {b:10.4g} {n:10.4g} {n / b:8.3f}  {unit}")
+            rounds = [x / y for x, y in zip(v["after"], v["before"]) if y > 0]
+            spread = f"{min(rounds):.3f}-{max(rounds):.3f}" if rounds else "-"
+            print(f"{what:18s} {fig:24s} {b:10.4g} {n:10.4g} {n / b:8.3f} {spread:>12s}  {unit}")
 
-    print(f"\n{'':18s} {'figure':24s} {'before':>10s} {'after':>10s} {'after/b':>8s}")
+    print(f"\n{'':18s} {'figure':24s} {'before':>10s} {'after':>10s} {'after/b':>8s} "
+          f"{'rounds':>12s}")
     rows(rays, "Mrays/s (higher is faster)")
     rows(times, "s (lower is faster)")
     print()
