@@ -20,7 +20,9 @@
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/app/commands.h"
 #include "lucent/core/error.h"
+#include "lucent/core/frame.h"
 #include "lucent/core/parallel.h"
+#include "lucent/core/sampling.h"
 #include "lucent/geometry/offset.h"
 #include "lucent/io/mesh_reader.h"
 #include "lucent/scene/build_scene.h"
@@ -95,16 +97,13 @@ struct RaySets {
     std::vector<Ray> camera, shadow, diffuse, bounce2;
 };
 
-// A cosine-distributed ray from a hit, on the side the ray came from.
+// A cosine-distributed ray from a hit, on the side the ray came from: the path tracer's own
+// sampling routine, in the frame of the normal.
 Ray diffuse_ray(const SurfaceHit& hit, const Vector3f& incoming, std::mt19937& rng) {
     std::uniform_real_distribution<float> u01(0, 1);
-    Normal3f n = face_forward(hit.ng, -incoming);
-    Vector3f t, b;
-    coordinate_system(to_vector(n), &t, &b);
-    float r = std::sqrt(u01(rng)), phi = 2 * kPi * u01(rng);
-    float x = r * std::cos(phi), y = r * std::sin(phi);
-    float z = std::sqrt(std::max(0.0f, 1 - x * x - y * y));
-    return spawn_ray(hit, normalize(t * x + b * y + to_vector(n) * z));
+    const Frame frame = Frame::from_z(to_vector(face_forward(hit.ng, -incoming)));
+    const float u = u01(rng), v = u01(rng);
+    return spawn_ray(hit, normalize(frame.from_local(sample_cosine_hemisphere({u, v}))));
 }
 
 // Camera rays, then from every camera hit a shadow ray to the light and a cosine-weighted
