@@ -129,7 +129,15 @@ add_library(lucent_core STATIC
 target_include_directories(lucent_core PUBLIC src)
 target_compile_definitions(lucent_core PUBLIC LUCENT_VERSION="${PROJECT_VERSION}")
 target_link_libraries(lucent_core PUBLIC Threads::Threads fmt::fmt ${CMAKE_DL_LIBS}
-    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB OpenEXR::OpenEXR)
+    PRIVATE yaml-cpp PkgConfig::STB tinyobjloader::tinyobjloader ZLIB::ZLIB)
+# OpenEXR's headers only: io/exr_io.cpp opens its C library (OpenEXRCore) by its soname when an
+# EXR is first read or written, and the C++ library for the DWA files that 3.1's Core cannot read.
+target_include_directories(lucent_core SYSTEM PRIVATE
+                           $<TARGET_PROPERTY:OpenEXR::OpenEXRCore,INTERFACE_INCLUDE_DIRECTORIES>
+                           $<TARGET_PROPERTY:OpenEXR::OpenEXR,INTERFACE_INCLUDE_DIRECTORIES>)
+target_compile_definitions(lucent_core PRIVATE
+    LUCENT_OPENEXR_CORE_SONAME="$<TARGET_SONAME_FILE_NAME:OpenEXR::OpenEXRCore>"
+    LUCENT_OPENEXR_SONAME="$<TARGET_SONAME_FILE_NAME:OpenEXR::OpenEXR>")
 # assimp's headers only: io/assimp_reader.cpp opens libassimp by its soname when first used.
 target_include_directories(lucent_core PRIVATE
                            $<TARGET_PROPERTY:assimp::assimp,INTERFACE_INCLUDE_DIRECTORIES>)
@@ -436,9 +444,9 @@ set(CPACK_DEBIAN_PACKAGE_SECTION graphics)
 # Depends: the Debian packages of the shared libraries lucent links, found by dpkg-shlibdeps.
 set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
 # Opened only when used (core/shared_library.h), so dpkg-shlibdeps does not see them: assimp
-# reads PLY, STL and glTF meshes; Embree is the optional reference backend, and OpenMPI runs
-# renders under mpirun.
-set(CPACK_DEBIAN_PACKAGE_DEPENDS "libassimp5")
+# reads PLY, STL and glTF meshes, and OpenEXR (its C and C++ libraries, one package) EXR images;
+# Embree is the optional reference backend, and OpenMPI runs renders under mpirun.
+set(CPACK_DEBIAN_PACKAGE_DEPENDS "libassimp5, libopenexr-3-1-30")
 set(recommends "")
 if(LUCENT_WITH_EMBREE)
     list(APPEND recommends libembree3-3)

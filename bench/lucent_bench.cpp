@@ -264,6 +264,9 @@ int main(int argc, char** argv) {
     if (triangles)
         std::printf("mesh trees: %s splits, %.3f references a triangle\n", splits_name.c_str(),
                     double(bvh->triangle_references()) / double(triangles));
+    // What quantised nodes could save: the wide nodes' share of the accelerator's bytes.
+    std::printf("wide nodes: %zu, %.1f%% of Lucent's bytes\n", bvh->node_count(),
+                100.0 * double(bvh->node_count() * sizeof(WideNode)) / bytes.lucent);
 #if defined(LUCENT_WITH_EMBREE)
     std::unique_ptr<EmbreeAccel> embree;
     t.clear();

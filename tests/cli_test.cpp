@@ -39,6 +39,20 @@ TEST_F(Cli, VersionPrintsTheVersion) {
     EXPECT_TRUE(contains(r.out + r.err, "lucent 0.1.0")) << r.out << r.err;
 }
 
+// Every shared library costs start-up time (relocation): those that only some runs need are
+// opened when first used (core/shared_library.h), not linked. The loader lists what the program
+// links when LD_TRACE_LOADED_OBJECTS is set (what ldd does), without running it.
+TEST_F(Cli, StartsWithoutTheLibrariesOnlySomeRunsNeed) {
+    std::string command = "LD_TRACE_LOADED_OBJECTS=1 '" LUCENT_BINARY "' > '" +
+                          (m_root / "libraries.txt").string() + "'";
+    ASSERT_EQ(std::system(command.c_str()), 0);
+    std::string libraries = read_file(m_root / "libraries.txt");
+    ASSERT_TRUE(contains(libraries, "libc.so")) << libraries;
+    for (const char* name : {"libOpenEXR", "libIex", "libImath", "libassimp", "libmpi", "libssl",
+                             "libtbb"})
+        EXPECT_FALSE(contains(libraries, name)) << name << " is linked:\n" << libraries;
+}
+
 TEST_F(Cli, UnknownFlagIsAUsageError) {
     RunResult r = run("--no-such-flag");
     EXPECT_EQ(r.exit_code, 2);

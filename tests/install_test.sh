@@ -68,11 +68,13 @@ for lib in $(objdump -p "$build/lucent" | awk '/NEEDED/ { print $2 }'); do
     case ", $depends" in *", $package "* | *", $package,"*) ;; *) fail "Depends lacks $package ($lib): $depends" ;; esac
 done
 # The libraries opened when first used (core/shared_library.h), which no NEEDED names: assimp
-# (PLY, STL, glTF) is a Depends, Embree (--accel embree) a Recommends.
-case ", $depends," in
-    *", libassimp5,"* | *", libassimp5 "*) ;;
-    *) fail "Depends lacks libassimp5: $depends" ;;
-esac
+# (PLY, STL, glTF) and OpenEXR (EXR images) are Depends, Embree (--accel embree) a Recommends.
+for package in libassimp5 libopenexr-3-1-30; do
+    case ", $depends," in
+        *", $package,"* | *", $package "*) ;;
+        *) fail "Depends lacks $package: $depends" ;;
+    esac
+done
 recommends=$(dpkg-deb -f "$deb" Recommends)
 if grep -q "LUCENT_WITH_EMBREE:BOOL=ON" "$build/CMakeCache.txt"; then
     case "$recommends" in

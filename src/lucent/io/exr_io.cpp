@@ -1,67 +1,149 @@
 // SPDX-License-Identifier: MIT
-// EXR through the OpenEXR C++ library, encoded into and decoded from memory so that the bytes go
-// through the same atomic writer as the other formats and every failure names the file.
+// EXR through OpenEXR's C library (OpenEXRCore), opened when an EXR is first read or written
+// (core/shared_library.h): linked, OpenEXR's C++ libraries took 2 ms of every start of the
+// program. Files are encoded into and decoded from memory, so that the bytes go through the same
+// atomic writer as the other formats and every failure names the file.
 #include "lucent/io/exr_io.h"
 
-#include <OpenEXR/Iex.h>
-#include <OpenEXR/ImfChannelList.h>
-#include <OpenEXR/ImfFrameBuffer.h>
-#include <OpenEXR/ImfHeader.h>
-#include <OpenEXR/ImfIO.h>
-#include <OpenEXR/ImfInputFile.h>
-#include <OpenEXR/ImfOutputFile.h>
-#include <OpenEXR/ImfStandardAttributes.h>
-#include <OpenEXR/ImfStringAttribute.h>
+#include <ImfCRgbaFile.h>
+#include <openexr.h>
 
 #include <cstring>
-#include <exception>
 #include <fstream>
 #include <iterator>
 #include <set>
 
 #include "lucent/core/error.h"
+#include "lucent/core/parallel.h"
+#include "lucent/core/shared_library.h"
 #include "lucent/io/file_io.h"
 
 namespace lucent {
 namespace {
 
-// An Imf::OStream into a growing string; OpenEXR seeks back to fill in the line offset table.
-class MemoryOStream : public Imf::OStream {
-public:
-    explicit MemoryOStream(const std::string& name) : Imf::OStream(name.c_str()) {}
-    void write(const char c[], int n) override {
-        if (m_pos + n > m_bytes.size()) m_bytes.resize(m_pos + n);
-        std::memcpy(m_bytes.data() + m_pos, c, size_t(n));
-        m_pos += size_t(n);
-    }
-    uint64_t tellp() override { return m_pos; }
-    void seekp(uint64_t pos) override { m_pos = pos; }
-    const std::string& bytes() const { return m_bytes; }
+#define LUCENT_EXR_FUNCTIONS(X) \
+    X(exr_start_read) \
+    X(exr_start_write) \
+    X(exr_finish) \
+    X(exr_get_default_error_message) \
+    X(exr_get_storage) \
+    X(exr_get_data_window) \
+    X(exr_get_compression) \
+    X(exr_get_channels) \
+    X(exr_get_attribute_count) \
+    X(exr_get_attribute_by_index) \
+    X(exr_get_scanlines_per_chunk) \
+    X(exr_get_tile_descriptor) \
+    X(exr_read_scanline_chunk_info) \
+    X(exr_read_tile_chunk_info) \
+    X(exr_decoding_initialize) \
+    X(exr_decoding_update) \
+    X(exr_decoding_choose_default_routines) \
+    X(exr_decoding_run) \
+    X(exr_decoding_destroy) \
+    X(exr_add_part) \
+    X(exr_initialize_required_attr_simple) \
+    X(exr_add_channel) \
+    X(exr_attr_set_string) \
+    X(exr_attr_set_chromaticities) \
+    X(exr_write_header) \
+    X(exr_write_scanline_chunk_info) \
+    X(exr_write_scanline_chunk) \
+    X(exr_encoding_initialize) \
+    X(exr_encoding_update) \
+    X(exr_encoding_choose_default_routines) \
+    X(exr_encoding_run) \
+    X(exr_encoding_destroy)
 
-private:
-    std::string m_bytes;
-    size_t m_pos = 0;
+struct ExrApi {
+    LUCENT_EXR_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
 };
 
-// An Imf::IStream over a file's bytes, read whole: a short file fails here, not in the library.
-class MemoryIStream : public Imf::IStream {
-public:
-    MemoryIStream(const std::string& name, const std::string& bytes)
-        : Imf::IStream(name.c_str()), m_bytes(bytes) {}
-    bool read(char c[], int n) override {
-        if (n < 0 || m_pos > m_bytes.size() || size_t(n) > m_bytes.size() - m_pos)
-            throw Iex::InputExc("unexpected end of file");
-        std::memcpy(c, m_bytes.data() + m_pos, size_t(n));
-        m_pos += size_t(n);
-        return m_pos < m_bytes.size();
-    }
-    uint64_t tellg() override { return m_pos; }
-    void seekg(uint64_t pos) override { m_pos = pos; }
+const ExrApi& exr() {
+    auto bind = [](ExrApi& api, void* library, const char* soname) {
+        LUCENT_EXR_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
+    };
+    return library_functions<ExrApi>(LUCENT_OPENEXR_CORE_SONAME, "libopenexr-3-1-30", +bind);
+}
 
-private:
-    const std::string& m_bytes;
-    size_t m_pos = 0;
+// OpenEXR 3.1's Core cannot decompress DWAA and DWAB (3.2's can), and decodes some B44 and B44A
+// files otherwise than the C++ library (32-bit channels, the edges of tiles; exr_io_test finds
+// them): the pixels of those four compressions, all made for half floats, are read through the
+// C++ library's C interface to RGBA files, as half floats.
+#define LUCENT_IMF_RGBA_FUNCTIONS(X) \
+    X(ImfOpenInputFile) \
+    X(ImfCloseInputFile) \
+    X(ImfInputSetFrameBuffer) \
+    X(ImfInputReadPixels) \
+    X(ImfErrorMessage) \
+    X(ImfHalfToFloat)
+
+struct ImfRgbaApi {
+    LUCENT_IMF_RGBA_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
 };
+
+const ImfRgbaApi& imf_rgba() {
+    auto bind = [](ImfRgbaApi& api, void* library, const char* soname) {
+        LUCENT_IMF_RGBA_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
+    };
+    return library_functions<ImfRgbaApi>(LUCENT_OPENEXR_SONAME, "libopenexr-3-1-30", +bind);
+}
+
+// The library reports an error's details through a callback (by default to stderr); the last
+// one on this thread is kept for the Error that names the file.
+thread_local std::string t_exr_message;
+
+void keep_message(exr_const_context_t, exr_result_t code, const char* msg) {
+    t_exr_message = msg && *msg ? msg : exr().exr_get_default_error_message(code);
+}
+
+// Throws Error(loc, what + the library's message) unless rv is success; either way the message
+// kept is used up, so that none is left for the next call on this thread.
+void check(exr_result_t rv, const SourceLoc& loc, const std::string& what) {
+    std::string detail;
+    detail.swap(t_exr_message);
+    if (rv == EXR_ERR_SUCCESS) return;
+    if (detail.empty()) detail = exr().exr_get_default_error_message(rv);
+    throw Error(loc, what + ": " + detail);
+}
+
+// A context that exr_finish closes, whatever happens in between.
+struct Context {
+    exr_context_t ctx = nullptr;
+    Context() = default;
+    Context(const Context&) = delete;
+    Context& operator=(const Context&) = delete;
+    ~Context() {
+        if (ctx) exr().exr_finish(&ctx);
+    }
+};
+
+// A file's bytes, read whole, that the library reads through read_fn.
+struct MemoryFile {
+    const std::string* bytes;
+};
+
+int64_t read_memory(exr_const_context_t, void* user, void* buffer, uint64_t size, uint64_t offset,
+                    exr_stream_error_func_ptr_t) {
+    const std::string& bytes = *static_cast<MemoryFile*>(user)->bytes;
+    if (offset >= bytes.size()) return 0;  // a short read: the library calls it truncated
+    uint64_t n = std::min<uint64_t>(size, bytes.size() - offset);
+    std::memcpy(buffer, bytes.data() + offset, n);
+    return int64_t(n);
+}
+
+int64_t memory_size(exr_const_context_t, void* user) {
+    return int64_t(static_cast<MemoryFile*>(user)->bytes->size());
+}
+
+// The library seeks back to fill in the chunk offset table: writes land at their offsets.
+int64_t write_memory(exr_const_context_t, void* user, const void* buffer, uint64_t size,
+                     uint64_t offset, exr_stream_error_func_ptr_t) {
+    std::string& bytes = *static_cast<std::string*>(user);
+    if (offset + size > bytes.size()) bytes.resize(offset + size);
+    std::memcpy(bytes.data() + offset, buffer, size);
+    return int64_t(size);
+}
 
 // The channel names of a layer, in the order of its interleaved values.
 std::vector<std::string> channel_names(const ExrLayer& layer) {
@@ -73,8 +155,221 @@ std::vector<std::string> channel_names(const ExrLayer& layer) {
 // Same limit as the renderer's: 2^28 pixels of three floats are 3 GiB.
 constexpr int64_t kMaxPixels = int64_t(1) << 28;
 
-// Reads the EXR file at path whole, opens it and calls body(file, window, width, height),
-// with the size checked; the library's exceptions become Errors naming the path.
+// Where a chunk's values go: for each of the file's channels (by name) the first value of
+// the image's row 0, column 0, and the strides in bytes; channels not wanted are skipped.
+struct Destination {
+    std::string name;
+    uint8_t* base;
+    int pixel_stride, line_stride;
+    exr_pixel_type_t type;
+};
+
+// An open EXR file read from memory: its first part, which must be flat (not deep).
+class ExrReader {
+public:
+    ExrReader(const std::string& path, const std::string& bytes)
+        : m_loc{path, 0, 0}, m_file{&bytes} {
+        const ExrApi& api = exr();
+        exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+        init.error_handler_fn = &keep_message;
+        init.user_data = &m_file;
+        init.read_fn = &read_memory;
+        init.size_fn = &memory_size;
+        // A damaged offset table is an error, not rebuilt from what the chunks say.
+        init.flags = EXR_CONTEXT_FLAG_DISABLE_CHUNK_RECONSTRUCTION;
+        t_exr_message.clear();
+        check(api.exr_start_read(&m_context.ctx, path.c_str(), &init), m_loc,
+              "not a valid EXR image");
+        check(api.exr_get_storage(m_context.ctx, 0, &m_storage), m_loc, "not a valid EXR image");
+        if (m_storage != EXR_STORAGE_SCANLINE && m_storage != EXR_STORAGE_TILED)
+            throw Error(m_loc, "EXR image is deep (several samples a pixel): not supported");
+        check(api.exr_get_data_window(m_context.ctx, 0, &m_window), m_loc,
+              "not a valid EXR image");
+        const int64_t w = int64_t(m_window.max.x) - m_window.min.x + 1;
+        const int64_t h = int64_t(m_window.max.y) - m_window.min.y + 1;
+        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
+            throw Error(m_loc, "EXR image of " + std::to_string(w) + " x " + std::to_string(h) +
+                                   " pixels is empty or too large (at most 2^28 pixels)");
+        m_width = int(w);
+        m_height = int(h);
+        check(api.exr_get_channels(m_context.ctx, 0, &m_channels), m_loc,
+              "not a valid EXR image");
+        exr_compression_t compression = EXR_COMPRESSION_NONE;
+        check(api.exr_get_compression(m_context.ctx, 0, &compression), m_loc,
+              "not a valid EXR image");
+        m_half_rgba = compression == EXR_COMPRESSION_B44 || compression == EXR_COMPRESSION_B44A ||
+                      compression == EXR_COMPRESSION_DWAA || compression == EXR_COMPRESSION_DWAB;
+    }
+
+    const SourceLoc& loc() const { return m_loc; }
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+
+    // The file's channel of that name, or null.
+    const exr_attr_chlist_entry_t* channel(const std::string& name) const {
+        for (int i = 0; i < m_channels->num_channels; ++i) {
+            const exr_attr_chlist_entry_t& c = m_channels->entries[i];
+            if (name == std::string(c.name.str, size_t(c.name.length))) return &c;
+        }
+        return nullptr;
+    }
+
+    std::string channel_list() const {
+        std::string listed;
+        for (int i = 0; i < m_channels->num_channels; ++i)
+            listed += std::string(listed.empty() ? "" : ", ") +
+                      std::string(m_channels->entries[i].name.str,
+                                  size_t(m_channels->entries[i].name.length));
+        return listed.empty() ? std::string("none") : listed;
+    }
+
+    std::map<std::string, std::string> string_attributes() const {
+        const ExrApi& api = exr();
+        std::map<std::string, std::string> out;
+        int32_t count = 0;
+        check(api.exr_get_attribute_count(m_context.ctx, 0, &count), m_loc, "not a valid EXR image");
+        for (int32_t i = 0; i < count; ++i) {
+            const exr_attribute_t* a = nullptr;
+            check(api.exr_get_attribute_by_index(m_context.ctx, 0, EXR_ATTR_LIST_FILE_ORDER, i, &a),
+                  m_loc, "not a valid EXR image");
+            if (a && a->type == EXR_ATTR_STRING && a->string)
+                out[a->name] = std::string(a->string->str ? a->string->str : "",
+                                           size_t(std::max(0, a->string->length)));
+        }
+        return out;
+    }
+
+    // Decodes every chunk of level 0 into the destinations, converted to their types.
+    void read(const std::vector<Destination>& to) const {
+        if (m_half_rgba && !to.empty()) return read_rgba(to);
+        const ExrApi& api = exr();
+        exr_decode_pipeline_t decoder{};  // EXR_DECODE_PIPELINE_INITIALIZER: all zero
+        bool started = false;
+        struct Cleanup {
+            exr_const_context_t ctx;
+            exr_decode_pipeline_t* decoder;
+            bool* started;
+            ~Cleanup() {
+                if (*started) exr().exr_decoding_destroy(ctx, decoder);
+            }
+        } cleanup{m_context.ctx, &decoder, &started};
+        // Decodes the chunk whose top-left pixel is (x, y) from the data window's corner; with
+        // nothing to decode, only checks that the chunk's bytes are in the file.
+        auto decode = [&](const exr_chunk_info_t& chunk, int x, int y) {
+            if (to.empty()) {
+                if (chunk.data_offset > m_file.bytes->size() ||
+                    chunk.packed_size > m_file.bytes->size() - chunk.data_offset)
+                    throw Error(m_loc, "EXR image is truncated (pixels are missing)");
+                return;
+            }
+            check(started ? api.exr_decoding_update(m_context.ctx, 0, &chunk, &decoder)
+                          : api.exr_decoding_initialize(m_context.ctx, 0, &chunk, &decoder),
+                  m_loc, "EXR image is damaged");
+            started = true;
+            for (int c = 0; c < decoder.channel_count; ++c) {
+                exr_coding_channel_info_t& ch = decoder.channels[c];
+                ch.decode_to_ptr = nullptr;
+                for (const Destination& d : to)
+                    if (d.name == ch.channel_name) {
+                        ch.decode_to_ptr = d.base + int64_t(y) * d.line_stride +
+                                           int64_t(x) * d.pixel_stride;
+                        ch.user_pixel_stride = d.pixel_stride;
+                        ch.user_line_stride = d.line_stride;
+                        ch.user_data_type = uint16_t(d.type);
+                        ch.user_bytes_per_element = d.type == EXR_PIXEL_HALF ? 2 : 4;
+                    }
+            }
+            check(api.exr_decoding_choose_default_routines(m_context.ctx, 0, &decoder), m_loc,
+                  "EXR image cannot be decoded");
+            check(api.exr_decoding_run(m_context.ctx, 0, &decoder), m_loc,
+                  "EXR image is damaged or truncated");
+        };
+        if (m_storage == EXR_STORAGE_SCANLINE) {
+            int32_t lines = 0;
+            check(api.exr_get_scanlines_per_chunk(m_context.ctx, 0, &lines), m_loc,
+                  "not a valid EXR image");
+            if (lines <= 0) throw Error(m_loc, "not a valid EXR image: no scanlines a chunk");
+            for (int y = 0; y < m_height;) {
+                exr_chunk_info_t chunk;
+                check(api.exr_read_scanline_chunk_info(m_context.ctx, 0, m_window.min.y + y,
+                                                       &chunk),
+                      m_loc, "EXR image is damaged or truncated");
+                // A chunk starts at a multiple of its lines from the window's top.
+                const int top = chunk.start_y - m_window.min.y;
+                if (top > y || chunk.height <= 0 || top + chunk.height <= y)
+                    throw Error(m_loc, "EXR image is damaged: scanline " + std::to_string(y) +
+                                           " is in no chunk");
+                decode(chunk, 0, top);
+                y = top + chunk.height;
+            }
+            return;
+        }
+        uint32_t tile_w = 0, tile_h = 0;
+        exr_tile_level_mode_t levels;
+        exr_tile_round_mode_t rounding;
+        check(api.exr_get_tile_descriptor(m_context.ctx, 0, &tile_w, &tile_h, &levels, &rounding),
+              m_loc, "not a valid EXR image");
+        if (tile_w == 0 || tile_h == 0) throw Error(m_loc, "not a valid EXR image: empty tiles");
+        const int tiles_x = int((uint32_t(m_width) + tile_w - 1) / tile_w);
+        const int tiles_y = int((uint32_t(m_height) + tile_h - 1) / tile_h);
+        for (int ty = 0; ty < tiles_y; ++ty)
+            for (int tx = 0; tx < tiles_x; ++tx) {
+                exr_chunk_info_t chunk;
+                check(api.exr_read_tile_chunk_info(m_context.ctx, 0, tx, ty, 0, 0, &chunk), m_loc,
+                      "EXR image is damaged or truncated");
+                const int x = tx * int(tile_w), y = ty * int(tile_h);
+                if (chunk.width <= 0 || chunk.height <= 0 || x + chunk.width > m_width ||
+                    y + chunk.height > m_height)
+                    throw Error(m_loc, "EXR image is damaged: a tile lies outside the image");
+                decode(chunk, x, y);
+            }
+    }
+
+private:
+    // A B44 or DWA file's R, G, B (or Y) through OpenEXR's RGBA interface, which reads them as
+    // half floats (a Y image gives its Y as R, G and B): exact for half channels, which these
+    // compressions are made for; 32-bit channels come back rounded to half.
+    void read_rgba(const std::vector<Destination>& to) const {
+        const ImfRgbaApi& api = imf_rgba();
+        std::vector<ImfRgba> pixels(size_t(m_width) * m_height);
+        ImfInputFile* in = api.ImfOpenInputFile(m_loc.file.c_str());
+        if (!in) throw Error(m_loc, std::string("not a valid EXR image: ") + api.ImfErrorMessage());
+        // Strides in pixels; the base is that of the data window's (0, 0).
+        ImfRgba* base = pixels.data() - m_window.min.x - int64_t(m_window.min.y) * m_width;
+        bool ok = api.ImfInputSetFrameBuffer(in, base, 1, size_t(m_width)) &&
+                  api.ImfInputReadPixels(in, m_window.min.y, m_window.max.y);
+        std::string message = ok ? "" : api.ImfErrorMessage();
+        api.ImfCloseInputFile(in);
+        if (!ok) throw Error(m_loc, "EXR image is damaged or truncated: " + message);
+        for (const Destination& d : to) {
+            const ImfHalf ImfRgba::*value = d.name == "R" || d.name == "Y" ? &ImfRgba::r
+                                          : d.name == "G"                  ? &ImfRgba::g
+                                          : d.name == "B"                  ? &ImfRgba::b
+                                                                           : nullptr;
+            if (!value || d.type != EXR_PIXEL_FLOAT)
+                throw Error(m_loc, "channel '" + d.name + "' of a B44- or DWA-compressed EXR "
+                                   "image cannot be read (only R, G, B and Y)");
+            const ImfRgba* p = pixels.data();
+            for (int y = 0; y < m_height; ++y)
+                for (int x = 0; x < m_width; ++x, ++p) {
+                    float v = api.ImfHalfToFloat(p->*value);
+                    std::memcpy(d.base + int64_t(y) * d.line_stride + int64_t(x) * d.pixel_stride,
+                                &v, sizeof v);
+                }
+        }
+    }
+
+    SourceLoc m_loc;
+    MemoryFile m_file;
+    Context m_context;
+    exr_storage_t m_storage = EXR_STORAGE_SCANLINE;
+    exr_attr_box2i_t m_window{};
+    int m_width = 0, m_height = 0;
+    const exr_attr_chlist_t* m_channels = nullptr;
+    bool m_half_rgba = false;  ///< B44, B44A, DWAA or DWAB: read_rgba reads the pixels.
+};
+
+// Reads the EXR file at path whole and calls body(reader); any failure names the path.
 template <typename Body>
 auto with_exr_file(const std::string& path, Body&& body) {
     SourceLoc loc{path, 0, 0};
@@ -82,23 +377,8 @@ auto with_exr_file(const std::string& path, Body&& body) {
     if (!in) throw Error(loc, "cannot open image");
     std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
     if (in.bad()) throw Error(loc, "read error");
-    try {
-        MemoryIStream stream(path, bytes);
-        Imf::InputFile file(stream);
-        const Imath::Box2i window = file.header().dataWindow();
-        const int64_t w = int64_t(window.max.x) - window.min.x + 1;
-        const int64_t h = int64_t(window.max.y) - window.min.y + 1;
-        if (w <= 0 || h <= 0 || w * h > kMaxPixels)
-            throw Error(loc, "EXR image of " + std::to_string(w) + " x " + std::to_string(h) +
-                                 " pixels is empty or too large (at most 2^28 pixels)");
-        return body(file, window, int(w), int(h));
-    } catch (const Error&) {
-        throw;
-    } catch (const std::bad_alloc&) {
-        throw;
-    } catch (const std::exception& e) {
-        throw Error(loc, std::string("not a valid EXR image: ") + e.what());
-    }
+    ExrReader reader(path, bytes);
+    return body(reader);
 }
 
 }  // namespace
@@ -111,12 +391,7 @@ void write_exr(const std::string& path, int width, int height, const std::vector
         throw Error(loc, "cannot write an EXR image of " + std::to_string(width) + " x " +
                              std::to_string(height) + " pixels");
     if (layers.empty()) throw Error(loc, "no layers to write to the EXR image");
-    Imf::Header header(width, height);
-    header.compression() = Imf::ZIP_COMPRESSION;
-    // The colour space of the values: linear Rec. 709 / sRGB primaries with a D65 white (the
-    // Chromaticities default), so that readers need not guess.
-    Imf::addChromaticities(header, Imf::Chromaticities());
-    Imf::FrameBuffer frame;
+    std::vector<Destination> from;  // the values of each channel, as the encoder reads them
     std::set<std::string> seen;
     const size_t pixel_count = size_t(width) * height;
     for (const ExrLayer& layer : layers) {
@@ -131,12 +406,11 @@ void write_exr(const std::string& path, int width, int height, const std::vector
                                  std::to_string(pixel_count * layer.channels));
         if (!seen.insert(layer.name).second) throw Error(loc, shown + " is given twice");
         std::vector<std::string> names = channel_names(layer);
-        const size_t x_stride = sizeof(float) * layer.channels;
+        const int x_stride = int(sizeof(float)) * layer.channels;
         for (size_t c = 0; c < names.size(); ++c) {
-            header.channels().insert(names[c], Imf::Channel(Imf::FLOAT));
-            // The library only reads through the slice; the cast is its API's.
-            char* base = reinterpret_cast<char*>(const_cast<float*>(layer.pixels.data() + c));
-            frame.insert(names[c], Imf::Slice(Imf::FLOAT, base, x_stride, x_stride * width));
+            // The library only reads through the pointer; the cast is its API's.
+            auto* base = reinterpret_cast<uint8_t*>(const_cast<float*>(layer.pixels.data() + c));
+            from.push_back({names[c], base, x_stride, x_stride * width, EXR_PIXEL_FLOAT});
         }
     }
     for (const ExrUintChannel& channel : uints) {
@@ -144,54 +418,138 @@ void write_exr(const std::string& path, int width, int height, const std::vector
             throw Error(loc, "channel '" + channel.name + "' has " +
                                  std::to_string(channel.values.size()) + " values, not " +
                                  std::to_string(pixel_count));
-        header.channels().insert(channel.name, Imf::Channel(Imf::UINT));
-        char* base = reinterpret_cast<char*>(const_cast<uint32_t*>(channel.values.data()));
-        frame.insert(channel.name, Imf::Slice(Imf::UINT, base, sizeof(uint32_t),
-                                              sizeof(uint32_t) * width));
+        if (!seen.insert(channel.name).second)
+            throw Error(loc, "channel '" + channel.name + "' is given twice");
+        auto* base = reinterpret_cast<uint8_t*>(const_cast<uint32_t*>(channel.values.data()));
+        from.push_back({channel.name, base, int(sizeof(uint32_t)),
+                        int(sizeof(uint32_t)) * width, EXR_PIXEL_UINT});
     }
-    for (const auto& [name, value] : attributes)
-        header.insert(name, Imf::StringAttribute(value));
-    MemoryOStream out(path);
-    try {
-        Imf::OutputFile file(out, header);
-        file.setFrameBuffer(frame);
-        file.writePixels(height);
-    } catch (const std::exception& e) {
-        throw Error(loc, std::string("cannot encode EXR image: ") + e.what());
+
+    const ExrApi& api = exr();
+    std::string bytes;
+    {
+        exr_context_initializer_t init = EXR_DEFAULT_CONTEXT_INITIALIZER;
+        init.error_handler_fn = &keep_message;
+        init.user_data = &bytes;
+        init.write_fn = &write_memory;
+        const std::string what = "cannot encode EXR image";
+        t_exr_message.clear();
+        Context context;
+        check(api.exr_start_write(&context.ctx, path.c_str(), EXR_WRITE_FILE_DIRECTLY, &init),
+              loc, what);
+        exr_context_t ctx = context.ctx;
+        int part = 0;
+        check(api.exr_add_part(ctx, nullptr, EXR_STORAGE_SCANLINE, &part), loc, what);
+        check(api.exr_initialize_required_attr_simple(ctx, part, width, height,
+                                                       EXR_COMPRESSION_ZIP),
+              loc, what);
+        for (const Destination& d : from)
+            check(api.exr_add_channel(ctx, part, d.name.c_str(), d.type, EXR_PERCEPTUALLY_LINEAR,
+                                      1, 1),
+                  loc, what + " (channel '" + d.name + "')");
+        // The colour space of the values: linear Rec. 709 / sRGB primaries with a D65 white,
+        // so that readers need not guess.
+        const exr_attr_chromaticities_t rec709{0.64f, 0.33f, 0.30f, 0.60f,
+                                               0.15f, 0.06f, 0.3127f, 0.3290f};
+        check(api.exr_attr_set_chromaticities(ctx, part, "chromaticities", &rec709), loc, what);
+        for (const auto& [name, value] : attributes)
+            check(api.exr_attr_set_string(ctx, part, name.c_str(), value.c_str()), loc,
+                  what + " (attribute '" + name + "')");
+        check(api.exr_write_header(ctx), loc, what);
+        int32_t lines = 0;
+        check(api.exr_get_scanlines_per_chunk(ctx, part, &lines), loc, what);
+        if (lines <= 0) throw Error(loc, what + ": no scanlines a chunk");
+        const int chunks = (height + lines - 1) / lines;
+        std::vector<exr_chunk_info_t> chunk(static_cast<size_t>(chunks));
+        for (int k = 0; k < chunks; ++k)
+            check(api.exr_write_scanline_chunk_info(ctx, part, k * lines, &chunk[size_t(k)]), loc,
+                  what);
+        // The chunks are compressed on all cores (zlib is most of the time: 0.2 s for a
+        // 1024 x 1024 image on one), each thread with its own pipeline, into buffers of their own
+        // rather than written; then they are written in order.
+        std::vector<std::string> packed(static_cast<size_t>(chunks));
+        const int threads = std::max(1, std::min(chunks, hardware_threads()));
+        struct Pipeline {
+            exr_encode_pipeline_t encoder{};  // EXR_ENCODE_PIPELINE_INITIALIZER: all zero
+            bool started = false;
+            exr_const_context_t ctx = nullptr;
+            Pipeline() = default;
+            Pipeline(const Pipeline&) = delete;
+            Pipeline& operator=(const Pipeline&) = delete;
+            ~Pipeline() {
+                if (started) exr().exr_encoding_destroy(ctx, &encoder);
+            }
+        };
+        std::vector<Pipeline> pipelines(static_cast<size_t>(threads));
+        parallel_for(chunks, threads, [&](int k, int thread) {
+            Pipeline& p = pipelines[size_t(thread)];
+            const exr_chunk_info_t& info = chunk[size_t(k)];
+            check(p.started ? api.exr_encoding_update(ctx, part, &info, &p.encoder)
+                            : api.exr_encoding_initialize(ctx, part, &info, &p.encoder),
+                  loc, what);
+            p.started = true;
+            p.ctx = ctx;
+            const int y = k * lines;
+            for (int c = 0; c < p.encoder.channel_count; ++c) {
+                exr_coding_channel_info_t& ch = p.encoder.channels[c];
+                for (const Destination& d : from)
+                    if (d.name == ch.channel_name) {
+                        ch.encode_from_ptr = d.base + int64_t(y) * d.line_stride;
+                        ch.user_pixel_stride = d.pixel_stride;
+                        ch.user_line_stride = d.line_stride;
+                        ch.user_data_type = uint16_t(d.type);
+                        ch.user_bytes_per_element = 4;
+                    }
+            }
+            check(api.exr_encoding_choose_default_routines(ctx, part, &p.encoder), loc, what);
+            // Kept, not written: the chunks are written in order below.
+            p.encoder.yield_until_ready_fn = nullptr;
+            p.encoder.encoding_user_data = &packed[size_t(k)];
+            p.encoder.write_fn = [](exr_encode_pipeline_t* e) -> exr_result_t {
+                static_cast<std::string*>(e->encoding_user_data)
+                    ->assign(static_cast<const char*>(e->compressed_buffer), e->compressed_bytes);
+                return EXR_ERR_SUCCESS;
+            };
+            check(api.exr_encoding_run(ctx, part, &p.encoder), loc, what);
+        });
+        pipelines.clear();
+        for (int k = 0; k < chunks; ++k)
+            check(api.exr_write_scanline_chunk(ctx, part, k * lines, packed[size_t(k)].data(),
+                                               packed[size_t(k)].size()),
+                  loc, what);
+        // Finishing writes the chunk offset table into the bytes.
+        exr_result_t finished = api.exr_finish(&context.ctx);
+        context.ctx = nullptr;
+        check(finished, loc, what);
     }
-    write_file_atomically(path, out.bytes());
+    write_file_atomically(path, bytes);
 }
 
 Film read_exr(const std::string& path) {
-    SourceLoc loc{path, 0, 0};
-    return with_exr_file(path, [&](Imf::InputFile& file, const Imath::Box2i& window, int w, int h) {
-        const Imf::ChannelList& channels = file.header().channels();
+    return with_exr_file(path, [&](const ExrReader& file) {
+        const SourceLoc& loc = file.loc();
         std::vector<std::string> wanted;
-        if (channels.findChannel("R") && channels.findChannel("G") && channels.findChannel("B")) {
+        if (file.channel("R") && file.channel("G") && file.channel("B")) {
             wanted = {"R", "G", "B"};
-        } else if (channels.findChannel("Y")) {
-            wanted = {"Y", "Y", "Y"};
+        } else if (file.channel("Y")) {
+            wanted = {"Y"};
         } else {
-            std::string listed;
-            for (auto it = channels.begin(); it != channels.end(); ++it)
-                listed += std::string(listed.empty() ? "" : ", ") + it.name();
             throw Error(loc, "EXR image has neither R, G, B nor Y channels (it has: " +
-                                 (listed.empty() ? std::string("none") : listed) + ")");
+                                 file.channel_list() + ")");
         }
         for (const std::string& name : wanted)
-            if (channels.findChannel(name)->xSampling != 1 ||
-                channels.findChannel(name)->ySampling != 1)
+            if (file.channel(name)->x_sampling != 1 || file.channel(name)->y_sampling != 1)
                 throw Error(loc, "EXR channel " + name + " is subsampled (not supported)");
-        if (!file.isComplete()) throw Error(loc, "EXR image is truncated (pixels are missing)");
         // Read interleaved (grey: one value per pixel), then copy into the film.
-        const int stride = wanted[0] == "Y" ? 1 : 3;
+        const int w = file.width(), h = file.height();
+        const int stride = int(wanted.size());
         std::vector<float> values(size_t(w) * h * stride);
-        Imf::FrameBuffer frame;
+        std::vector<Destination> to;
         for (int c = 0; c < stride; ++c)
-            frame.insert(wanted[c], Imf::Slice::Make(Imf::FLOAT, values.data() + c, window,
-                                                     sizeof(float) * stride));
-        file.setFrameBuffer(frame);
-        file.readPixels(window.min.y, window.max.y);
+            to.push_back({wanted[c], reinterpret_cast<uint8_t*>(values.data() + c),
+                          int(sizeof(float)) * stride, int(sizeof(float)) * stride * w,
+                          EXR_PIXEL_FLOAT});
+        file.read(to);
         Film film(w, h);
         const float* v = values.data();
         for (int y = 0; y < film.height(); ++y)
@@ -202,27 +560,23 @@ Film read_exr(const std::string& path) {
 }
 
 ExrData read_exr_data(const std::string& path, const std::vector<std::string>& uint_channels) {
-    SourceLoc loc{path, 0, 0};
-    return with_exr_file(path, [&](Imf::InputFile& file, const Imath::Box2i& window, int w, int h) {
+    return with_exr_file(path, [&](const ExrReader& file) {
         ExrData data;
-        data.width = w;
-        data.height = h;
-        for (auto it = file.header().begin(); it != file.header().end(); ++it)
-            if (const auto* a = dynamic_cast<const Imf::StringAttribute*>(&it.attribute()))
-                data.attributes[it.name()] = a->value();
-        if (!file.isComplete()) throw Error(loc, "EXR image is truncated (pixels are missing)");
-        if (uint_channels.empty()) return data;  // the header only
-        Imf::FrameBuffer frame;
+        data.width = file.width();
+        data.height = file.height();
+        data.attributes = file.string_attributes();
+        std::vector<Destination> to;
         for (const std::string& name : uint_channels) {
-            const Imf::Channel* c = file.header().channels().findChannel(name);
-            if (!c || c->type != Imf::UINT)
-                throw Error(loc, "EXR file has no UINT channel '" + name + "'");
+            const exr_attr_chlist_entry_t* c = file.channel(name);
+            if (!c || c->pixel_type != EXR_PIXEL_UINT || c->x_sampling != 1 ||
+                c->y_sampling != 1)
+                throw Error(file.loc(), "EXR file has no UINT channel '" + name + "'");
             auto& values = data.uints[name];
-            values.resize(size_t(w) * h);
-            frame.insert(name, Imf::Slice::Make(Imf::UINT, values.data(), window, sizeof(uint32_t)));
+            values.resize(size_t(data.width) * data.height);
+            to.push_back({name, reinterpret_cast<uint8_t*>(values.data()), int(sizeof(uint32_t)),
+                          int(sizeof(uint32_t)) * data.width, EXR_PIXEL_UINT});
         }
-        file.setFrameBuffer(frame);
-        file.readPixels(window.min.y, window.max.y);
+        file.read(to);  // with no channel asked for, checks that every chunk is in the file
         return data;
     });
 }

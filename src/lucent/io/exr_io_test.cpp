@@ -7,6 +7,10 @@
 #include <OpenEXR/ImfFrameBuffer.h>
 #include <OpenEXR/ImfHeader.h>
 #include <OpenEXR/ImfInputFile.h>
+#include <OpenEXR/ImfOutputFile.h>
+#include <OpenEXR/ImfStandardAttributes.h>
+#include <OpenEXR/ImfStringAttribute.h>
+#include <OpenEXR/ImfTiledOutputFile.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -187,6 +191,145 @@ TEST(ExrIo, MissingForeignAndTruncatedFilesAreErrorsNamingThem) {
         EXPECT_EQ(cut_error.loc().file, cut) << keep;
         EXPECT_TRUE(contains(cut_error.what(), "cut.exr")) << cut_error.what();
     }
+}
+
+// Lucent reads EXR through OpenEXR's C library (Core), and B44 and DWA files through the C++
+// library's RGBA interface; the tests check both against the C++ library's own reading (an implementation
+// apart from Core in OpenEXR 3.1) of files that the C++ library writes.
+
+// Writes channels (names, all of one type) of a w x h image whose data window starts at
+// (x0, y0), scanline or in tiles of 16 x 8, with the C++ library; values[c] is channel c.
+void write_with_imf(const std::string& path, const std::vector<std::string>& names,
+                    Imf::PixelType type, Imf::Compression compression, bool tiled, int x0, int y0,
+                    int w, int h, const std::vector<std::vector<float>>& values) {
+    Imath::Box2i window(Imath::V2i(x0, y0), Imath::V2i(x0 + w - 1, y0 + h - 1));
+    Imf::Header header(window, window);
+    header.compression() = compression;
+    if (tiled) header.setTileDescription(Imf::TileDescription(16, 8, Imf::ONE_LEVEL));
+    std::vector<std::vector<half>> halves(names.size());
+    Imf::FrameBuffer frame;
+    for (size_t c = 0; c < names.size(); ++c) {
+        header.channels().insert(names[c], Imf::Channel(type));
+        char* base;
+        size_t size = type == Imf::HALF ? sizeof(half) : sizeof(float);
+        if (type == Imf::HALF) {
+            halves[c].assign(values[c].begin(), values[c].end());
+            base = reinterpret_cast<char*>(halves[c].data());
+        } else {
+            base = reinterpret_cast<char*>(const_cast<float*>(values[c].data()));
+        }
+        base -= (x0 + int64_t(y0) * w) * int64_t(size);  // the slice's origin is pixel (0, 0)
+        frame.insert(names[c], Imf::Slice(type, base, size, size * w));
+    }
+    if (tiled) {
+        Imf::TiledOutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writeTiles(0, file.numXTiles() - 1, 0, file.numYTiles() - 1);
+    } else {
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(h);
+    }
+}
+
+// A channel as the C++ library reads it, as floats, row 0 at the data window's top.
+std::vector<float> read_with_imf(const std::string& path, const std::string& name) {
+    Imf::InputFile file(path.c_str());
+    const Imath::Box2i window = file.header().dataWindow();
+    const int w = window.max.x - window.min.x + 1, h = window.max.y - window.min.y + 1;
+    std::vector<float> values(size_t(w) * h);
+    Imf::FrameBuffer frame;
+    frame.insert(name, Imf::Slice::Make(Imf::FLOAT, values.data(), window));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    return values;
+}
+
+TEST(ExrIo, ReadsWhatOpenExrWritesInEveryCompressionAsOpenExrReadsIt) {
+    fs::path dir = fresh_dir("compressions");
+    const int w = 37, h = 21;  // not a multiple of any chunk's lines or of the tiles
+    std::vector<std::vector<float>> rgb(3);
+    for (int c = 0; c < 3; ++c)
+        for (int i = 0; i < w * h; ++i)
+            rgb[c].push_back(kAwkward[(i + c) % std::size(kAwkward)] * 1e-3f +
+                             std::sin(0.11f * i + c) * 50.0f);
+    int files = 0;
+    for (int compression = Imf::NO_COMPRESSION; compression < Imf::NUM_COMPRESSION_METHODS;
+         ++compression)
+        for (Imf::PixelType type : {Imf::HALF, Imf::FLOAT})
+            for (bool tiled : {false, true})
+                for (bool grey : {false, true}) {
+                    const bool half_rgba = compression == Imf::B44_COMPRESSION ||
+                                           compression == Imf::B44A_COMPRESSION ||
+                                           compression == Imf::DWAA_COMPRESSION ||
+                                           compression == Imf::DWAB_COMPRESSION;
+                    std::string what = "compression " + std::to_string(compression) +
+                                       (type == Imf::HALF ? " half" : " float") +
+                                       (tiled ? " tiled" : " scanline") + (grey ? " Y" : " RGB");
+                    std::string path = (dir / ("image-" + std::to_string(files++) + ".exr")).string();
+                    std::vector<std::string> names =
+                        grey ? std::vector<std::string>{"Y"} : std::vector<std::string>{"B", "G", "R"};
+                    std::vector<std::vector<float>> values =
+                        grey ? std::vector<std::vector<float>>{rgb[0]}
+                             : std::vector<std::vector<float>>{rgb[2], rgb[1], rgb[0]};
+                    write_with_imf(path, names, type, Imf::Compression(compression), tiled, 3,
+                                   -2, w, h, values);
+                    Film film = read_exr(path);
+                    ASSERT_EQ(film.width(), w) << what;
+                    ASSERT_EQ(film.height(), h) << what;
+                    std::vector<float> expected[3];
+                    for (int c = 0; c < 3; ++c) {
+                        expected[c] = read_with_imf(path, grey ? "Y" : std::string(1, "RGB"[c]));
+                        // Through the RGBA interface (B44, DWA) 32-bit values come as half.
+                        if (half_rgba && type == Imf::FLOAT)
+                            for (float& v : expected[c]) v = float(half(v));
+                    }
+                    int wrong = 0;
+                    for (int y = 0; y < h; ++y)
+                        for (int x = 0; x < w; ++x) {
+                            const Color& got = film.at(x, y);
+                            const size_t i = size_t(y) * w + x;
+                            wrong += !same_bits(got.r, expected[0][i]) ||
+                                     !same_bits(got.g, expected[1][i]) ||
+                                     !same_bits(got.b, expected[2][i]);
+                        }
+                    EXPECT_EQ(wrong, 0) << what;
+                }
+}
+
+TEST(ExrIo, OpenExrReadsTheAttributesAndUintChannelsWritten) {
+    fs::path dir = fresh_dir("attributes");
+    const int w = 3, h = 20;  // more lines than one ZIP chunk's 16
+    ExrUintChannel counts{"lucent.count", {}};
+    for (int i = 0; i < w * h; ++i) counts.values.push_back(0xFFFFFFF0u + uint32_t(i) * 977u);
+    ExrLayer grey{"", 1, std::vector<float>(w * h, 0.25f)};
+    std::string path = (dir / "data.exr").string();
+    write_exr(path, w, h, {grey}, {counts},
+              {{"lucent.scene", "cornell.yaml"}, {"lucent.note", std::string("a\0b", 3)}});
+
+    Imf::InputFile file(path.c_str());
+    EXPECT_EQ(file.header().compression(), Imf::ZIP_COMPRESSION);
+    EXPECT_TRUE(Imf::hasChromaticities(file.header()));
+    const auto* scene = file.header().findTypedAttribute<Imf::StringAttribute>("lucent.scene");
+    ASSERT_NE(scene, nullptr);
+    EXPECT_EQ(scene->value(), "cornell.yaml");
+    const Imf::Channel* channel = file.header().channels().findChannel("lucent.count");
+    ASSERT_NE(channel, nullptr);
+    EXPECT_EQ(channel->type, Imf::UINT);
+    std::vector<uint32_t> values(size_t(w) * h);
+    Imf::FrameBuffer frame;
+    const Imath::Box2i window = file.header().dataWindow();
+    frame.insert("lucent.count", Imf::Slice::Make(Imf::UINT, values.data(), window));
+    file.setFrameBuffer(frame);
+    file.readPixels(window.min.y, window.max.y);
+    EXPECT_EQ(values, counts.values);
+    EXPECT_EQ(read_with_imf(path, "Y"), grey.pixels);
+
+    ExrData data = read_exr_data(path, {"lucent.count"});
+    EXPECT_EQ(data.uints["lucent.count"], counts.values);
+    EXPECT_EQ(data.attributes["lucent.scene"], "cornell.yaml");
+    EXPECT_EQ(data.width, w);
+    EXPECT_EQ(data.height, h);
 }
 
 TEST(ExrIo, BadLayersAreRefusedAndNothingIsWritten) {

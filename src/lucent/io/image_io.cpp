@@ -393,7 +393,9 @@ void write_image(const Film& film, const std::string& path, float exposure,
         beauty.pixels.reserve(film.pixels().size() * 3);
         for (const Color& c : film.pixels())
             beauty.pixels.insert(beauty.pixels.end(), {c.r * scale, c.g * scale, c.b * scale});
-        write_exr(path, film.width(), film.height(), {beauty});
+        std::vector<ExrLayer> layers;  // moved in: a braced list would copy the 12 bytes a pixel
+        layers.push_back(std::move(beauty));
+        write_exr(path, film.width(), film.height(), layers);
         return;
     }
     std::vector<unsigned char> bytes = encode(film, format, std::exp2(exposure), encoding);
