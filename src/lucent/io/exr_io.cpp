@@ -243,86 +243,107 @@ public:
     void read(const std::vector<Destination>& to) const {
         if (m_half_rgba && !to.empty()) return read_rgba(to);
         const ExrApi& api = exr();
-        exr_decode_pipeline_t decoder{};  // EXR_DECODE_PIPELINE_INITIALIZER: all zero
-        bool started = false;
-        struct Cleanup {
-            exr_const_context_t ctx;
-            exr_decode_pipeline_t* decoder;
-            bool* started;
-            ~Cleanup() {
-                if (*started) exr().exr_decoding_destroy(ctx, decoder);
-            }
-        } cleanup{m_context.ctx, &decoder, &started};
-        // Decodes the chunk whose top-left pixel is (x, y) from the data window's corner; with
-        // nothing to decode, only checks that the chunk's bytes are in the file.
-        auto decode = [&](const exr_chunk_info_t& chunk, int x, int y) {
-            if (to.empty()) {
-                if (chunk.data_offset > m_file.bytes->size() ||
-                    chunk.packed_size > m_file.bytes->size() - chunk.data_offset)
-                    throw Error(m_loc, "EXR image is truncated (pixels are missing)");
-                return;
-            }
-            check(started ? api.exr_decoding_update(m_context.ctx, 0, &chunk, &decoder)
-                          : api.exr_decoding_initialize(m_context.ctx, 0, &chunk, &decoder),
-                  m_loc, "EXR image is damaged");
-            started = true;
-            for (int c = 0; c < decoder.channel_count; ++c) {
-                exr_coding_channel_info_t& ch = decoder.channels[c];
-                ch.decode_to_ptr = nullptr;
-                for (const Destination& d : to)
-                    if (d.name == ch.channel_name) {
-                        ch.decode_to_ptr = d.base + int64_t(y) * d.line_stride +
-                                           int64_t(x) * d.pixel_stride;
-                        ch.user_pixel_stride = d.pixel_stride;
-                        ch.user_line_stride = d.line_stride;
-                        ch.user_data_type = uint16_t(d.type);
-                        ch.user_bytes_per_element = d.type == EXR_PIXEL_HALF ? 2 : 4;
-                    }
-            }
-            check(api.exr_decoding_choose_default_routines(m_context.ctx, 0, &decoder), m_loc,
-                  "EXR image cannot be decoded");
-            check(api.exr_decoding_run(m_context.ctx, 0, &decoder), m_loc,
-                  "EXR image is damaged or truncated");
+        // The chunks, each with its top-left pixel from the data window's corner.
+        struct Piece {
+            exr_chunk_info_t chunk;
+            int x, y;
         };
+        std::vector<Piece> pieces;
         if (m_storage == EXR_STORAGE_SCANLINE) {
             int32_t lines = 0;
             check(api.exr_get_scanlines_per_chunk(m_context.ctx, 0, &lines), m_loc,
                   "not a valid EXR image");
             if (lines <= 0) throw Error(m_loc, "not a valid EXR image: no scanlines a chunk");
             for (int y = 0; y < m_height;) {
-                exr_chunk_info_t chunk;
+                Piece piece{};
                 check(api.exr_read_scanline_chunk_info(m_context.ctx, 0, m_window.min.y + y,
-                                                       &chunk),
+                                                       &piece.chunk),
                       m_loc, "EXR image is damaged or truncated");
                 // A chunk starts at a multiple of its lines from the window's top.
-                const int top = chunk.start_y - m_window.min.y;
-                if (top > y || chunk.height <= 0 || top + chunk.height <= y)
+                const int top = piece.chunk.start_y - m_window.min.y;
+                if (top > y || piece.chunk.height <= 0 || top + piece.chunk.height <= y)
                     throw Error(m_loc, "EXR image is damaged: scanline " + std::to_string(y) +
                                            " is in no chunk");
-                decode(chunk, 0, top);
-                y = top + chunk.height;
+                piece.y = top;
+                pieces.push_back(piece);
+                y = top + piece.chunk.height;
             }
+        } else {
+            uint32_t tile_w = 0, tile_h = 0;
+            exr_tile_level_mode_t levels;
+            exr_tile_round_mode_t rounding;
+            check(api.exr_get_tile_descriptor(m_context.ctx, 0, &tile_w, &tile_h, &levels,
+                                              &rounding),
+                  m_loc, "not a valid EXR image");
+            if (tile_w == 0 || tile_h == 0)
+                throw Error(m_loc, "not a valid EXR image: empty tiles");
+            const int tiles_x = int((uint32_t(m_width) + tile_w - 1) / tile_w);
+            const int tiles_y = int((uint32_t(m_height) + tile_h - 1) / tile_h);
+            for (int ty = 0; ty < tiles_y; ++ty)
+                for (int tx = 0; tx < tiles_x; ++tx) {
+                    Piece piece{};
+                    check(api.exr_read_tile_chunk_info(m_context.ctx, 0, tx, ty, 0, 0,
+                                                       &piece.chunk),
+                          m_loc, "EXR image is damaged or truncated");
+                    piece.x = tx * int(tile_w);
+                    piece.y = ty * int(tile_h);
+                    if (piece.chunk.width <= 0 || piece.chunk.height <= 0 ||
+                        piece.x + piece.chunk.width > m_width ||
+                        piece.y + piece.chunk.height > m_height)
+                        throw Error(m_loc, "EXR image is damaged: a tile lies outside the image");
+                    pieces.push_back(piece);
+                }
+        }
+        if (to.empty()) {  // nothing to decode: only check that the chunks' bytes are in the file
+            for (const Piece& piece : pieces)
+                if (piece.chunk.data_offset > m_file.bytes->size() ||
+                    piece.chunk.packed_size > m_file.bytes->size() - piece.chunk.data_offset)
+                    throw Error(m_loc, "EXR image is truncated (pixels are missing)");
             return;
         }
-        uint32_t tile_w = 0, tile_h = 0;
-        exr_tile_level_mode_t levels;
-        exr_tile_round_mode_t rounding;
-        check(api.exr_get_tile_descriptor(m_context.ctx, 0, &tile_w, &tile_h, &levels, &rounding),
-              m_loc, "not a valid EXR image");
-        if (tile_w == 0 || tile_h == 0) throw Error(m_loc, "not a valid EXR image: empty tiles");
-        const int tiles_x = int((uint32_t(m_width) + tile_w - 1) / tile_w);
-        const int tiles_y = int((uint32_t(m_height) + tile_h - 1) / tile_h);
-        for (int ty = 0; ty < tiles_y; ++ty)
-            for (int tx = 0; tx < tiles_x; ++tx) {
-                exr_chunk_info_t chunk;
-                check(api.exr_read_tile_chunk_info(m_context.ctx, 0, tx, ty, 0, 0, &chunk), m_loc,
-                      "EXR image is damaged or truncated");
-                const int x = tx * int(tile_w), y = ty * int(tile_h);
-                if (chunk.width <= 0 || chunk.height <= 0 || x + chunk.width > m_width ||
-                    y + chunk.height > m_height)
-                    throw Error(m_loc, "EXR image is damaged: a tile lies outside the image");
-                decode(chunk, x, y);
+        // Decoded on all cores, each thread with a pipeline of its own (the library lets
+        // pipelines share a context; read_memory only reads).
+        struct Pipeline {
+            exr_decode_pipeline_t decoder{};  // EXR_DECODE_PIPELINE_INITIALIZER: all zero
+            bool started = false;
+            exr_const_context_t ctx = nullptr;
+            Pipeline() = default;
+            Pipeline(const Pipeline&) = delete;
+            Pipeline& operator=(const Pipeline&) = delete;
+            ~Pipeline() {
+                if (started) exr().exr_decoding_destroy(ctx, &decoder);
             }
+        };
+        const int count = int(pieces.size());
+        const int threads = std::max(1, std::min(count, hardware_threads()));
+        std::vector<Pipeline> pipelines(static_cast<size_t>(threads));
+        parallel_for(count, threads, [&](int k, int thread) {
+            Pipeline& p = pipelines[size_t(thread)];
+            const Piece& piece = pieces[size_t(k)];
+            check(p.started
+                      ? api.exr_decoding_update(m_context.ctx, 0, &piece.chunk, &p.decoder)
+                      : api.exr_decoding_initialize(m_context.ctx, 0, &piece.chunk, &p.decoder),
+                  m_loc, "EXR image is damaged");
+            p.started = true;
+            p.ctx = m_context.ctx;
+            for (int c = 0; c < p.decoder.channel_count; ++c) {
+                exr_coding_channel_info_t& ch = p.decoder.channels[c];
+                ch.decode_to_ptr = nullptr;
+                for (const Destination& d : to)
+                    if (d.name == ch.channel_name) {
+                        ch.decode_to_ptr = d.base + int64_t(piece.y) * d.line_stride +
+                                           int64_t(piece.x) * d.pixel_stride;
+                        ch.user_pixel_stride = d.pixel_stride;
+                        ch.user_line_stride = d.line_stride;
+                        ch.user_data_type = uint16_t(d.type);
+                        ch.user_bytes_per_element = d.type == EXR_PIXEL_HALF ? 2 : 4;
+                    }
+            }
+            check(api.exr_decoding_choose_default_routines(m_context.ctx, 0, &p.decoder), m_loc,
+                  "EXR image cannot be decoded");
+            check(api.exr_decoding_run(m_context.ctx, 0, &p.decoder), m_loc,
+                  "EXR image is damaged or truncated");
+        });
     }
 
 private:
