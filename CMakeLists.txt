@@ -392,7 +392,7 @@ if(LUCENT_BUILD_TESTS)
 endif()
 
 if(LUCENT_FUZZ)
-    foreach(reader nff yaml obj ply)
+    foreach(reader nff yaml obj ply exr)
         add_executable(${reader}_fuzz fuzz/${reader}_fuzz.cpp)
         target_link_libraries(${reader}_fuzz PRIVATE lucent_core)
         target_link_options(${reader}_fuzz PRIVATE -fsanitize=fuzzer)

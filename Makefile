@@ -65,7 +65,7 @@ fuzz:
 	./scripts/install-deps.sh --fuzz
 	CC=clang CXX=clang++ cmake -S . -B $(BUILD)-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 		-DLUCENT_FUZZ=ON -DLUCENT_BUILD_TESTS=OFF -DLUCENT_WITH_EMBREE=OFF -DLUCENT_NATIVE=OFF
-	cmake --build $(BUILD)-fuzz -j $(JOBS) --target nff_fuzz yaml_fuzz obj_fuzz ply_fuzz
+	cmake --build $(BUILD)-fuzz -j $(JOBS) --target nff_fuzz yaml_fuzz obj_fuzz ply_fuzz exr_fuzz
 
 clean:
 	rm -rf $(BUILD) $(BUILD)-asan $(BUILD)-fuzz

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "lucent/core/error.h"
+#include "lucent/io/exr_io.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/mesh_reader.h"
 #include "lucent/io/nff_reader.h"
@@ -58,6 +59,11 @@ TEST(FuzzCorpus, ObjInputsAreReadOrRefused) {
 
 TEST(FuzzCorpus, PlyInputsAreReadOrRefused) {
     EXPECT_GT(read_all("ply", [](const std::string& f) { read_any_mesh(f); }), 0u);
+}
+
+TEST(FuzzCorpus, ExrInputsAreReadOrRefused) {
+    EXPECT_GT(read_all("exr", [](const std::string& f) { read_exr(f); }), 0u);
+    EXPECT_GT(read_all("exr", [](const std::string& f) { read_exr_data(f, {"C"}); }), 0u);
 }
 
 }  // namespace

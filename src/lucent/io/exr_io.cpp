@@ -14,8 +14,10 @@
 #include <set>
 
 #include "lucent/core/error.h"
+#include "lucent/core/memory_budget.h"
 #include "lucent/core/parallel.h"
 #include "lucent/core/shared_library.h"
+#include "lucent/core/zeroed_allocator.h"
 #include "lucent/io/file_io.h"
 
 namespace lucent {
@@ -199,6 +201,7 @@ public:
               "not a valid EXR image");
         m_half_rgba = compression == EXR_COMPRESSION_B44 || compression == EXR_COMPRESSION_B44A ||
                       compression == EXR_COMPRESSION_DWAA || compression == EXR_COMPRESSION_DWAB;
+        collect_chunks();
     }
 
     const SourceLoc& loc() const { return m_loc; }
@@ -241,66 +244,10 @@ public:
 
     // Decodes every chunk of level 0 into the destinations, converted to their types.
     void read(const std::vector<Destination>& to) const {
-        if (m_half_rgba && !to.empty()) return read_rgba(to);
+        if (to.empty()) return;
+        if (m_half_rgba) return read_rgba(to);
         const ExrApi& api = exr();
-        // The chunks, each with its top-left pixel from the data window's corner.
-        struct Piece {
-            exr_chunk_info_t chunk;
-            int x, y;
-        };
-        std::vector<Piece> pieces;
-        if (m_storage == EXR_STORAGE_SCANLINE) {
-            int32_t lines = 0;
-            check(api.exr_get_scanlines_per_chunk(m_context.ctx, 0, &lines), m_loc,
-                  "not a valid EXR image");
-            if (lines <= 0) throw Error(m_loc, "not a valid EXR image: no scanlines a chunk");
-            for (int y = 0; y < m_height;) {
-                Piece piece{};
-                check(api.exr_read_scanline_chunk_info(m_context.ctx, 0, m_window.min.y + y,
-                                                       &piece.chunk),
-                      m_loc, "EXR image is damaged or truncated");
-                // A chunk starts at a multiple of its lines from the window's top.
-                const int top = piece.chunk.start_y - m_window.min.y;
-                if (top > y || piece.chunk.height <= 0 || top + piece.chunk.height <= y)
-                    throw Error(m_loc, "EXR image is damaged: scanline " + std::to_string(y) +
-                                           " is in no chunk");
-                piece.y = top;
-                pieces.push_back(piece);
-                y = top + piece.chunk.height;
-            }
-        } else {
-            uint32_t tile_w = 0, tile_h = 0;
-            exr_tile_level_mode_t levels;
-            exr_tile_round_mode_t rounding;
-            check(api.exr_get_tile_descriptor(m_context.ctx, 0, &tile_w, &tile_h, &levels,
-                                              &rounding),
-                  m_loc, "not a valid EXR image");
-            if (tile_w == 0 || tile_h == 0)
-                throw Error(m_loc, "not a valid EXR image: empty tiles");
-            const int tiles_x = int((uint32_t(m_width) + tile_w - 1) / tile_w);
-            const int tiles_y = int((uint32_t(m_height) + tile_h - 1) / tile_h);
-            for (int ty = 0; ty < tiles_y; ++ty)
-                for (int tx = 0; tx < tiles_x; ++tx) {
-                    Piece piece{};
-                    check(api.exr_read_tile_chunk_info(m_context.ctx, 0, tx, ty, 0, 0,
-                                                       &piece.chunk),
-                          m_loc, "EXR image is damaged or truncated");
-                    piece.x = tx * int(tile_w);
-                    piece.y = ty * int(tile_h);
-                    if (piece.chunk.width <= 0 || piece.chunk.height <= 0 ||
-                        piece.x + piece.chunk.width > m_width ||
-                        piece.y + piece.chunk.height > m_height)
-                        throw Error(m_loc, "EXR image is damaged: a tile lies outside the image");
-                    pieces.push_back(piece);
-                }
-        }
-        if (to.empty()) {  // nothing to decode: only check that the chunks' bytes are in the file
-            for (const Piece& piece : pieces)
-                if (piece.chunk.data_offset > m_file.bytes->size() ||
-                    piece.chunk.packed_size > m_file.bytes->size() - piece.chunk.data_offset)
-                    throw Error(m_loc, "EXR image is truncated (pixels are missing)");
-            return;
-        }
+        const std::vector<Piece>& pieces = m_pieces;
         // Decoded on all cores, each thread with a pipeline of its own (the library lets
         // pipelines share a context; read_memory only reads).
         struct Pipeline {
@@ -347,12 +294,67 @@ public:
     }
 
 private:
+    // The chunks of level 0, each with its top-left pixel, checked to lie in the file before
+    // any pixel is allocated: a few bytes may not claim a huge image.
+    void collect_chunks() {
+        const ExrApi& api = exr();
+        if (m_storage == EXR_STORAGE_SCANLINE) {
+            int32_t lines = 0;
+            check(api.exr_get_scanlines_per_chunk(m_context.ctx, 0, &lines), m_loc,
+                  "not a valid EXR image");
+            if (lines <= 0) throw Error(m_loc, "not a valid EXR image: no scanlines a chunk");
+            for (int y = 0; y < m_height;) {
+                Piece piece{};
+                check(api.exr_read_scanline_chunk_info(m_context.ctx, 0, m_window.min.y + y,
+                                                       &piece.chunk),
+                      m_loc, "EXR image is damaged or truncated");
+                // A chunk starts at a multiple of its lines from the window's top.
+                const int top = piece.chunk.start_y - m_window.min.y;
+                if (top > y || piece.chunk.height <= 0 || top + piece.chunk.height <= y)
+                    throw Error(m_loc, "EXR image is damaged: scanline " + std::to_string(y) +
+                                           " is in no chunk");
+                piece.y = top;
+                m_pieces.push_back(piece);
+                y = top + piece.chunk.height;
+            }
+        } else {
+            uint32_t tile_w = 0, tile_h = 0;
+            exr_tile_level_mode_t levels;
+            exr_tile_round_mode_t rounding;
+            check(api.exr_get_tile_descriptor(m_context.ctx, 0, &tile_w, &tile_h, &levels,
+                                              &rounding),
+                  m_loc, "not a valid EXR image");
+            if (tile_w == 0 || tile_h == 0)
+                throw Error(m_loc, "not a valid EXR image: empty tiles");
+            const int tiles_x = int((uint32_t(m_width) + tile_w - 1) / tile_w);
+            const int tiles_y = int((uint32_t(m_height) + tile_h - 1) / tile_h);
+            for (int ty = 0; ty < tiles_y; ++ty)
+                for (int tx = 0; tx < tiles_x; ++tx) {
+                    Piece piece{};
+                    check(api.exr_read_tile_chunk_info(m_context.ctx, 0, tx, ty, 0, 0,
+                                                       &piece.chunk),
+                          m_loc, "EXR image is damaged or truncated");
+                    piece.x = tx * int(tile_w);
+                    piece.y = ty * int(tile_h);
+                    if (piece.chunk.width <= 0 || piece.chunk.height <= 0 ||
+                        piece.x + piece.chunk.width > m_width ||
+                        piece.y + piece.chunk.height > m_height)
+                        throw Error(m_loc, "EXR image is damaged: a tile lies outside the image");
+                    m_pieces.push_back(piece);
+                }
+        }
+        for (const Piece& piece : m_pieces)
+            if (piece.chunk.data_offset > m_file.bytes->size() ||
+                piece.chunk.packed_size > m_file.bytes->size() - piece.chunk.data_offset)
+                throw Error(m_loc, "EXR image is truncated (pixels are missing)");
+    }
+
     // A B44 or DWA file's R, G, B (or Y) through OpenEXR's RGBA interface, which reads them as
     // half floats (a Y image gives its Y as R, G and B): exact for half channels, which these
     // compressions are made for; 32-bit channels come back rounded to half.
     void read_rgba(const std::vector<Destination>& to) const {
         const ImfRgbaApi& api = imf_rgba();
-        std::vector<ImfRgba> pixels(size_t(m_width) * m_height);
+        std::vector<ImfRgba, ZeroedAllocator<ImfRgba>> pixels(size_t(m_width) * m_height);
         ImfInputFile* in = api.ImfOpenInputFile(m_loc.file.c_str());
         if (!in) throw Error(m_loc, std::string("not a valid EXR image: ") + api.ImfErrorMessage());
         // Strides in pixels; the base is that of the data window's (0, 0).
@@ -388,6 +390,12 @@ private:
     int m_width = 0, m_height = 0;
     const exr_attr_chlist_t* m_channels = nullptr;
     bool m_half_rgba = false;  ///< B44, B44A, DWAA or DWAB: read_rgba reads the pixels.
+    // A chunk, with its top-left pixel from the data window's corner.
+    struct Piece {
+        exr_chunk_info_t chunk;
+        int x, y;
+    };
+    std::vector<Piece> m_pieces;
 };
 
 // Reads the EXR file at path whole and calls body(reader); any failure names the path.
@@ -564,7 +572,11 @@ Film read_exr(const std::string& path) {
         // Read interleaved (grey: one value per pixel), then copy into the film.
         const int w = file.width(), h = file.height();
         const int stride = int(wanted.size());
-        std::vector<float> values(size_t(w) * h * stride);
+        check_memory(loc, "EXR image of " + std::to_string(w) + " x " + std::to_string(h) +
+                              " pixels", uint64_t(w) * h * (sizeof(float) * stride + sizeof(Color)));
+        // Zero from the kernel, not written here: a damaged file that claims a large image
+        // costs no more than the pixels decoded before its error.
+        std::vector<float, ZeroedAllocator<float>> values(size_t(w) * h * stride);
         std::vector<Destination> to;
         for (int c = 0; c < stride; ++c)
             to.push_back({wanted[c], reinterpret_cast<uint8_t*>(values.data() + c),
@@ -587,6 +599,9 @@ ExrData read_exr_data(const std::string& path, const std::vector<std::string>& u
         data.height = file.height();
         data.attributes = file.string_attributes();
         std::vector<Destination> to;
+        check_memory(file.loc(), "EXR channels of " + std::to_string(data.width) + " x " +
+                                     std::to_string(data.height) + " pixels",
+                     uint64_t(data.width) * data.height * sizeof(uint32_t) * uint_channels.size());
         for (const std::string& name : uint_channels) {
             const exr_attr_chlist_entry_t* c = file.channel(name);
             if (!c || c->pixel_type != EXR_PIXEL_UINT || c->x_sampling != 1 ||

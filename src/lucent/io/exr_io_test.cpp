@@ -332,6 +332,28 @@ TEST(ExrIo, OpenExrReadsTheAttributesAndUintChannelsWritten) {
     EXPECT_EQ(data.height, h);
 }
 
+// A few bytes that claim a huge image: the data window of a small file (one chunk of 16
+// scanlines) widened in place, so that its chunk decodes to the wrong size. It is refused with
+// an error, without the pixels it claims being allocated and written first. (Found by exr_fuzz;
+// through OpenEXR's C++ library, the widest of these took 8.5 s and 2.3 GB, and gave an image.)
+TEST(ExrIo, SmallFileClaimingAHugeImageIsRefused) {
+    fs::path dir = fresh_dir("huge");
+    std::string path = (dir / "small.exr").string();
+    write_exr(path, 8, 16, {ExrLayer{"", 1, std::vector<float>(8 * 16, 0.5f)}});
+    const std::string bytes = file_bytes(path);
+    const std::string key("dataWindow\0box2i\0", 17);
+    const size_t at = bytes.find(key);
+    ASSERT_NE(at, std::string::npos);
+    for (int32_t x_max : {(1 << 22) - 1, (1 << 24) - 1, (1 << 25) - 1}) {  // up to 2^29 pixels
+        std::string patched = bytes;
+        std::memcpy(&patched[at + key.size() + 4 + 8], &x_max, sizeof x_max);  // size, min, max.x
+        std::string huge = (dir / "huge.exr").string();
+        std::ofstream(huge, std::ios::binary) << patched;
+        Error e = error_from([&] { read_exr(huge); }, "x max " + std::to_string(x_max));
+        EXPECT_EQ(e.loc().file, huge) << e.what();
+    }
+}
+
 TEST(ExrIo, BadLayersAreRefusedAndNothingIsWritten) {
     fs::path dir = fresh_dir("bad-layers");
     std::string path = (dir / "bad.exr").string();
