@@ -99,7 +99,7 @@ ReadPart read_part(const std::string& path) {
     data = read_exr_data(path, channels);
     part.film = SampleFilm(data.width, data.height);
     for (int c = 0; c < 4; ++c) {
-        const std::vector<uint32_t>* words[4];
+        const ExrUints* words[4];
         for (int w = 0; w < 4; ++w) words[w] = &data.uints.at(channels[size_t(c) * 4 + w]);
         for (size_t i = 0; i < part.film.pixels().size(); ++i) {
             UFixed128 v = 0;

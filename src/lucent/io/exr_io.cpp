@@ -608,7 +608,7 @@ ExrData read_exr_data(const std::string& path, const std::vector<std::string>& u
                 c->y_sampling != 1)
                 throw Error(file.loc(), "EXR file has no UINT channel '" + name + "'");
             auto& values = data.uints[name];
-            values.resize(size_t(data.width) * data.height);
+            values = ExrUints(size_t(data.width) * data.height);  // made at its size, not written
             to.push_back({name, reinterpret_cast<uint8_t*>(values.data()), int(sizeof(uint32_t)),
                           int(sizeof(uint32_t)) * data.width, EXR_PIXEL_UINT});
         }

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "lucent/core/zeroed_allocator.h"
 #include "lucent/render/film.h"
 
 namespace lucent {
@@ -36,11 +37,15 @@ void write_exr(const std::string& path, int width, int height, const std::vector
                const std::vector<ExrUintChannel>& uints = {},
                const std::map<std::string, std::string>& attributes = {});
 
+/// A UINT channel read back: zero from the kernel until decoded, so that a damaged file that
+/// claims a large image costs only what is decoded of it.
+using ExrUints = std::vector<uint32_t, ZeroedAllocator<uint32_t>>;
+
 /// An EXR's string attributes and the UINT channels asked for.
 struct ExrData {
     int width = 0, height = 0;
     std::map<std::string, std::string> attributes;
-    std::map<std::string, std::vector<uint32_t>> uints;
+    std::map<std::string, ExrUints> uints;
 };
 
 /// Reads the string attributes and the named UINT channels; throws Error naming the path if the

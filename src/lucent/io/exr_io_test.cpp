@@ -326,7 +326,8 @@ TEST(ExrIo, OpenExrReadsTheAttributesAndUintChannelsWritten) {
     EXPECT_EQ(read_with_imf(path, "Y"), grey.pixels);
 
     ExrData data = read_exr_data(path, {"lucent.count"});
-    EXPECT_EQ(data.uints["lucent.count"], counts.values);
+    const ExrUints& back = data.uints["lucent.count"];
+    EXPECT_EQ(std::vector<uint32_t>(back.begin(), back.end()), counts.values);
     EXPECT_EQ(data.attributes["lucent.scene"], "cornell.yaml");
     EXPECT_EQ(data.width, w);
     EXPECT_EQ(data.height, h);
