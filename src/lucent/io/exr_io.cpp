@@ -353,6 +353,7 @@ private:
     // half floats (a Y image gives its Y as R, G and B): exact for half channels, which these
     // compressions are made for; 32-bit channels come back rounded to half.
     void read_rgba(const std::vector<Destination>& to) const {
+        check_attribute_sizes();
         const ImfRgbaApi& api = imf_rgba();
         std::vector<ImfRgba, ZeroedAllocator<ImfRgba>> pixels(size_t(m_width) * m_height);
         ImfInputFile* in = api.ImfOpenInputFile(m_loc.file.c_str());
@@ -379,6 +380,40 @@ private:
                     std::memcpy(d.base + int64_t(y) * d.line_stride + int64_t(x) * d.pixel_stride,
                                 &v, sizeof v);
                 }
+        }
+    }
+
+    // OpenEXR 3.1's C++ library allocates what a header's attribute says its value takes before
+    // reading it (a 524-byte file made it take 1.9 GB; the C library skips such a value): each
+    // attribute of each header must fit in the file before that library sees it.
+    void check_attribute_sizes() const {
+        const std::string& b = *m_file.bytes;
+        size_t pos = 8;  // after the magic number and the version
+        auto word = [&](const char* what) {
+            size_t end = b.find('\0', pos);
+            if (end == std::string::npos || end - pos > 255)
+                throw Error(m_loc, std::string("not a valid EXR image: its header has a bad ") +
+                                       what);
+            std::string w = b.substr(pos, end - pos);
+            pos = end + 1;
+            return w;
+        };
+        const bool multipart = b.size() >= 8 && (uint8_t(b[5]) & 0x10) != 0;  // version bit 12
+        while (true) {
+            while (true) {  // one header: attributes up to an empty name
+                const std::string name = word("attribute name");
+                if (name.empty()) break;
+                word("attribute type");
+                int32_t size = -1;
+                if (pos + 4 <= b.size()) std::memcpy(&size, b.data() + pos, 4);
+                pos += 4;
+                if (size < 0 || pos > b.size() || size_t(size) > b.size() - pos)
+                    throw Error(m_loc, "not a valid EXR image: its attribute '" + name +
+                                           "' claims more bytes than the file holds");
+                pos += size_t(size);
+            }
+            // A multi-part file's headers end with an empty one.
+            if (!multipart || pos >= b.size() || b[pos] == '\0') break;
         }
     }
 

@@ -355,6 +355,39 @@ TEST(ExrIo, SmallFileClaimingAHugeImageIsRefused) {
     }
 }
 
+// OpenEXR 3.1's C++ library (the B44 and DWA path) allocates what an attribute claims before
+// reading it: a claim beyond the file is refused before that library sees the file.
+TEST(ExrIo, AttributeClaimingMoreThanTheFileIsRefusedBeforeTheCxxLibrary) {
+    fs::path dir = fresh_dir("attribute-size");
+    std::string path = (dir / "b44.exr").string();
+    {
+        const int w = 4, h = 4;
+        std::vector<half> grey(w * h, half(0.5f));
+        Imf::Header header(w, h);
+        header.compression() = Imf::B44_COMPRESSION;
+        header.insert("note", Imf::StringAttribute("abcd"));
+        header.channels().insert("Y", Imf::Channel(Imf::HALF));
+        Imf::FrameBuffer frame;
+        frame.insert("Y", Imf::Slice(Imf::HALF, reinterpret_cast<char*>(grey.data()),
+                                     sizeof(half), sizeof(half) * w));
+        Imf::OutputFile file(path.c_str(), header);
+        file.setFrameBuffer(frame);
+        file.writePixels(h);
+    }
+    EXPECT_EQ(read_exr(path).at(0, 0), Color(0.5f));
+    std::string bytes = file_bytes(path);
+    const std::string key("note\0string\0", 12);
+    const size_t at = bytes.find(key);
+    ASSERT_NE(at, std::string::npos);
+    const int32_t claim = 0x73000004;  // 1.9 GB
+    std::memcpy(&bytes[at + key.size()], &claim, sizeof claim);
+    std::ofstream(path, std::ios::binary) << bytes;
+    Error e = error_from([&] { read_exr(path); }, path);
+    EXPECT_EQ(e.loc().file, path);
+    EXPECT_TRUE(contains(e.message(), "attribute 'note' claims more bytes than the file holds"))
+        << e.what();
+}
+
 TEST(ExrIo, BadLayersAreRefusedAndNothingIsWritten) {
     fs::path dir = fresh_dir("bad-layers");
     std::string path = (dir / "bad.exr").string();
