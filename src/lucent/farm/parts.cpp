@@ -3,6 +3,8 @@
 // 128-bit sum), and string attributes; the merge checks them against each other and adds them.
 #include "lucent/farm/parts.h"
 
+#include "lucent/core/parallel.h"
+
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -155,12 +157,18 @@ void write_part(const std::string& path, const SampleFilm& film, const PartHeade
     for (const Color& c : preview.pixels()) rgb.pixels.insert(rgb.pixels.end(), {c.r, c.g, c.b});
     std::vector<std::string> names = sum_channels();
     std::vector<ExrUintChannel> sums;
-    for (const std::string& n : names) sums.push_back({n, std::vector<uint32_t>(film.pixels().size())});
-    for (size_t i = 0; i < film.pixels().size(); ++i)
-        for (int c = 0; c < 4; ++c) {
-            auto v = static_cast<UFixed128>(component(film.pixels()[i], c));
-            for (int w = 0; w < 4; ++w) sums[size_t(c) * 4 + w].values[i] = uint32_t(v >> (32 * w));
-        }
+    const size_t n = film.pixels().size();
+    for (const std::string& name : names) sums.push_back({name, ExrUints(n)});
+    // Rows on all cores: the first writes to the 64 bytes a pixel are most of the cost.
+    const int rows = film.height(), width = film.width();
+    parallel_for(rows, hardware_threads(), [&](int y, int) {
+        for (size_t i = size_t(y) * width, end = i + width; i < end; ++i)
+            for (int c = 0; c < 4; ++c) {
+                auto v = static_cast<UFixed128>(component(film.pixels()[i], c));
+                for (int w = 0; w < 4; ++w)
+                    sums[size_t(c) * 4 + w].values[i] = uint32_t(v >> (32 * w));
+            }
+    });
     std::map<std::string, std::string> attributes = {
         {"lucent.part", fmt::format("{}/{}", h.part.index, h.part.count)},
         {"lucent.split", split_name(h.part.split)},
@@ -172,7 +180,9 @@ void write_part(const std::string& path, const SampleFilm& film, const PartHeade
         {"lucent.tonemap", tone_string(h.tone)},
         {"lucent.sensor", sensor_string(h.sensor)},
     };
-    write_exr(path, film.width(), film.height(), {rgb}, sums, attributes);
+    std::vector<ExrLayer> layers;  // moved in: a braced list would copy the preview
+    layers.push_back(std::move(rgb));
+    write_exr(path, film.width(), film.height(), layers, sums, attributes);
 }
 
 int run_merge(const MergeArgs& args) {

@@ -23,10 +23,15 @@ struct ExrLayer {
     std::vector<float> pixels;  ///< width * height * channels, interleaved, row 0 at the top.
 };
 
+/// A UINT channel's values: zero from the kernel until written (the 16 channels of a farm's
+/// part are 64 bytes a pixel), and when read back, so that a damaged file that claims a large
+/// image costs only what is decoded of it.
+using ExrUints = std::vector<uint32_t, ZeroedAllocator<uint32_t>>;
+
 /// A channel of 32-bit unsigned integers (EXR's UINT): data that must come back bit for bit.
 struct ExrUintChannel {
     std::string name;
-    std::vector<uint32_t> values;  ///< width * height, row 0 at the top.
+    ExrUints values;  ///< width * height, row 0 at the top.
 };
 
 /// Writes one scanline EXR of 32-bit FLOAT channels with ZIP compression, first to a temporary
@@ -36,10 +41,6 @@ struct ExrUintChannel {
 void write_exr(const std::string& path, int width, int height, const std::vector<ExrLayer>& layers,
                const std::vector<ExrUintChannel>& uints = {},
                const std::map<std::string, std::string>& attributes = {});
-
-/// A UINT channel read back: zero from the kernel until decoded, so that a damaged file that
-/// claims a large image costs only what is decoded of it.
-using ExrUints = std::vector<uint32_t, ZeroedAllocator<uint32_t>>;
 
 /// An EXR's string attributes and the UINT channels asked for.
 struct ExrData {

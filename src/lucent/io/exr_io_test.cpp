@@ -300,8 +300,9 @@ TEST(ExrIo, ReadsWhatOpenExrWritesInEveryCompressionAsOpenExrReadsIt) {
 TEST(ExrIo, OpenExrReadsTheAttributesAndUintChannelsWritten) {
     fs::path dir = fresh_dir("attributes");
     const int w = 3, h = 20;  // more lines than one ZIP chunk's 16
-    ExrUintChannel counts{"lucent.count", {}};
-    for (int i = 0; i < w * h; ++i) counts.values.push_back(0xFFFFFFF0u + uint32_t(i) * 977u);
+    std::vector<uint32_t> expected;
+    for (int i = 0; i < w * h; ++i) expected.push_back(0xFFFFFFF0u + uint32_t(i) * 977u);
+    ExrUintChannel counts{"lucent.count", ExrUints(expected.begin(), expected.end())};
     ExrLayer grey{"", 1, std::vector<float>(w * h, 0.25f)};
     std::string path = (dir / "data.exr").string();
     write_exr(path, w, h, {grey}, {counts},
@@ -322,12 +323,12 @@ TEST(ExrIo, OpenExrReadsTheAttributesAndUintChannelsWritten) {
     frame.insert("lucent.count", Imf::Slice::Make(Imf::UINT, values.data(), window));
     file.setFrameBuffer(frame);
     file.readPixels(window.min.y, window.max.y);
-    EXPECT_EQ(values, counts.values);
+    EXPECT_EQ(values, expected);
     EXPECT_EQ(read_with_imf(path, "Y"), grey.pixels);
 
     ExrData data = read_exr_data(path, {"lucent.count"});
     const ExrUints& back = data.uints["lucent.count"];
-    EXPECT_EQ(std::vector<uint32_t>(back.begin(), back.end()), counts.values);
+    EXPECT_EQ(std::vector<uint32_t>(back.begin(), back.end()), expected);
     EXPECT_EQ(data.attributes["lucent.scene"], "cornell.yaml");
     EXPECT_EQ(data.width, w);
     EXPECT_EQ(data.height, h);
