@@ -434,14 +434,14 @@ inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& r
 }
 
 // flatten: inline the traversal loop, the leaf lambda and the triangle packet test into one body.
-LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
-                                  PrimHit* hit) const {
+LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray,
+                                                LazyShearedRay& sheared, PrimHit* hit) const {
     return intersect_instance_with<false>(instance, ray, sheared, hit, nullptr);
 }
 
 template <bool kCount>
 inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
-                                              const ShearedRay& sheared, PrimHit* hit,
+                                              LazyShearedRay& sheared, PrimHit* hit,
                                               uint32_t* nodes) const {
     bool found = false;
     // The packet trees by name, not through with_packet_tree: through its lambdas GCC's flatten
@@ -463,8 +463,10 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
     uint32_t prim = 0;
     float b1 = 0, b2 = 0;
     Ray object_ray = to_object(inst, ray);
-    ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
+    LazyShearedRay object_lazy(object_ray);
+    LazyShearedRay& lazy = inst.identity ? sheared : object_lazy;  // identity: the same ray
     traverse_closest(tree.bvh, object_ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
+        const ShearedRay& object_sheared = lazy.get();
         for (uint32_t i = 0; i < count; ++i)
             found |= lucent::intersect(tree.packets[offset + i], object_sheared, object_ray, t_far,
                                        &prim, &b1, &b2);
@@ -536,7 +538,7 @@ constexpr size_t kFewInstances = 4;
 template <bool kCount>
 inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
     // The renderer's path calls the flattened intersect_instance; counting, its twin.
-    auto instance_hit = [&](uint32_t instance, const ShearedRay& sheared) {
+    auto instance_hit = [&](uint32_t instance, LazyShearedRay& sheared) {
         if constexpr (kCount)
             return intersect_instance_with<true>(instance, ray, sheared, hit, nodes);
         else
@@ -546,7 +548,7 @@ inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nod
     bool found = false;
     for (PrimRef ref : m_unbounded) found |= m_shapes.intersect(ref, ray, hit);
     if (m_instances.empty()) return found;
-    ShearedRay sheared(ray);
+    LazyShearedRay sheared(ray);
     if (m_instances.size() <= kFewInstances) {
         // Each tree's root node culls the ray as well as a top level would, for less.
         for (uint32_t instance : m_instances) found |= instance_hit(instance, sheared);

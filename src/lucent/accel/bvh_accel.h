@@ -103,13 +103,13 @@ private:
     /// ShadowCache::tree of a plane (m_unbounded[offset]).
     static constexpr uint32_t kUnboundedTree = 0xFFFFFFFBu;
 
-    bool intersect_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
+    bool intersect_instance(uint32_t instance, const Ray& ray, LazyShearedRay& sheared,
                             PrimHit* hit) const;
     /// intersect and intersect_instance, counting nodes into *nodes when kCount is true.
     template <bool kCount>
     bool intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const;
     template <bool kCount>
-    bool intersect_instance_with(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
+    bool intersect_instance_with(uint32_t instance, const Ray& ray, LazyShearedRay& sheared,
                                  PrimHit* hit, uint32_t* nodes) const;
     /// Any hit in one bottom-level tree; the leaf that has it goes to *blocked (if not null).
     bool occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,

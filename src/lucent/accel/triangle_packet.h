@@ -47,6 +47,7 @@ struct ShearedRay {
     float o[3];
     float t_min;
 
+    ShearedRay() = default;
     // Always inlined: out of line, shadow rays spent 3% of a render of SPD's balls calling it.
     LUCENT_ALWAYS_INLINE explicit ShearedRay(const Ray& ray) : t_min(ray.t_min) {
         float ax = std::fabs(ray.d.x), ay = std::fabs(ray.d.y), az = std::fabs(ray.d.z);
@@ -61,6 +62,25 @@ struct ShearedRay {
         o[1] = ray.o.y;
         o[2] = ray.o.z;
     }
+};
+
+/// A ray's ShearedRay, made when a triangle leaf first needs it: a ray that reaches none (most
+/// camera rays that miss a mesh's box) never pays for its three divisions.
+class LazyShearedRay {
+public:
+    explicit LazyShearedRay(const Ray& ray) : m_ray(&ray) {}
+    LUCENT_ALWAYS_INLINE const ShearedRay& get() {
+        if (!m_made) {
+            m_sheared = ShearedRay(*m_ray);
+            m_made = true;
+        }
+        return m_sheared;
+    }
+
+private:
+    const Ray* m_ray;
+    ShearedRay m_sheared;
+    bool m_made = false;
 };
 
 /// One lane through the scalar test (which falls back to double precision on a zero edge), up
