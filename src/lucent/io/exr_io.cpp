@@ -358,8 +358,11 @@ private:
         std::vector<ImfRgba, ZeroedAllocator<ImfRgba>> pixels(size_t(m_width) * m_height);
         ImfInputFile* in = api.ImfOpenInputFile(m_loc.file.c_str());
         if (!in) throw Error(m_loc, std::string("not a valid EXR image: ") + api.ImfErrorMessage());
-        // Strides in pixels; the base is that of the data window's (0, 0).
-        ImfRgba* base = pixels.data() - m_window.min.x - int64_t(m_window.min.y) * m_width;
+        // Strides in pixels; the base is that of the data window's (0, 0), which may lie outside
+        // the buffer, so it is computed as an integer (the library adds the window back).
+        const int64_t origin = int64_t(m_window.min.x) + int64_t(m_window.min.y) * m_width;
+        auto* base = reinterpret_cast<ImfRgba*>(reinterpret_cast<uintptr_t>(pixels.data()) -
+                                                uintptr_t(origin) * sizeof(ImfRgba));
         bool ok = api.ImfInputSetFrameBuffer(in, base, 1, size_t(m_width)) &&
                   api.ImfInputReadPixels(in, m_window.min.y, m_window.max.y);
         std::string message = ok ? "" : api.ImfErrorMessage();
