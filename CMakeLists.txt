@@ -357,6 +357,10 @@ if(LUCENT_BUILD_TESTS)
         LUCENT_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
         LUCENT_BINARY="$<TARGET_FILE:lucent>")
     add_dependencies(lucent_tests lucent)
+    if(LUCENT_SANITIZE)
+        # The sanitized program links Embree, and with it oneTBB (see lucent_core above).
+        target_compile_definitions(lucent_tests PRIVATE LUCENT_SANITIZED_BUILD=1)
+    endif()
     if(LUCENT_WITH_EMBREE)
         target_sources(lucent_tests PRIVATE src/lucent/accel/embree_accel_test.cpp)
     endif()
