@@ -50,9 +50,9 @@ TEST_F(Cli, StartsWithoutTheLibrariesOnlySomeRunsNeed) {
     std::string libraries = read_file(m_root / "libraries.txt");
     ASSERT_TRUE(contains(libraries, "libc.so")) << libraries;
     std::vector<const char*> unwanted = {"libOpenEXR", "libIex", "libImath", "libassimp", "libmpi",
-                                         "libssl", "libembree", "libtbb"};
-#if defined(LUCENT_SANITIZED_BUILD)
-    unwanted.resize(unwanted.size() - 2);  // the sanitized build links Embree on purpose
+                                         "libssl"};
+#if !defined(LUCENT_SANITIZED_BUILD)  // which links Embree, and oneTBB with it, on purpose
+    unwanted.insert(unwanted.end(), {"libembree", "libtbb"});
 #endif
     for (const char* name : unwanted)
         EXPECT_FALSE(contains(libraries, name)) << name << " is linked:\n" << libraries;

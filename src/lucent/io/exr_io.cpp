@@ -166,6 +166,58 @@ struct Destination {
     exr_pixel_type_t type;
 };
 
+// Sets a pipeline channel's strides and type from the destination of its name, and returns
+// the address of that destination's pixel (x, y), or null where no destination has the name.
+uint8_t* channel_target(exr_coding_channel_info_t& ch, const std::vector<Destination>& at, int x,
+                        int y) {
+    for (const Destination& d : at)
+        if (d.name == ch.channel_name) {
+            ch.user_pixel_stride = d.pixel_stride;
+            ch.user_line_stride = d.line_stride;
+            ch.user_data_type = uint16_t(d.type);
+            ch.user_bytes_per_element = d.type == EXR_PIXEL_HALF ? 2 : 4;
+            return d.base + int64_t(y) * d.line_stride + int64_t(x) * d.pixel_stride;
+        }
+    return nullptr;
+}
+
+// The library's two pipelines, started and destroyed through the same calls.
+exr_result_t start_pipeline(exr_const_context_t ctx, int part, const exr_chunk_info_t& chunk,
+                            bool again, exr_decode_pipeline_t* p) {
+    return again ? exr().exr_decoding_update(ctx, part, &chunk, p)
+                 : exr().exr_decoding_initialize(ctx, part, &chunk, p);
+}
+exr_result_t start_pipeline(exr_const_context_t ctx, int part, const exr_chunk_info_t& chunk,
+                            bool again, exr_encode_pipeline_t* p) {
+    return again ? exr().exr_encoding_update(ctx, part, &chunk, p)
+                 : exr().exr_encoding_initialize(ctx, part, &chunk, p);
+}
+void destroy_pipeline(exr_const_context_t ctx, exr_decode_pipeline_t* p) {
+    exr().exr_decoding_destroy(ctx, p);
+}
+void destroy_pipeline(exr_const_context_t ctx, exr_encode_pipeline_t* p) {
+    exr().exr_encoding_destroy(ctx, p);
+}
+
+// One thread's decoding or encoding pipeline (the library lets pipelines share a context),
+// set up for its first chunk and updated for the next, destroyed with the thread's work.
+template <typename Pipe>
+struct Pipeline {
+    Pipe pipe{};  // EXR_DECODE_PIPELINE_INITIALIZER and its encoding twin: all zero
+    exr_const_context_t ctx = nullptr;
+    Pipeline() = default;
+    Pipeline(const Pipeline&) = delete;
+    Pipeline& operator=(const Pipeline&) = delete;
+    ~Pipeline() {
+        if (ctx) destroy_pipeline(ctx, &pipe);
+    }
+    exr_result_t start(exr_const_context_t context, int part, const exr_chunk_info_t& chunk) {
+        exr_result_t rv = start_pipeline(context, part, chunk, ctx != nullptr, &pipe);
+        ctx = context;
+        return rv;
+    }
+};
+
 // An open EXR file read from memory: its first part, which must be flat (not deep).
 class ExrReader {
 public:
@@ -247,48 +299,19 @@ public:
         if (to.empty()) return;
         if (m_half_rgba) return read_rgba(to);
         const ExrApi& api = exr();
-        const std::vector<Piece>& pieces = m_pieces;
-        // Decoded on all cores, each thread with a pipeline of its own (the library lets
-        // pipelines share a context; read_memory only reads).
-        struct Pipeline {
-            exr_decode_pipeline_t decoder{};  // EXR_DECODE_PIPELINE_INITIALIZER: all zero
-            bool started = false;
-            exr_const_context_t ctx = nullptr;
-            Pipeline() = default;
-            Pipeline(const Pipeline&) = delete;
-            Pipeline& operator=(const Pipeline&) = delete;
-            ~Pipeline() {
-                if (started) exr().exr_decoding_destroy(ctx, &decoder);
-            }
-        };
-        const int count = int(pieces.size());
-        const int threads = std::max(1, std::min(count, hardware_threads()));
-        std::vector<Pipeline> pipelines(static_cast<size_t>(threads));
-        parallel_for(count, threads, [&](int k, int thread) {
-            Pipeline& p = pipelines[size_t(thread)];
-            const Piece& piece = pieces[size_t(k)];
-            check(p.started
-                      ? api.exr_decoding_update(m_context.ctx, 0, &piece.chunk, &p.decoder)
-                      : api.exr_decoding_initialize(m_context.ctx, 0, &piece.chunk, &p.decoder),
-                  m_loc, "EXR image is damaged");
-            p.started = true;
-            p.ctx = m_context.ctx;
-            for (int c = 0; c < p.decoder.channel_count; ++c) {
-                exr_coding_channel_info_t& ch = p.decoder.channels[c];
-                ch.decode_to_ptr = nullptr;
-                for (const Destination& d : to)
-                    if (d.name == ch.channel_name) {
-                        ch.decode_to_ptr = d.base + int64_t(piece.y) * d.line_stride +
-                                           int64_t(piece.x) * d.pixel_stride;
-                        ch.user_pixel_stride = d.pixel_stride;
-                        ch.user_line_stride = d.line_stride;
-                        ch.user_data_type = uint16_t(d.type);
-                        ch.user_bytes_per_element = d.type == EXR_PIXEL_HALF ? 2 : 4;
-                    }
-            }
-            check(api.exr_decoding_choose_default_routines(m_context.ctx, 0, &p.decoder), m_loc,
+        // Decoded on all cores, each thread with a pipeline of its own (read_memory only reads).
+        const int threads = hardware_threads();
+        std::vector<Pipeline<exr_decode_pipeline_t>> pipelines(static_cast<size_t>(threads));
+        parallel_for(int(m_pieces.size()), threads, [&](int k, int thread) {
+            auto& p = pipelines[size_t(thread)];
+            const Piece& piece = m_pieces[size_t(k)];
+            check(p.start(m_context.ctx, 0, piece.chunk), m_loc, "EXR image is damaged");
+            for (int c = 0; c < p.pipe.channel_count; ++c)
+                p.pipe.channels[c].decode_to_ptr =
+                    channel_target(p.pipe.channels[c], to, piece.x, piece.y);
+            check(api.exr_decoding_choose_default_routines(m_context.ctx, 0, &p.pipe), m_loc,
                   "EXR image cannot be decoded");
-            check(api.exr_decoding_run(m_context.ctx, 0, &p.decoder), m_loc,
+            check(api.exr_decoding_run(m_context.ctx, 0, &p.pipe), m_loc,
                   "EXR image is damaged or truncated");
         });
     }
@@ -535,51 +558,26 @@ void write_exr(const std::string& path, int width, int height, const std::vector
         // 1024 x 1024 image on one), each thread with its own pipeline, into buffers of their own
         // rather than written; then they are written in order.
         std::vector<std::string> packed(static_cast<size_t>(chunks));
-        const int threads = std::max(1, std::min(chunks, hardware_threads()));
-        struct Pipeline {
-            exr_encode_pipeline_t encoder{};  // EXR_ENCODE_PIPELINE_INITIALIZER: all zero
-            bool started = false;
-            exr_const_context_t ctx = nullptr;
-            Pipeline() = default;
-            Pipeline(const Pipeline&) = delete;
-            Pipeline& operator=(const Pipeline&) = delete;
-            ~Pipeline() {
-                if (started) exr().exr_encoding_destroy(ctx, &encoder);
-            }
-        };
-        std::vector<Pipeline> pipelines(static_cast<size_t>(threads));
+        const int threads = hardware_threads();
+        std::vector<Pipeline<exr_encode_pipeline_t>> pipelines(static_cast<size_t>(threads));
         parallel_for(chunks, threads, [&](int k, int thread) {
-            Pipeline& p = pipelines[size_t(thread)];
-            const exr_chunk_info_t& info = chunk[size_t(k)];
-            check(p.started ? api.exr_encoding_update(ctx, part, &info, &p.encoder)
-                            : api.exr_encoding_initialize(ctx, part, &info, &p.encoder),
-                  loc, what);
-            p.started = true;
-            p.ctx = ctx;
-            const int y = k * lines;
-            for (int c = 0; c < p.encoder.channel_count; ++c) {
-                exr_coding_channel_info_t& ch = p.encoder.channels[c];
-                for (const Destination& d : from)
-                    if (d.name == ch.channel_name) {
-                        ch.encode_from_ptr = d.base + int64_t(y) * d.line_stride;
-                        ch.user_pixel_stride = d.pixel_stride;
-                        ch.user_line_stride = d.line_stride;
-                        ch.user_data_type = uint16_t(d.type);
-                        ch.user_bytes_per_element = 4;
-                    }
-            }
-            check(api.exr_encoding_choose_default_routines(ctx, part, &p.encoder), loc, what);
+            auto& p = pipelines[size_t(thread)];
+            check(p.start(ctx, part, chunk[size_t(k)]), loc, what);
+            for (int c = 0; c < p.pipe.channel_count; ++c)  // every channel is one of `from`
+                p.pipe.channels[c].encode_from_ptr =
+                    channel_target(p.pipe.channels[c], from, 0, k * lines);
+            check(api.exr_encoding_choose_default_routines(ctx, part, &p.pipe), loc, what);
             // Kept, not written: the chunks are written in order below.
-            p.encoder.yield_until_ready_fn = nullptr;
-            p.encoder.encoding_user_data = &packed[size_t(k)];
-            p.encoder.write_fn = [](exr_encode_pipeline_t* e) -> exr_result_t {
+            p.pipe.yield_until_ready_fn = nullptr;
+            p.pipe.encoding_user_data = &packed[size_t(k)];
+            p.pipe.write_fn = [](exr_encode_pipeline_t* e) -> exr_result_t {
                 static_cast<std::string*>(e->encoding_user_data)
                     ->assign(static_cast<const char*>(e->compressed_buffer), e->compressed_bytes);
                 return EXR_ERR_SUCCESS;
             };
-            check(api.exr_encoding_run(ctx, part, &p.encoder), loc, what);
+            check(api.exr_encoding_run(ctx, part, &p.pipe), loc, what);
         });
-        pipelines.clear();
+        pipelines.clear();  // destroyed while their context is open
         for (int k = 0; k < chunks; ++k)
             check(api.exr_write_scanline_chunk(ctx, part, k * lines, packed[size_t(k)].data(),
                                                packed[size_t(k)].size()),
