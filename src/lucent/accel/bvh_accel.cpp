@@ -462,7 +462,8 @@ inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
     const MeshTree& tree = m_meshes[inst.mesh];
     uint32_t prim = 0;
     float b1 = 0, b2 = 0;
-    Ray object_ray = to_object(inst, ray);
+    Ray placed;
+    const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
     LazyShearedRay object_lazy(object_ray);
     LazyShearedRay& lazy = inst.identity ? sheared : object_lazy;  // identity: the same ray
     traverse_closest(tree.bvh, object_ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
@@ -500,8 +501,11 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
         return packets_any(m_disk_bvh, m_disk_packets, ray, instance, blocked);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
-    Ray object_ray = to_object(inst, ray);
-    ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
+    Ray placed;
+    const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
+    ShearedRay placed_sheared;
+    const ShearedRay& object_sheared =
+        inst.identity ? sheared : (placed_sheared = ShearedRay(object_ray));
     return traverse_any(tree.bvh, object_ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
         return triangle_leaf_any(tree.packets, offset, count, object_sheared, object_ray, t_far) &&
                remember(offset, count);
@@ -525,8 +529,11 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
     const MeshInstance& inst = m_shapes.instances[c.tree];
     const MeshTree& tree = m_meshes[inst.mesh];
     if (!within(tree.packets.size())) return false;
-    Ray object_ray = to_object(inst, ray);
-    ShearedRay object_sheared = inst.identity ? sheared : ShearedRay(object_ray);
+    Ray placed;
+    const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
+    ShearedRay placed_sheared;
+    const ShearedRay& object_sheared =
+        inst.identity ? sheared : (placed_sheared = ShearedRay(object_ray));
     return triangle_leaf_any(tree.packets, c.offset, c.count, object_sheared, object_ray,
                              ray.t_max);
 }

@@ -41,10 +41,11 @@ inline constexpr int kTriangleLanes = 4;
 using MeshPacket = TrianglePacket<kTriangleLanes>;
 
 /// Per-ray constants of the watertight test: the permutation and shear (Woop et al. 2013).
+/// The origin stays in the Ray: copied here, its y and z were read in one 8-byte load just
+/// after the two 4-byte stores that made them, which waits for the stores to retire.
 struct ShearedRay {
     int kx, ky, kz;
     float sx, sy, sz;
-    float o[3];
     float t_min;
 
     ShearedRay() = default;
@@ -58,9 +59,6 @@ struct ShearedRay {
         sx = ray.d[kx] / ray.d[kz];
         sy = ray.d[ky] / ray.d[kz];
         sz = 1.0f / ray.d[kz];
-        o[0] = ray.o.x;
-        o[1] = ray.o.y;
-        o[2] = ray.o.z;
     }
 };
 
@@ -113,7 +111,8 @@ LUCENT_ALWAYS_INLINE bool intersect(const TrianglePacket<W>& tri, const ShearedR
     if constexpr (W == 4 || kTriangleLanes >= W) {
         using L = Lanes<W>;
         using V = typename L::V;
-        const V ox = L::set1(r.o[r.kx]), oy = L::set1(r.o[r.ky]), oz = L::set1(r.o[r.kz]);
+        const V ox = L::set1(ray.o[r.kx]), oy = L::set1(ray.o[r.ky]);
+        const V oz = L::set1(ray.o[r.kz]);
         const V sx = L::set1(r.sx), sy = L::set1(r.sy), sz = L::set1(r.sz);
         auto vertex = [&](int k, V& x, V& y, V& z) {
             V px = L::sub(L::load(tri.v[k][r.kx]), ox);

@@ -44,6 +44,15 @@ inline Ray to_object(const MeshInstance& inst, const Ray& ray) {
     return Ray{t.apply_inverse(ray.o), t.apply_inverse(ray.d), ray.t_min, ray.t_max, ray.time};
 }
 
+/// to_object by reference: the world ray itself for an identity instance, else *storage. A copy
+/// would read the ray in wide loads just after the narrow stores that made it and wait on the
+/// store buffer: 14% of the mesh traversal's time on SPD's sample scene.
+inline const Ray& object_ray(const MeshInstance& inst, const Ray& ray, Ray* storage) {
+    if (inst.identity) return ray;
+    *storage = to_object(inst, ray);
+    return *storage;
+}
+
 /// Every shape of a scene as plain data (no virtual calls): accelerators store PrimRefs into it.
 struct ShapeSet {
     std::vector<Sphere> spheres;
