@@ -46,6 +46,7 @@ find_package(Threads REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 CONFIG REQUIRED)
 find_package(fmt REQUIRED)
+find_package(nlohmann_json 3 CONFIG REQUIRED)
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 # xxHash, header-only (XXH_INLINE_ALL): the image hash, with no library to load at start-up.
@@ -163,8 +164,10 @@ if(LUCENT_WITH_EMBREE)
 endif()
 
 # The subcommands, shared by the program and the benchmarks (compiled once).
-add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/frames.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp src/lucent/app/session.cpp)
-target_link_libraries(lucent_app PUBLIC lucent_core)
+add_library(lucent_app STATIC src/lucent/app/commands.cpp src/lucent/app/frames.cpp src/lucent/app/interrupt.cpp src/lucent/farm/parts.cpp src/lucent/farm/mpi.cpp src/lucent/app/explain.cpp src/lucent/app/report.cpp src/lucent/app/compare.cpp src/lucent/app/tonemap.cpp src/lucent/app/session.cpp
+    src/lucent/app/json.cpp)
+# nlohmann-json is header-only, and explain.h hands its documents out: PUBLIC.
+target_link_libraries(lucent_app PUBLIC lucent_core nlohmann_json::nlohmann_json)
 if(LUCENT_WITH_MPI AND MPI_CXX_FOUND)
     # MPI's headers only: farm/mpi.cpp opens libmpi by its soname under mpirun, so other runs
     # do not load it. The soname is the file's name up to its major version (libmpi.so.40 for
@@ -269,7 +272,7 @@ add_executable(lucent-obj-bench bench/obj_bench.cpp)
 target_link_libraries(lucent-obj-bench PRIVATE lucent_app CLI11::CLI11)
 
 add_executable(lucent-polygon-bench bench/polygon_bench.cpp)
-target_link_libraries(lucent-polygon-bench PRIVATE lucent_core CLI11::CLI11)
+target_link_libraries(lucent-polygon-bench PRIVATE lucent_app CLI11::CLI11)
 
 if(LUCENT_BUILD_TESTS)
     enable_testing()
@@ -339,6 +342,7 @@ if(LUCENT_BUILD_TESTS)
         tests/path_cli_test.cpp
         tests/sppm_cli_test.cpp
         src/lucent/app/compare_test.cpp
+        src/lucent/app/json_test.cpp
         tests/compare_cli_test.cpp
         src/lucent/render/tonemap_test.cpp
         tests/tonemap_cli_test.cpp

@@ -8,7 +8,6 @@
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <functional>
 #include <random>
 #include <string>
@@ -19,11 +18,13 @@
 
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/app/commands.h"
+#include "lucent/app/json.h"
 #include "lucent/core/error.h"
 #include "lucent/core/frame.h"
 #include "lucent/core/parallel.h"
 #include "lucent/core/sampling.h"
 #include "lucent/geometry/offset.h"
+#include "lucent/io/file_io.h"
 #include "lucent/io/mesh_reader.h"
 #include "lucent/scene/build_scene.h"
 #if defined(LUCENT_WITH_EMBREE)
@@ -357,35 +358,34 @@ int main(int argc, char** argv) {
                 "memory below 1 means Lucent is leaner)\n");
 
     if (!json_path.empty()) {
-        std::string j = "{\n";
-        auto add = [&](const std::string& key, double v) { j += fmt::format("  \"{}\": {:.6g},\n", key, v); };
+        Json j;
         auto add_figure = [&](const std::string& key, const Figure& f) {
-            add(key, f.lucent);
-            add(key + "_embree", f.embree);
-            add(key + "_ratio", f.ratio());
+            j[key] = f.lucent;
+            j[key + "_embree"] = f.embree;
+            j[key + "_ratio"] = f.ratio();
         };
-        j += fmt::format("  \"input\": \"{}\",\n", json_escape(input));
-        add("primitives", double(primitives));
-        add("triangles", double(triangles));
-        add("threads", threads);
-        add("runs", runs);
+        j["input"] = input;
+        j["primitives"] = primitives;
+        j["triangles"] = triangles;
+        j["threads"] = threads;
+        j["runs"] = runs;
         add_figure("build_s", build);
         add_figure("bytes_per_tri", Figure{bytes.lucent / per, bytes.embree / per});
         for (const Row& row : rows) {
             add_figure(fmt::format("mrays_{}", row.name), row.all);
             add_figure(fmt::format("mrays_{}_1t", row.name), row.one);
         }
-        add("rays_camera", double(rays.camera.size()));
-        add("rays_shadow", double(rays.shadow.size()));
-        add("rays_diffuse", double(rays.diffuse.size()));
-        add("rays_bounce2", double(rays.bounce2.size()));
-        add("sort_s_diffuse", diffuse_stream.sort_s);
-        add("sort_s_bounce2", bounce2_stream.sort_s);
-        j += fmt::format("  \"hit_count_mismatches\": {}\n}}\n", mismatches);
-        std::ofstream out(json_path);
-        out << j;
-        if (!out) {
-            std::fprintf(stderr, "lucent-bench: error: cannot write %s\n", json_path.c_str());
+        j["rays_camera"] = rays.camera.size();
+        j["rays_shadow"] = rays.shadow.size();
+        j["rays_diffuse"] = rays.diffuse.size();
+        j["rays_bounce2"] = rays.bounce2.size();
+        j["sort_s_diffuse"] = diffuse_stream.sort_s;
+        j["sort_s_bounce2"] = bounce2_stream.sort_s;
+        j["hit_count_mismatches"] = mismatches;
+        try {
+            write_file_atomically(json_path, json_text(j));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "lucent-bench: error: %s\n", e.what());
             return 2;
         }
     }

@@ -9,7 +9,6 @@
 #include <chrono>
 #include <cstdio>
 #include <filesystem>
-#include <fstream>
 #include <string>
 #include <vector>
 
@@ -18,6 +17,7 @@
 #include <tiny_obj_loader.h>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/json.h"
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/mesh_reader.h"
@@ -121,11 +121,12 @@ int main(int argc, char** argv) {
                     "vertices)\n",
                     t / l);
         if (!json_path.empty())
-            write_file_atomically(
-                json_path,
-                fmt::format("{{\"mesh\": \"{}\", \"copies\": {}, \"triangles\": {}, \"mib\": "
-                            "{:.2f}, \"lucent_s\": {:.4f}, \"tinyobj_loadobj_s\": {:.4f}}}\n",
-                            json_escape(input), copies, triangles, megabytes, l, t));
+            write_file_atomically(json_path, json_text({{"mesh", input},
+                                                        {"copies", copies},
+                                                        {"triangles", triangles},
+                                                        {"mib", json_rounded(megabytes, 2)},
+                                                        {"lucent_s", json_rounded(l, 4)},
+                                                        {"tinyobj_loadobj_s", json_rounded(t, 4)}}));
     } catch (const Error& e) {
         std::fprintf(stderr, "%s: error: %s\n", e.loc().to_string().c_str(), e.message().c_str());
         return 1;

@@ -5,7 +5,6 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
-#include <fstream>
 #include <random>
 #include <string>
 #include <vector>
@@ -13,7 +12,9 @@
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
 
+#include "lucent/app/json.h"
 #include "lucent/geometry/polygon.h"
+#include "lucent/io/file_io.h"
 #include "bench_timing.h"
 
 using namespace lucent;
@@ -93,7 +94,7 @@ int main(int argc, char** argv) {
                 points, runs);
     std::printf("%-20s %12s %12s %8s %12s\n", "outline", "crossings ns", "angle sum ns", "ratio",
                 "disagree");
-    std::string json = "[\n";
+    Json json = Json::array();
     for (const Outline& o : outlines) {
         Polygon polygon;
         if (!make_polygon(o.points, 0, uint32_t(o.points.size()), 0, &polygon)) return 1;
@@ -117,12 +118,20 @@ int main(int argc, char** argv) {
         double nc = median(tc) / points * 1e9, na = median(ta) / points * 1e9;
         std::printf("%-20s %12.2f %12.2f %7.1fx %12zu\n", o.name.c_str(), nc, na, na / nc,
                     disagree);
-        json += fmt::format("  {{\"outline\": \"{}\", \"vertices\": {}, \"crossings_ns\": {:.3f}, "
-                            "\"angle_sum_ns\": {:.3f}, \"inside\": {}, \"disagree\": {}}}{}\n",
-                            o.name, o.points.size(), nc, na, in_c, disagree,
-                            &o == &outlines.back() ? "" : ",");
+        json.push_back({{"outline", o.name},
+                        {"vertices", o.points.size()},
+                        {"crossings_ns", json_rounded(nc, 3)},
+                        {"angle_sum_ns", json_rounded(na, 3)},
+                        {"inside", in_c},
+                        {"disagree", disagree}});
     }
-    json += "]\n";
-    if (!json_path.empty()) std::ofstream(json_path) << json;
+    if (!json_path.empty()) {
+        try {
+            write_file_atomically(json_path, json_text(json));
+        } catch (const std::exception& e) {
+            std::fprintf(stderr, "lucent-polygon-bench: error: %s\n", e.what());
+            return 1;
+        }
+    }
     return 0;
 }

@@ -47,7 +47,7 @@ echo
 for test in crossings angle_sum; do
     "$build/lucent" render "$out/polygon-grid.yaml" -o "$out/polygon-grid-$test.png" --spp 4 \
         --threads 1 --polygon-test "$test" --stats "$out/polygon-grid-$test.json" -q
-    echo "polygon grid, $test: $(grep -o '"render_s": [0-9.]*' "$out/polygon-grid-$test.json")"
+    echo "polygon grid, $test: $(grep -o '"render_s": [0-9.e-]*' "$out/polygon-grid-$test.json")"
 done
 echo
 # Distribution ray tracing: time per sample and the sampler's share, on the Whitted scene and on

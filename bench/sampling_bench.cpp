@@ -12,6 +12,7 @@
 #include <fmt/format.h>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/json.h"
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
 #include "lucent/render/distribution.h"
@@ -86,9 +87,8 @@ int main(int argc, char** argv) {
                 runs);
     std::printf("%-12s %10s %12s %12s %10s %8s %12s %9s\n", "sampler", "render_s", "ns/sample",
                 "s/spp", "Mrays/s", "dims", "sampler_s", "sampler%");
-    std::string json = "{\n  \"scene\": \"" + json_escape(scene_path) + "\",\n";
-    json += fmt::format("  \"width\": {},\n  \"height\": {},\n  \"spp\": {},\n", w, h, spp);
-    json += fmt::format("  \"light_radius\": {},\n  \"samplers\": {{\n", light_radius);
+    Json json = {{"scene", scene_path}, {"width", w}, {"height", h}, {"spp", spp},
+                 {"light_radius", json_float(light_radius)}, {"samplers", Json::object()}};
     const char* kinds[] = {"sobol", "stratified", "independent"};
     for (const char* kind : kinds) {
         desc.settings.sampler = kind;
@@ -128,16 +128,17 @@ int main(int argc, char** argv) {
         std::printf("%-12s %10.3f %12.1f %12.4f %10.2f %8.2f %12.4f %8.1f%%\n", kind, rs,
                     ns_per_sample, rs / spp, mrays,
                     double(rays.sample_dimensions) / double(rays.camera), ss, 100 * ss / rs);
-        json += fmt::format(
-            "    \"{}\": {{\"render_s\": {:.6f}, \"ns_per_sample\": {:.2f}, \"s_per_spp\": {:.6f}, "
-            "\"mrays_per_s\": {:.4f}, \"dimensions_per_sample\": {:.2f}, \"sampler_s\": {:.6f}, "
-            "\"sampler_share\": {:.5f}}}{}\n",
-            kind, rs, ns_per_sample, rs / spp, mrays,
-            double(rays.sample_dimensions) / double(rays.camera), ss, ss / rs,
-            kind == kinds[2] ? "" : ",");
+        json["samplers"][kind] = {
+            {"render_s", json_rounded(rs, 6)},
+            {"ns_per_sample", json_rounded(ns_per_sample, 2)},
+            {"s_per_spp", json_rounded(rs / spp, 6)},
+            {"mrays_per_s", json_rounded(mrays, 4)},
+            {"dimensions_per_sample",
+             json_rounded(double(rays.sample_dimensions) / double(rays.camera), 2)},
+            {"sampler_s", json_rounded(ss, 6)},
+            {"sampler_share", json_rounded(ss / rs, 5)}};
         if (checksum == -1) std::printf(" ");  // keeps the replay's result alive
     }
-    json += "  }\n}\n";
-    if (!json_path.empty()) write_file_atomically(json_path, json);
+    if (!json_path.empty()) write_file_atomically(json_path, json_text(json));
     return 0;
 }

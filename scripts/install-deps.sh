@@ -7,7 +7,7 @@ packages=(
     build-essential cmake ninja-build pkg-config
     libgtest-dev libyaml-cpp-dev libcli11-dev libfmt-dev libstb-dev
     libtinyobjloader-dev libembree-dev libtbb-dev zlib1g-dev libassimp-dev
-    libopenexr-dev libopenmpi-dev openmpi-bin libxxhash-dev
+    libopenexr-dev libopenmpi-dev openmpi-bin libxxhash-dev nlohmann-json3-dev
     pybind11-dev python3-dev python3-numpy python3-pytest
     libcpp-httplib-dev chromium python3-websocket
     dpkg-dev  # dpkg-shlibdeps: the .deb's Depends (make package)

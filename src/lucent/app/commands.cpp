@@ -18,6 +18,7 @@
 #include <fmt/format.h>
 
 #include "lucent/app/frames.h"
+#include "lucent/app/json.h"
 #include "lucent/app/report.h"
 #include "lucent/core/error.h"
 #include "lucent/core/memory_budget.h"
@@ -56,51 +57,40 @@ std::string stats_json(const RenderArgs& args, const Scene& scene, const Timings
                        const RayStats& rays, int threads, uint64_t hash) {
     uint64_t paths = 0;
     for (uint64_t n : rays.path_length) paths += n;
-    return fmt::format(
-        "{{\n"
-        "  \"scene\": \"{}\",\n"
-        "  \"output\": \"{}\",\n"
-        "  \"wall_s\": {:.6f},\n"
-        "  \"load_s\": {:.6f},\n"
-        "  \"render_s\": {:.6f},\n"
-        "  \"width\": {},\n"
-        "  \"height\": {},\n"
-        "  \"primitives\": {},\n"
-        "  \"lights\": {},\n"
-        "  \"threads\": {},\n"
-        "  \"max_depth\": {},\n"
-        "  \"spp\": {},\n"
-        "  \"sampler\": \"{}\",\n"
-        "  \"filter\": \"{}\",\n"
-        "  \"seed\": {},\n"
-        "  \"integrator\": \"{}\",\n"
-        "  \"paths\": {},\n"
-        "  \"roulette_ends\": {},\n"
-        "  \"photons\": {},\n"
-        "  \"image_hash\": \"{:016x}\",\n"
-        "  \"rays\": {{\n"
-        "    \"camera\": {},\n"
-        "    \"camera_hits\": {},\n"
-        "    \"shadow\": {},\n"
-        "    \"shadow_blocked\": {},\n"
-        "    \"reflected\": {},\n"
-        "    \"refracted\": {},\n"
-        "    \"total\": {}\n"
-        "  }},\n"
-        "  \"nan_samples\": {},\n"
-        "  \"infinite_samples\": {},\n"
-        "  \"negative_samples\": {},\n"
-        "  \"peak_memory_bytes\": {},\n"
-        "  \"mrays_per_s\": {:.4f}\n"
-        "}}\n",
-        json_escape(args.scene), json_escape(args.output), t.wall, t.load, t.render,
-        scene.camera.width(), scene.camera.height(), scene.shapes.size(), scene.lights.size(),
-        threads, scene.settings.max_depth, scene.settings.spp, scene.settings.sampler,
-        scene.settings.filter, scene.settings.seed,
-        scene.settings.integrator.empty() ? "whitted" : scene.settings.integrator, paths,
-        rays.roulette_ends, rays.photons, hash, rays.camera, rays.camera_hits, rays.shadow, rays.shadow_blocked,
-        rays.reflected, rays.refracted, rays.total(), rays.problems[0], rays.problems[1],
-        rays.problems[2], peak_memory_bytes(), t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0);
+    Json j;
+    j["scene"] = args.scene;
+    j["output"] = args.output;
+    j["wall_s"] = json_rounded(t.wall, 6);
+    j["load_s"] = json_rounded(t.load, 6);
+    j["render_s"] = json_rounded(t.render, 6);
+    j["width"] = scene.camera.width();
+    j["height"] = scene.camera.height();
+    j["primitives"] = scene.shapes.size();
+    j["lights"] = scene.lights.size();
+    j["threads"] = threads;
+    j["max_depth"] = scene.settings.max_depth;
+    j["spp"] = scene.settings.spp;
+    j["sampler"] = scene.settings.sampler;
+    j["filter"] = scene.settings.filter;
+    j["seed"] = scene.settings.seed;
+    j["integrator"] = scene.settings.integrator.empty() ? "whitted" : scene.settings.integrator;
+    j["paths"] = paths;
+    j["roulette_ends"] = rays.roulette_ends;
+    j["photons"] = rays.photons;
+    j["image_hash"] = fmt::format("{:016x}", hash);
+    j["rays"] = {{"camera", rays.camera},
+                 {"camera_hits", rays.camera_hits},
+                 {"shadow", rays.shadow},
+                 {"shadow_blocked", rays.shadow_blocked},
+                 {"reflected", rays.reflected},
+                 {"refracted", rays.refracted},
+                 {"total", rays.total()}};
+    j["nan_samples"] = rays.problems[0];
+    j["infinite_samples"] = rays.problems[1];
+    j["negative_samples"] = rays.problems[2];
+    j["peak_memory_bytes"] = peak_memory_bytes();
+    j["mrays_per_s"] = json_rounded(t.render > 0 ? rays.total() / t.render * 1e-6 : 0.0, 4);
+    return json_text(j);
 }
 
 }  // namespace
@@ -781,23 +771,6 @@ int run_render(const RenderArgs& args_in) {
         std::fprintf(stderr, "lucent: %d frames rendered in %.2f s\n", rendered,
                      seconds_since(t0));
     return 0;
-}
-
-std::string json_escape(const std::string& s) {
-    std::string out;
-    for (char c : s) {
-        switch (c) {
-            case '"': out += "\\\""; break;
-            case '\\': out += "\\\\"; break;
-            case '\n': out += "\\n"; break;
-            default:
-                if (static_cast<unsigned char>(c) < 0x20)
-                    out += fmt::format("\\u{:04x}", static_cast<unsigned char>(c));
-                else
-                    out += c;
-        }
-    }
-    return out;
 }
 
 }  // namespace lucent

@@ -82,9 +82,6 @@ void apply_sampling_args(const RenderArgs& args, RenderSettings& settings);
 /// The message for a bad SPPM flag (--photons, --sppm-radius, --sppm-alpha); empty if none.
 std::string check_sppm_args(const RenderArgs& args);
 
-/// The string with JSON's special characters escaped.
-std::string json_escape(const std::string& s);
-
 /// `lucent info`: prints what the scene holds and its warnings; returns the exit status.
 int run_info(const std::string& path);
 

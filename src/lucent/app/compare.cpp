@@ -10,6 +10,7 @@
 #include <filesystem>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/json.h"
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
 #include "lucent/io/image_io.h"
@@ -38,8 +39,6 @@ void check_same_size(const Film& test, const Film& reference) {
         throw Error(fmt::format("images differ in size: {} x {} and {} x {}", test.width(),
                                 test.height(), reference.width(), reference.height()));
 }
-
-std::string json_number(double v) { return std::isfinite(v) ? fmt::format("{}", v) : "null"; }
 
 // Refuses an output path that names one of the inputs: a typo must not destroy a reference.
 void check_not_an_input(const std::string& output, const CompareArgs& args) {
@@ -129,27 +128,24 @@ std::string format_difference(const ImageDifference& d, const std::string& test_
 }
 
 std::string difference_json(const ImageDifference& d, const CompareArgs& args, bool passed) {
-    return fmt::format(
-        "{{\n"
-        "  \"test\": \"{}\",\n"
-        "  \"reference\": \"{}\",\n"
-        "  \"width\": {},\n"
-        "  \"height\": {},\n"
-        "  \"rmse\": {},\n"
-        "  \"relative_mse\": {},\n"
-        "  \"psnr_db\": {},\n"
-        "  \"max_error\": {},\n"
-        "  \"max_error_x\": {},\n"
-        "  \"max_error_y\": {},\n"
-        "  \"differing_pixels\": {},\n"
-        "  \"pixels\": {},\n"
-        "  \"max_rmse\": {},\n"
-        "  \"passed\": {}\n"
-        "}}\n",
-        json_escape(args.test), json_escape(args.reference), d.width, d.height, json_number(d.rmse),
-        json_number(d.relative_mse), json_number(d.psnr), json_number(d.max_error), d.max_x,
-        d.max_y, d.differing_pixels, int64_t(d.width) * d.height,
-        args.max_rmse ? json_number(*args.max_rmse) : "null", passed ? "true" : "false");
+    // Doubles print as their shortest decimal; one that is not finite (an infinite PSNR of equal
+    // images) prints as null.
+    Json j;
+    j["test"] = args.test;
+    j["reference"] = args.reference;
+    j["width"] = d.width;
+    j["height"] = d.height;
+    j["rmse"] = d.rmse;
+    j["relative_mse"] = d.relative_mse;
+    j["psnr_db"] = d.psnr;
+    j["max_error"] = d.max_error;
+    j["max_error_x"] = d.max_x;
+    j["max_error_y"] = d.max_y;
+    j["differing_pixels"] = d.differing_pixels;
+    j["pixels"] = int64_t(d.width) * d.height;
+    j["max_rmse"] = args.max_rmse ? Json(*args.max_rmse) : Json(nullptr);
+    j["passed"] = passed;
+    return json_text(j);
 }
 
 int run_compare(const CompareArgs& args) {

@@ -11,6 +11,7 @@
 
 #include <fmt/format.h>
 
+#include "lucent/app/json.h"
 #include "lucent/core/error.h"
 #include "lucent/io/file_io.h"
 #include "lucent/render/distribution.h"
@@ -28,15 +29,13 @@ std::string vec(const Point3f& p) { return vec(p.x, p.y, p.z); }
 std::string vec(const Vector3f& v) { return vec(v.x, v.y, v.z); }
 std::string vec(const Normal3f& n) { return vec(n.x, n.y, n.z); }
 std::string vec(const Color& c) { return vec(c.r, c.g, c.b); }
-std::string jvec(float x, float y, float z) {
-    auto j = [](float v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : std::string("null"); };
-    return "[" + j(x) + ", " + j(y) + ", " + j(z) + "]";
+Json jvec(float x, float y, float z) {
+    return Json::array({json_float(x), json_float(y), json_float(z)});
 }
-std::string jvec(const Point3f& p) { return jvec(p.x, p.y, p.z); }
-std::string jvec(const Vector3f& v) { return jvec(v.x, v.y, v.z); }
-std::string jvec(const Normal3f& n) { return jvec(n.x, n.y, n.z); }
-std::string jvec(const Color& c) { return jvec(c.r, c.g, c.b); }
-std::string jnum(float v) { return std::isfinite(v) ? fmt::format("{:.9g}", v) : "null"; }
+Json jvec(const Point3f& p) { return jvec(p.x, p.y, p.z); }
+Json jvec(const Vector3f& v) { return jvec(v.x, v.y, v.z); }
+Json jvec(const Normal3f& n) { return jvec(n.x, n.y, n.z); }
+Json jvec(const Color& c) { return jvec(c.r, c.g, c.b); }
 
 std::string shape_name(const Scene& scene, const SurfaceHit& hit) {
     int shape = scene.shape_of(hit);
@@ -156,99 +155,94 @@ void text_node(const Scene& scene, const std::vector<RayNode>& nodes, int index,
                            vec(n.transmitted), pad, vec(n.radiance));
 }
 
-void json_node(const Scene& scene, const std::vector<RayNode>& nodes, int index, int indent,
-               std::string& out) {
+Json json_node(const Scene& scene, const std::vector<RayNode>& nodes, int index) {
     const RayNode& n = nodes[index];
-    std::string pad(indent, ' ');
-    out += "{\n";
-    out += fmt::format("{}  \"kind\": \"{}\",\n{}  \"depth\": {},\n", pad, ray_kind_name(n.kind),
-                       pad, n.depth);
-    out += fmt::format("{}  \"origin\": {},\n{}  \"direction\": {},\n", pad, jvec(n.ray.o), pad,
-                       jvec(n.ray.d));
-    out += fmt::format("{}  \"t_min\": {},\n{}  \"t_max\": {},\n{}  \"time\": {},\n", pad,
-                       jnum(n.ray.t_min), pad, jnum(n.ray.t_max), pad, jnum(n.ray.time));
-    out += fmt::format("{}  \"weight\": {},\n", pad, jvec(n.weight));
+    Json j;
+    j["kind"] = ray_kind_name(n.kind);
+    j["depth"] = n.depth;
+    j["origin"] = jvec(n.ray.o);
+    j["direction"] = jvec(n.ray.d);
+    j["t_min"] = json_float(n.ray.t_min);
+    j["t_max"] = json_float(n.ray.t_max);
+    j["time"] = json_float(n.ray.time);
+    j["weight"] = jvec(n.weight);
     if (n.has_hit) {
         const SurfaceHit& h = n.hit;
-        int shape = scene.shape_of(h);
-        out += fmt::format(
-            "{}  \"hit\": {{\"shape\": \"{}\", \"shape_index\": {}, \"material\": \"{}\", "
-            "\"t\": {}, \"point\": {}, \"normal\": {}, \"geometric_normal\": {}, "
-            "\"front_face\": {}, \"entering\": {}, \"spawn_offset\": {}}},\n",
-            pad, json_escape(shape_name(scene, h)), shape,
-            json_escape(material_name(scene, h.material)), jnum(h.t), jvec(h.p), jvec(n.normal),
-            jvec(h.ng), h.front_face ? "true" : "false", n.entering ? "true" : "false",
-            jnum(spawn_offset(h)));
+        j["hit"] = {{"shape", shape_name(scene, h)},
+                    {"shape_index", scene.shape_of(h)},
+                    {"material", material_name(scene, h.material)},
+                    {"t", json_float(h.t)},
+                    {"point", jvec(h.p)},
+                    {"normal", jvec(n.normal)},
+                    {"geometric_normal", jvec(h.ng)},
+                    {"front_face", h.front_face},
+                    {"entering", n.entering},
+                    {"spawn_offset", json_float(spawn_offset(h))}};
     } else {
-        out += fmt::format("{}  \"hit\": null,\n", pad);
+        j["hit"] = nullptr;
     }
-    out += fmt::format("{}  \"shadows\": [", pad);
-    for (size_t i = 0; i < n.shadows.size(); ++i) {
-        const ShadowRecord& s = n.shadows[i];
-        out += fmt::format(
-            "{}\n{}    {{\"light\": \"{}\", \"light_index\": {}, \"target\": {}, "
-            "\"direction\": {}, \"traced\": {}, \"visible\": {}, \"contribution\": {}}}",
-            i ? "," : "", pad, json_escape(light_name(scene, s.light)), s.light,
-            s.sample.infinite ? "null" : jvec(s.sample.target), jvec(s.sample.wi),
-            s.traced ? "true" : "false", jvec(s.visible), jvec(s.contribution));
+    Json shadows = Json::array();
+    for (const ShadowRecord& s : n.shadows)
+        shadows.push_back({{"light", light_name(scene, s.light)},
+                           {"light_index", s.light},
+                           {"target", s.sample.infinite ? Json(nullptr) : jvec(s.sample.target)},
+                           {"direction", jvec(s.sample.wi)},
+                           {"traced", s.traced},
+                           {"visible", jvec(s.visible)},
+                           {"contribution", jvec(s.contribution)}});
+    j["shadows"] = std::move(shadows);
+    if (n.shaded) {
+        j["local"] = jvec(n.local);
+        j["kr"] = jvec(n.kr);
+        j["reflected"] = jvec(n.reflected);
+        j["kt"] = jvec(n.kt);
+        j["transmitted"] = jvec(n.transmitted);
     }
-    out += n.shadows.empty() ? "],\n" : "\n" + pad + "  ],\n";
-    if (n.shaded)
-        out += fmt::format(
-            "{}  \"local\": {},\n{}  \"kr\": {},\n{}  \"reflected\": {},\n{}  \"kt\": {},\n"
-            "{}  \"transmitted\": {},\n",
-            pad, jvec(n.local), pad, jvec(n.kr), pad, jvec(n.reflected), pad, jvec(n.kt), pad,
-            jvec(n.transmitted));
     if (n.is_path) {
         const PathRecord& p = n.path;
-        out += fmt::format("{}  \"path\": {{", pad);
-        std::string sep;
-        if (p.emission) {
-            out += fmt::format(
-                "\"emission\": {{\"light\": \"{}\", \"light_index\": {}, "
-                "\"radiance\": {}, \"mis_weight\": {}, \"contribution\": {}}}",
-                json_escape(light_name(scene, p.emission_light)), p.emission_light, jvec(p.emitted),
-                jnum(p.emission_weight), jvec(p.emission_contribution));
-            sep = ", ";
-        }
+        Json path = Json::object();
+        if (p.emission)
+            path["emission"] = {{"light", light_name(scene, p.emission_light)},
+                                {"light_index", p.emission_light},
+                                {"radiance", jvec(p.emitted)},
+                                {"mis_weight", json_float(p.emission_weight)},
+                                {"contribution", jvec(p.emission_contribution)}};
         if (p.vertex) {
-            out += sep +
-                   fmt::format("\"bsdf\": \"{}\", \"throughput\": {}", p.bsdf, jvec(p.throughput));
-            sep = ", ";
+            path["bsdf"] = p.bsdf;
+            path["throughput"] = jvec(p.throughput);
         }
-        if (p.light_sample) {
-            out += sep + fmt::format(
-                             "\"light_sample\": {{\"light\": \"{}\", \"light_index\": {}, "
-                             "\"pmf\": {}, \"target\": {}, \"direction\": {}, \"pdf\": {}, "
-                             "\"delta\": {}, \"radiance\": {}, \"traced\": {}, \"visible\": {}, "
-                             "\"mis_weight\": {}, \"contribution\": {}}}",
-                             json_escape(light_name(scene, p.light)), p.light, jnum(p.light_pmf),
-                             p.sample.infinite ? "null" : jvec(p.sample.target), jvec(p.sample.wi),
-                             jnum(p.sample.pdf), p.sample.delta ? "true" : "false",
-                             jvec(p.sample.L), p.light_traced ? "true" : "false",
-                             p.light_visible ? "true" : "false",
-                             jnum(p.light_weight), jvec(p.light_contribution));
-            sep = ", ";
-        }
-        if (p.scattered) {
-            out += sep + fmt::format(
-                             "\"scatter\": {{\"direction\": {}, \"lobe\": \"{}\", "
-                             "\"f\": {}, \"pdf\": {}, \"throughput\": {}}}",
-                             jvec(p.direction), lobe_name(p.scatter.flags), jvec(p.scatter.f),
-                             jnum(p.scatter.pdf), jvec(p.throughput_after));
-            sep = ", ";
-        }
-        if (p.roulette)
-            out += sep + fmt::format("\"roulette\": {{\"q\": {}, \"survived\": {}}}",
-                                     jnum(p.roulette_q), p.survived ? "true" : "false");
-        out += "},\n";
+        if (p.light_sample)
+            path["light_sample"] = {
+                {"light", light_name(scene, p.light)},
+                {"light_index", p.light},
+                {"pmf", json_float(p.light_pmf)},
+                {"target", p.sample.infinite ? Json(nullptr) : jvec(p.sample.target)},
+                {"direction", jvec(p.sample.wi)},
+                {"pdf", json_float(p.sample.pdf)},
+                {"delta", p.sample.delta},
+                {"radiance", jvec(p.sample.L)},
+                {"traced", p.light_traced},
+                {"visible", p.light_visible},
+                {"mis_weight", json_float(p.light_weight)},
+                {"contribution", jvec(p.light_contribution)}};
+        if (p.scattered)
+            path["scatter"] = {{"direction", jvec(p.direction)},
+                               {"lobe", lobe_name(p.scatter.flags)},
+                               {"f", jvec(p.scatter.f)},
+                               {"pdf", json_float(p.scatter.pdf)},
+                               {"throughput", jvec(p.throughput_after)}};
+        if (p.roulette) path["roulette"] = {{"q", json_float(p.roulette_q)}, {"survived", p.survived}};
+        j["path"] = std::move(path);
     }
-    out += fmt::format("{}  \"radiance\": {},\n{}  \"children\": [", pad, jvec(n.radiance), pad);
-    for (size_t i = 0; i < n.children.size(); ++i) {
-        out += i ? ", " : "";
-        json_node(scene, nodes, n.children[i], indent + 4, out);
-    }
-    out += "]\n" + pad + "}";
+    j["radiance"] = jvec(n.radiance);
+    Json children = Json::array();
+    for (int child : n.children) children.push_back(json_node(scene, nodes, child));
+    j["children"] = std::move(children);
+    return j;
+}
+
+Json ray_tree(const Scene& scene, const std::vector<RayNode>& nodes) {
+    return nodes.empty() ? Json(nullptr) : json_node(scene, nodes, 0);
 }
 
 }  // namespace
@@ -260,10 +254,7 @@ std::string ray_tree_text(const Scene& scene, const std::vector<RayNode>& nodes)
 }
 
 std::string ray_tree_json(const Scene& scene, const std::vector<RayNode>& nodes) {
-    std::string out;
-    if (nodes.empty()) return "null";
-    json_node(scene, nodes, 0, 2, out);
-    return out;
+    return json_text(ray_tree(scene, nodes));
 }
 
 std::string ray_tree_svg(const Scene& scene, const std::vector<RayNode>& nodes) {
@@ -430,17 +421,23 @@ PixelExplanation explain_pixel(const Scene& scene, int x, int y, int sample_inde
     return e;
 }
 
+Json explanation_document(const Scene& scene, const std::string& scene_name, int x, int y,
+                          int sample, const PixelExplanation& e) {
+    Json j;
+    j["scene"] = scene_name;
+    j["pixel"] = {x, y};
+    j["sample"] = sample;
+    j["film_position"] = {json_float(e.film.x), json_float(e.film.y)};
+    j["sampling"] = e.how;
+    j["sample_color"] = jvec(e.sample);
+    j["pixel_color"] = jvec(e.pixel);
+    j["tree"] = ray_tree(scene, e.nodes);
+    return j;
+}
+
 std::string explanation_json(const Scene& scene, const std::string& scene_name, int x, int y,
                              int sample, const PixelExplanation& e) {
-    std::string out = "{\n";
-    out += fmt::format("  \"scene\": \"{}\",\n  \"pixel\": [{}, {}],\n  \"sample\": {},\n",
-                       json_escape(scene_name), x, y, sample);
-    out += fmt::format("  \"film_position\": [{}, {}],\n  \"sampling\": \"{}\",\n",
-                       jnum(e.film.x), jnum(e.film.y), json_escape(e.how));
-    out += fmt::format("  \"sample_color\": {},\n  \"pixel_color\": {},\n", jvec(e.sample),
-                       jvec(e.pixel));
-    out += "  \"tree\": " + ray_tree_json(scene, e.nodes) + "\n}\n";
-    return out;
+    return json_text(explanation_document(scene, scene_name, x, y, sample, e));
 }
 
 int run_explain(const ExplainArgs& args) {

@@ -5,6 +5,7 @@
 #include <string>
 
 #include "lucent/app/commands.h"
+#include "lucent/app/json.h"
 #include "lucent/render/ray_tree.h"
 
 namespace lucent {
@@ -42,7 +43,9 @@ struct PixelExplanation {
 PixelExplanation explain_pixel(const Scene& scene, int x, int y, int sample);
 
 /// The document `lucent explain --json` prints (also served by `lucent serve`, parsed by the
-/// Python module).
+/// Python module), as JSON and as its text.
+Json explanation_document(const Scene& scene, const std::string& scene_name, int x, int y,
+                          int sample, const PixelExplanation& e);
 std::string explanation_json(const Scene& scene, const std::string& scene_name, int x, int y,
                              int sample, const PixelExplanation& e);
 

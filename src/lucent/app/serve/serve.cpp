@@ -27,6 +27,7 @@
 
 #include "lucent/app/explain.h"
 #include "lucent/app/interrupt.h"
+#include "lucent/app/json.h"
 #include "lucent/app/session.h"
 #include "lucent/core/error.h"
 #include "lucent/core/parallel.h"
@@ -65,8 +66,6 @@ struct Published {
     std::string error;  ///< The scene's error, "file:line: error: message"; empty if none.
     std::shared_ptr<const BuiltScene> scene;  ///< What `explain` traces.
 };
-
-std::string jstr(const std::string& s) { return "\"" + json_escape(s) + "\""; }
 
 class Viewer {
 public:
@@ -136,15 +135,25 @@ public:
 private:
     std::string status_locked() const {
         const Published& p = m_pub;
-        return fmt::format(
-            "{{\"generation\": {}, \"image\": {}, \"passes\": {}, \"total_passes\": {}, "
-            "\"samples\": {}, \"all_samples\": {}, \"width\": {}, \"height\": {}, "
-            "\"elapsed\": {:.3f}, \"eta\": {:.3f}, \"rendering\": {}, \"error\": {}, "
-            "\"integrator\": {}, \"spp\": {}, \"exposure\": {}, \"tonemap\": {}, \"scene\": {}}}",
-            p.generation, p.image_id, p.passes, p.total_passes, p.samples, p.all_samples, p.width,
-            p.height, p.elapsed, p.eta, p.rendering ? "true" : "false", jstr(p.error),
-            jstr(m_shown.integrator), m_shown.spp, m_shown.exposure.value_or(0), jstr(m_shown.tonemap),
-            jstr(m_args.render.scene));
+        Json j;
+        j["generation"] = p.generation;
+        j["image"] = p.image_id;
+        j["passes"] = p.passes;
+        j["total_passes"] = p.total_passes;
+        j["samples"] = p.samples;
+        j["all_samples"] = p.all_samples;
+        j["width"] = p.width;
+        j["height"] = p.height;
+        j["elapsed"] = json_rounded(p.elapsed, 3);
+        j["eta"] = json_rounded(p.eta, 3);
+        j["rendering"] = p.rendering;
+        j["error"] = p.error;
+        j["integrator"] = m_shown.integrator;
+        j["spp"] = m_shown.spp;
+        j["exposure"] = m_shown.exposure.value_or(0);
+        j["tonemap"] = m_shown.tonemap;
+        j["scene"] = m_args.render.scene;
+        return json_line(j);  // one line: an event of the status stream
     }
 
     void publish(const std::function<void(Published&)>& change) {
@@ -432,11 +441,10 @@ int run_serve(const ServeArgs& args) {
             return text(res, 400, "explain needs the pixel as ?x=X&y=Y");
         try {
             PixelExplanation e = explain_pixel(*built->scene, x, y, 0);
-            res.set_content(
-                "{\"explain\": " +
-                    explanation_json(*built->scene, viewer.scene_name(), x, y, 0, e) +
-                    ", \"svg\": " + jstr(ray_tree_svg(*built->scene, e.nodes)) + "}",
-                "application/json");
+            Json reply;
+            reply["explain"] = explanation_document(*built->scene, viewer.scene_name(), x, y, 0, e);
+            reply["svg"] = ray_tree_svg(*built->scene, e.nodes);
+            res.set_content(json_text(reply), "application/json");
         } catch (const std::invalid_argument& error) {
             text(res, 400, error.what());
         }
