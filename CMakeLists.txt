@@ -389,6 +389,11 @@ if(LUCENT_BUILD_TESTS)
         endif()
         set_tests_properties(python_module PROPERTIES ENVIRONMENT "${python_env}")
     endif()
+    if(Python_Interpreter_FOUND)
+        # The scene writers of bench/scenes.sh, against the SPD files that ship.
+        add_test(NAME bench_scripts COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                 ${PROJECT_SOURCE_DIR}/tests/python/test_bench_scripts.py)
+    endif()
     if(Python_Interpreter_FOUND AND HTTPLIB_FOUND)
         # `lucent serve` in headless chromium (skipped, saying so, where chromium is absent);
         # its screenshots go to build/viewer-screenshots (docs/viewer.md shows them).

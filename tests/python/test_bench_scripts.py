@@ -1,0 +1,71 @@
+# SPDX-License-Identifier: MIT
+# The scene writers behind bench/scenes.sh's renders at SPD's default sizes: SPD's tetra
+# (bench/spd_tetra.py) and the POV-Ray twin of an NFF (bench/nff_to_pov.py), checked against the
+# files that SPD itself wrote and that ship in scenes/spd/.
+import itertools
+import math
+import pathlib
+import subprocess
+import sys
+
+import pytest
+
+ROOT = pathlib.Path(__file__).resolve().parents[2]
+SPD = ROOT / "scenes" / "spd"
+
+
+def run(script, *args):
+    return subprocess.run([sys.executable, str(ROOT / "bench" / script), *map(str, args)],
+                          check=True, capture_output=True, text=True).stdout
+
+
+def triangles(nff):
+    lines = nff.splitlines()
+    out = []
+    for i, line in enumerate(lines):
+        if line == "p 3":
+            out.append([tuple(map(float, lines[i + k].split())) for k in (1, 2, 3)])
+    return out
+
+
+def test_tetra_at_size_2_is_spds_own_file():
+    assert run("spd_tetra.py", 2) == (SPD / "tetra-s2.nff").read_text()
+
+
+def test_tetra_at_the_default_size_is_sierpinskis_tetrahedron():
+    tris = triangles(run("spd_tetra.py", 6))
+    assert len(tris) == 4 ** 6
+    # Every face is equilateral, with the edge of the unit tetrahedron's (2 sqrt 2) over 2^5.
+    edge = 2 * math.sqrt(2) / 2 ** 5
+    for tri in tris:
+        for a, b in itertools.combinations(tri, 2):
+            assert math.dist(a, b) == pytest.approx(edge, rel=1e-5)
+    # The small tetrahedra touch only at corners: no face is written twice.
+    assert len({tuple(sorted(t)) for t in tris}) == len(tris)
+    # And all lie in the big one: -V.p <= 1 for each of its corners V (its faces' half-spaces).
+    for tri in tris:
+        for p in tri:
+            for v in ((1, 1, 1), (-1, -1, 1), (-1, 1, -1), (1, -1, -1)):
+                assert -sum(a * b for a, b in zip(v, p)) <= 1 + 1e-9
+
+
+@pytest.mark.parametrize("scene", ["tetra-s2", "mount-s2"])
+def test_pov_twin_of_a_shipped_scene_is_the_file_spd_wrote(tmp_path, scene):
+    pov = run("nff_to_pov.py", SPD / f"{scene}.nff", SPD / "pov" / f"{scene}.pov")
+    assert pov == (SPD / "pov" / f"{scene}.pov").read_text()
+
+
+def test_pov_twin_of_a_larger_size_has_its_geometry(tmp_path):
+    nff = tmp_path / "tetra-s4.nff"
+    nff.write_text(run("spd_tetra.py", 4))
+    pov = run("nff_to_pov.py", nff, SPD / "pov" / "tetra-s2.pov")
+    assert pov.count("triangle {") == 4 ** 4
+    assert pov.startswith((SPD / "pov" / "tetra-s2.pov").read_text().split("object {")[0])
+
+
+def test_pov_twin_refuses_a_template_of_another_view(tmp_path):
+    result = subprocess.run([sys.executable, str(ROOT / "bench" / "nff_to_pov.py"),
+                             str(SPD / "tetra-s2.nff"), str(SPD / "pov" / "mount-s2.pov")],
+                            capture_output=True, text=True)
+    assert result.returncode != 0
+    assert "camera" in result.stderr
