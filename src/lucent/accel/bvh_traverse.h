@@ -38,13 +38,18 @@ struct BoxRay {
         ix = safe_inverse(ray.d.x);
         iy = safe_inverse(ray.d.y);
         iz = safe_inverse(ray.d.z);
+        // By the direction's sign bit, which the inverse keeps (copysign for a zero): the node
+        // loads then need not wait for the divisions (a camera ray that misses spent half its
+        // tree's time in that wait).
         constexpr uint32_t row = sizeof(float) * kBvhWidth;  // lo_x, hi_x, lo_y, ... are rows
-        near_x = ix >= 0 ? 0 * row : 1 * row;
-        far_x = ix >= 0 ? 1 * row : 0 * row;
-        near_y = iy >= 0 ? 2 * row : 3 * row;
-        far_y = iy >= 0 ? 3 * row : 2 * row;
-        near_z = iz >= 0 ? 4 * row : 5 * row;
-        far_z = iz >= 0 ? 5 * row : 4 * row;
+        const bool px = !std::signbit(ray.d.x), py = !std::signbit(ray.d.y);
+        const bool pz = !std::signbit(ray.d.z);
+        near_x = px ? 0 * row : 1 * row;
+        far_x = px ? 1 * row : 0 * row;
+        near_y = py ? 2 * row : 3 * row;
+        far_y = py ? 3 * row : 2 * row;
+        near_z = pz ? 4 * row : 5 * row;
+        far_z = pz ? 5 * row : 4 * row;
     }
 };
 
