@@ -17,6 +17,11 @@ bool parse_sampler_kind(const std::string& name, SamplerKind* kind);
 /// The name parse_sampler_kind accepts for kind.
 const char* sampler_name(SamplerKind kind);
 
+/// The bits of v in reverse order, as the Sobol sampler reverses them: with GFNI where the build
+/// has it, else with shifts and masks (reverse_bits_without_gfni), the same value either way.
+uint32_t reverse_bits(uint32_t v);
+uint32_t reverse_bits_without_gfni(uint32_t v);
+
 /// The random numbers of one pixel sample. Every value derives only from (pixel, sample index,
 /// dimension, seed), so images do not depend on thread count or tile order. Cheap to copy, no
 /// allocation, no virtual calls: one per thread, restarted for each sample.

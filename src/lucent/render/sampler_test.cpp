@@ -102,6 +102,26 @@ double chi_square_upper_tail(double chi2, int dof) {
 
 }  // namespace
 
+TEST(SamplerBits, ReversalMovesBitKToBit31MinusK) {
+    // Worked by hand, then every single bit and random words: both ways (GFNI where the build
+    // has it) agree with the definition, bit k to bit 31 - k.
+    EXPECT_EQ(reverse_bits(0x00000001u), 0x80000000u);
+    EXPECT_EQ(reverse_bits(0x0000000fu), 0xf0000000u);
+    EXPECT_EQ(reverse_bits(0x12345678u), 0x1e6a2c48u);
+    for (int k = 0; k < 32; ++k) {
+        EXPECT_EQ(reverse_bits(1u << k), 1u << (31 - k)) << k;
+        EXPECT_EQ(reverse_bits_without_gfni(1u << k), 1u << (31 - k)) << k;
+    }
+    uint32_t v = 0x9e3779b9u;
+    for (int i = 0; i < 100000; ++i) {
+        v = v * 1664525u + 1013904223u;
+        uint32_t expected = 0;
+        for (int k = 0; k < 32; ++k) expected |= ((v >> k) & 1u) << (31 - k);
+        ASSERT_EQ(reverse_bits(v), expected) << v;
+        ASSERT_EQ(reverse_bits_without_gfni(v), expected) << v;
+    }
+}
+
 TEST(SamplerName, ParsesKnownNamesAndRejectsOthers) {
     for (SamplerKind kind : kAllKinds) {
         SamplerKind parsed = SamplerKind::Independent;
