@@ -76,18 +76,14 @@ Vector3f sample_cosine_hemisphere(Point2f u) {
     // from polynomials: the angle never leaves [-pi/4, pi/4] of its octant's axis.
     float ox = 2.0f * u.x - 1.0f, oy = 2.0f * u.y - 1.0f;
     if (ox == 0.0f && oy == 0.0f) return {0.0f, 0.0f, 1.0f};
-    float r, s, c;
-    Point2f d;
-    if (std::fabs(ox) > std::fabs(oy)) {
-        r = ox;
-        sin_cos_quarter((kPi / 4.0f) * (oy / ox), &s, &c);
-        d = {r * c, r * s};
-    } else {
-        // theta = pi/2 - b: cos(theta) = sin(b), sin(theta) = cos(b).
-        r = oy;
-        sin_cos_quarter((kPi / 4.0f) * (ox / oy), &s, &c);
-        d = {r * s, r * c};
-    }
+    // The octant by selects, not a branch: it is a coin toss for every bounce, and mispredicted
+    // half the time. Either way the same operations as the two branches had.
+    const bool x_major = std::fabs(ox) > std::fabs(oy);
+    const float r = x_major ? ox : oy;
+    float s, c;
+    sin_cos_quarter((kPi / 4.0f) * ((x_major ? oy : ox) / r), &s, &c);
+    // Near the y axis theta = pi/2 - b: cos(theta) = sin(b), sin(theta) = cos(b).
+    const Point2f d = {r * (x_major ? c : s), r * (x_major ? s : c)};
     return {d.x, d.y, safe_sqrt(1.0f - d.x * d.x - d.y * d.y)};
 }
 
