@@ -389,13 +389,24 @@ inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind
     return found;
 }
 
+// Whether the packet has a hit in (t_min, t_far]: its own any-hit test where it has one
+// (spheres), else the closest test's answer.
+template <typename Packet>
+inline bool packet_occludes(const Packet& packet, const Ray& ray, float t_far) {
+    if constexpr (requires { lucent::occludes(packet, ray, t_far); }) {
+        return lucent::occludes(packet, ray, t_far);
+    } else {
+        uint32_t prim = 0;  // ties do not matter to an any-hit test
+        return lucent::intersect(packet, ray, t_far, &prim);
+    }
+}
+
 // Any hit among packets[offset, offset + count).
 template <typename Packets>
 inline bool packet_leaf_any(const Packets& packets, uint32_t offset, uint32_t count,
                             const Ray& ray, float t_far) {
-    uint32_t prim = 0;  // ties do not matter to an any-hit test
     for (uint32_t i = 0; i < count; ++i)
-        if (lucent::intersect(packets[offset + i], ray, t_far, &prim)) return true;
+        if (packet_occludes(packets[offset + i], ray, t_far)) return true;
     return false;
 }
 

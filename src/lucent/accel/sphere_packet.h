@@ -81,14 +81,20 @@ inline bool intersect_sphere_lane(const Packet& s, int i, const Ray& ray, float&
 }
 
 #if defined(__SSE2__)
-/// The SIMD sphere test on centres (cx, cy, cz) and radii already in lanes: the scalar
-/// intersect(Sphere)'s arithmetic, then take_closest.
+/// The two roots of each lane's quadratic with the scalar intersect(Sphere)'s arithmetic: q,
+/// and c, whose quotient c / q is the other; valid marks the lanes whose discriminant is not
+/// negative.
 template <int W>
-LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typename Lanes<W>::V cy,
-                                                 typename Lanes<W>::V cz,
-                                                 typename Lanes<W>::V radius,
-                                                 const uint32_t* prims, const Ray& ray,
-                                                 float& t_far, uint32_t* prim) {
+struct SphereRoots {
+    typename Lanes<W>::V q, c, valid;
+};
+
+/// SphereRoots of the centres (cx, cy, cz) and radii already in lanes; false where no lane's
+/// discriminant is positive or zero (the roots are then not made).
+template <int W>
+LUCENT_ALWAYS_INLINE bool sphere_roots(typename Lanes<W>::V cx, typename Lanes<W>::V cy,
+                                       typename Lanes<W>::V cz, typename Lanes<W>::V radius,
+                                       const Ray& ray, SphereRoots<W>* roots) {
     using L = Lanes<W>;
     using V = typename L::V;
     const V dx = L::set1(ray.d.x), dy = L::set1(ray.d.y), dz = L::set1(ray.d.z);
@@ -107,24 +113,73 @@ LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typena
     V r2 = L::mul(radius, radius);
     V disc = L::sub(r2, dot(px, py, pz, px, py, pz));
     const V zero = L::zero();
-    V valid = L::ge(disc, zero);
-    if (L::mask(valid) == 0) return false;
-    V c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
+    roots->valid = L::ge(disc, zero);
+    if (L::mask(roots->valid) == 0) return false;
+    roots->c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
     V root = L::sqrt(L::max(disc, zero));
-    V q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
-    V t0 = L::bit_and(L::div(c, q), L::ne(q, zero));  // c / q, or 0 when q == 0
-    V t1 = q;
+    roots->q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
+    return true;
+}
+
+/// c / q, or 0 where q == 0: the root that needs the division.
+template <int W>
+LUCENT_ALWAYS_INLINE typename Lanes<W>::V quotient_root(const SphereRoots<W>& roots) {
+    using L = Lanes<W>;
+    return L::bit_and(L::div(roots.c, roots.q), L::ne(roots.q, L::zero()));
+}
+
+/// Lanes whose t lies in (t_min, t_far], t_far inclusive as take_closest settles ties.
+template <int W>
+LUCENT_ALWAYS_INLINE typename Lanes<W>::V in_range(typename Lanes<W>::V t, float t_min,
+                                                   float t_far) {
+    using L = Lanes<W>;
+    return L::bit_and(L::gt(t, L::set1(t_min)), L::le(t, L::set1(t_far)));
+}
+
+/// The SIMD sphere test on centres (cx, cy, cz) and radii already in lanes: the scalar
+/// intersect(Sphere)'s arithmetic, then take_closest.
+template <int W>
+LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typename Lanes<W>::V cy,
+                                                 typename Lanes<W>::V cz,
+                                                 typename Lanes<W>::V radius,
+                                                 const uint32_t* prims, const Ray& ray,
+                                                 float& t_far, uint32_t* prim) {
+    using L = Lanes<W>;
+    using V = typename L::V;
+    SphereRoots<W> roots;
+    if (!sphere_roots<W>(cx, cy, cz, radius, ray, &roots)) return false;
+    V t0 = quotient_root(roots);
+    V t1 = roots.q;
     V near = L::min(t0, t1), far = L::max(t0, t1);
-    V t_min = L::set1(ray.t_min), t_max = L::set1(t_far);
     // Up to t_far inclusive: take_closest settles a root at exactly t_far (a tie).
-    V near_ok = L::bit_and(L::gt(near, t_min), L::le(near, t_max));
-    V far_ok = L::bit_and(L::gt(far, t_min), L::le(far, t_max));
+    V near_ok = in_range<W>(near, ray.t_min, t_far);
+    V far_ok = in_range<W>(far, ray.t_min, t_far);
     V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
-    int mask = L::mask(L::bit_and(valid, L::bit_or(near_ok, far_ok)));
+    int mask = L::mask(L::bit_and(roots.valid, L::bit_or(near_ok, far_ok)));
     if (mask == 0) return false;
     alignas(64) float ts[W];
     L::store(ts, t);
     return take_closest(mask, ts, prims, t_far, prim);
+}
+
+/// Whether some lane's sphere has a root in (t_min, t_far), open at both ends: the answer of
+/// the closest test from a prim of 0, whose tie rule takes no root at exactly t_far (the
+/// any-hit test always asked it so). The root q, which needs no division, is asked first: a
+/// shadow ray blocked by a sphere between its ends is answered by q alone.
+template <int W>
+LUCENT_ALWAYS_INLINE bool sphere_lanes_occlude(typename Lanes<W>::V cx, typename Lanes<W>::V cy,
+                                               typename Lanes<W>::V cz,
+                                               typename Lanes<W>::V radius, const Ray& ray,
+                                               float t_far) {
+    using L = Lanes<W>;
+    using V = typename L::V;
+    SphereRoots<W> roots;
+    if (!sphere_roots<W>(cx, cy, cz, radius, ray, &roots)) return false;
+    auto inside = [&](V t) {
+        return L::bit_and(roots.valid, L::bit_and(L::gt(t, L::set1(ray.t_min)),
+                                                  L::lt(t, L::set1(t_far))));
+    };
+    return L::mask(inside(roots.q)) || L::mask(inside(quotient_root(roots)));
 }
 
 /// The lanes' centres where they are at the ray's time, with sphere_at's arithmetic, (1 - t) a
@@ -160,6 +215,23 @@ LUCENT_ALWAYS_INLINE bool intersect(const Packet& s, const Ray& ray, float& t_fa
     bool found = false;
     for (int i = 0; i < W; ++i) found |= intersect_sphere_lane(s, i, ray, t_far, prim);
     return found;
+}
+
+/// Whether any of the packet's spheres has a root in (t_min, t_far): intersect's answer from a
+/// prim of 0 (as the any-hit traversal asks it), for shadow rays, which need no t.
+template <typename Packet>
+    requires Packet::kSpheres
+LUCENT_ALWAYS_INLINE bool occludes(const Packet& s, const Ray& ray, float t_far) {
+    constexpr int W = Packet::kLanes;
+#if defined(__SSE2__)
+    if constexpr (W == 4 || kSphereLanes >= W) {
+        return sphere_lanes_occlude<W>(lane_centres(s, 0, ray.time), lane_centres(s, 1, ray.time),
+                                       lane_centres(s, 2, ray.time), Lanes<W>::load(s.r), ray,
+                                       t_far);
+    }
+#endif
+    uint32_t prim = 0;
+    return intersect(s, ray, t_far, &prim);
 }
 
 }  // namespace lucent

@@ -111,5 +111,64 @@ TEST(SpherePacket, MovingSpheresMatchTheScalarTestBitForBit) {
     check_moving_against_scalar<MovingSpherePacket<8>>(4);
 }
 
+// occludes() against the closest test asked from a prim of 0, as the any-hit traversal asked it
+// before: the same answer on random rays, and where the ray ends exactly at a root (no hit:
+// the tie rule takes no root at t_far from prim 0) or one float past it (a hit).
+template <typename Packet>
+void check_occludes_against_closest(uint32_t seed) {
+    constexpr int W = Packet::kLanes;
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> pos(-3, 3), radius(0.05f, 1.5f), u(0, 1);
+    std::normal_distribution<float> g;
+    int blocked = 0, ends_on_root = 0;
+    auto closest_from_prim_0 = [](const Packet& s, const Ray& ray, float t_far) {
+        uint32_t prim = 0;
+        return intersect(s, ray, t_far, &prim);
+    };
+    for (int n = 0; n < 3000; ++n) {
+        Packet s{};
+        for (int i = 0; i < W; ++i) {
+            bool used = (n + i) % 5 != 2;
+            for (int k = 0; k < 3; ++k) {
+                float c = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
+                if constexpr (requires { s.c[k][i]; }) {
+                    s.c[k][i] = c;
+                } else {
+                    s.c0[k][i] = c;
+                    s.c1[k][i] = used ? c + 0.5f * pos(rng) : c;
+                }
+            }
+            s.r[i] = used ? radius(rng) : 0;
+            s.prim[i] = used ? uint32_t(10 + i) : kInvalidPrim;
+        }
+        for (int k = 0; k < 8; ++k) {
+            Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
+            Ray ray{Point3f(pos(rng), pos(rng), pos(rng)), d, 0.001f, 100.0f, u(rng)};
+            float t_far = k == 1 ? 2.0f * u(rng) : 100.0f;
+            bool expected = closest_from_prim_0(s, ray, t_far);
+            ASSERT_EQ(occludes(s, ray, t_far), expected) << n << " " << k;
+            blocked += expected;
+            // The ray ending exactly at its first root, then one float past it.
+            float t_hit = 100.0f;
+            uint32_t prim = 0;
+            if (!intersect(s, ray, t_hit, &prim)) continue;
+            ASSERT_EQ(occludes(s, ray, t_hit), closest_from_prim_0(s, ray, t_hit)) << n;
+            float past = std::nextafter(t_hit, 200.0f);
+            ASSERT_EQ(occludes(s, ray, past), closest_from_prim_0(s, ray, past)) << n;
+            EXPECT_TRUE(occludes(s, ray, past)) << n;
+            ++ends_on_root;
+        }
+    }
+    EXPECT_GT(blocked, 2000);
+    EXPECT_GT(ends_on_root, 2000);
+}
+
+TEST(SpherePacket, AnyHitGivesTheClosestTestsAnswer) {
+    check_occludes_against_closest<Sphere4>(5);
+    check_occludes_against_closest<Sphere8>(6);
+    check_occludes_against_closest<MovingSpherePacket<4>>(7);
+    check_occludes_against_closest<MovingSpherePacket<8>>(8);
+}
+
 }  // namespace
 }  // namespace lucent
