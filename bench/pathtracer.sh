@@ -202,27 +202,13 @@ if [ $have_lucent = 1 ]; then
         "$("$lucent" --version 2>/dev/null | awk '{print $2}')" "$spp" "$l_med" "$sps" "$l_mr" "$n" "$t" "${cmp[@]}" >>"$tsv"
 fi
 
-ref_json=null
-[ -n "$ref" ] && ref_json="\"$ref\""
-cat >"$work/settings.json" <<EOF
-{
-  "scene": "scenes/cornell/CornellBox-Original.obj",
-  "size": $size, "spp": $spp, "threads": $threads, "runs": $runs,
-  "depth": $depth, "cycles_max_bounces": $bounces, "embree_max_path_length": $path_length, "lucent_max_depth": $depth,
-  "equal_time_budget_s": ${budget:-null},
-  "reference": $ref_json, "reference_engine": "Blender Cycles", "reference_spp": $ref_spp, "reference_seed": $ref_seed,
-  "rmse_excl_light_threshold": 1.0,
-  "notes": [
-    "median render times exclude start-up: Cycles CYCLES_RENDER_S, Embree --benchmark 0 1 --legacy, Lucent render_s",
-    "equal time: each engine renders again with spp = samples/s * budget / pixels; Cycles' own image at SPP is its equal-time image",
-    "rmse: all pixels and channels, linear radiance; rmse_excl_light and mean_ratio leave out the pixels whose reference sees the emitter (largest channel > 1)",
-    "Embree 3.13's tutorials drop quad/triangle lights and have no emission: Embree renders a point-light stand-in, so its image is not compared",
-    "depth: Lucent --max-depth D counts path segments (eye ray 1, the segment to the light last); Cycles max_bounces D-2; Embree --max-path-length D-1",
-    "Lucent's light quad keeps its MTL Kd 0.78 beside its Ke; Cycles' (cornell.py) is pure emission; both emit from the front face only"
-  ]
-}
-EOF
 echo
-python3 "$tool" report "$tsv" "$work/settings.json" "$out/pathtracer.json"
+# The settings go to the report as NAME=VALUE words; it writes the JSON (numbers, or null where
+# empty) with the notes on method.
+python3 "$tool" report "$tsv" "$out/pathtracer.json" size="$size" spp="$spp" threads="$threads" \
+    runs="$runs" depth="$depth" cycles_max_bounces="$bounces" \
+    embree_max_path_length="$path_length" lucent_max_depth="$depth" \
+    equal_time_budget_s="${budget:-}" reference="${ref:-}" reference_spp="$ref_spp" \
+    reference_seed="$ref_seed"
 echo
 echo "budget ${budget:-n/a} s; reference ${ref:-none}; images and logs in $work; JSON in $out/pathtracer.json"

@@ -130,9 +130,44 @@ def embree_scene(obj, mtl, outdir):
                 f'    <I>{intensity}</I>\n  </PointLight>\n</scene>\n')
 
 
-def report(tsv, settings_path, out):
-    with open(settings_path) as f:
-        settings = json.load(f)
+NOTES = [
+    "median render times exclude start-up: Cycles CYCLES_RENDER_S, Embree --benchmark 0 1 "
+    "--legacy, Lucent render_s",
+    "equal time: each engine renders again with spp = samples/s * budget / pixels; Cycles' own "
+    "image at SPP is its equal-time image",
+    "rmse: all pixels and channels, linear radiance; rmse_excl_light and mean_ratio leave out the "
+    "pixels whose reference sees the emitter (largest channel > 1)",
+    "Embree 3.13's tutorials drop quad/triangle lights and have no emission: Embree renders a "
+    "point-light stand-in, so its image is not compared",
+    "depth: Lucent --max-depth D counts path segments (eye ray 1, the segment to the light last); "
+    "Cycles max_bounces D-2; Embree --max-path-length D-1",
+    "Lucent's light quad keeps its MTL Kd 0.78 beside its Ke; Cycles' (cornell.py) is pure "
+    "emission; both emit from the front face only",
+]
+
+
+def settings_from(words):
+    """NAME=VALUE words as the report's settings: numbers as numbers, empty as null."""
+    settings = {"scene": "scenes/cornell/CornellBox-Original.obj"}
+    for word in words:
+        name, _, value = word.partition("=")
+        if value == "":
+            settings[name] = None
+            continue
+        try:
+            settings[name] = int(value)
+        except ValueError:
+            try:
+                settings[name] = float(value)
+            except ValueError:
+                settings[name] = value
+    settings.update({"reference_engine": "Blender Cycles", "rmse_excl_light_threshold": 1.0,
+                     "notes": NOTES})
+    return settings
+
+
+def report(tsv, out, *setting_words):
+    settings = settings_from(setting_words)
     rows = []
     with open(tsv) as f:
         keys = f.readline().rstrip('\n').split('\t')
@@ -159,9 +194,12 @@ def report(tsv, settings_path, out):
               f"| {f(r['samples_per_s'], '.4g')} | {f(r['mrays_per_s'], '.2f')} "
               f"| {f(r['equal_time_spp'], 'd')} | {f(r['rmse'], '.5f')} "
               f"| {f(r['rmse_excl_light'], '.5f')} | {f(r['mean_ratio'], '.4f')} |")
-    with open(out, 'w') as fo:
+    # Written beside, then renamed: a reader never sees half a file.
+    tmp = out + '.tmp'
+    with open(tmp, 'w') as fo:
         json.dump({'settings': settings, 'engines': rows}, fo, indent=2)
         fo.write('\n')
+    os.replace(tmp, out)
 
 
 if __name__ == '__main__':
