@@ -1,7 +1,8 @@
 # SPDX-License-Identifier: MIT
 # The scene writers behind bench/scenes.sh's renders at SPD's default sizes: SPD's tetra
 # (bench/spd_tetra.py) and the POV-Ray twin of an NFF (bench/nff_to_pov.py), checked against the
-# files that SPD itself wrote and that ship in scenes/spd/.
+# files that SPD itself wrote and that ship in scenes/spd/; and the JSON of bench/pathtracer.sh's
+# report (bench/pathtracer_img.py).
 import itertools
 import math
 import pathlib
@@ -69,3 +70,23 @@ def test_pov_twin_refuses_a_template_of_another_view(tmp_path):
                             capture_output=True, text=True)
     assert result.returncode != 0
     assert "camera" in result.stderr
+
+
+def test_path_tracer_report_writes_its_settings_as_json(tmp_path):
+    # The report of bench/pathtracer.sh: settings from NAME=VALUE words (numbers as numbers,
+    # empty as null, text as text) beside the engines' rows, as JSON.
+    import json
+    tsv = tmp_path / "results.tsv"
+    tsv.write_text("engine\tspp\tmedian_render_s\tsamples_per_s\tmrays_per_s\tequal_time_spp\t"
+                   "rmse\trmse_excl_light\tmean_ratio\n"
+                   "Lucent\t64\t8.5\t1.95e6\t10.7\t96\t0.0069\t0.0063\t1.0006\n")
+    out = tmp_path / "pathtracer.json"
+    run("pathtracer_img.py", "report", tsv, out, "size=512", "equal_time_budget_s=",
+        "budget=12.5", 'reference=a "quoted" path.pfm')
+    doc = json.loads(out.read_text())
+    assert doc["settings"]["size"] == 512
+    assert doc["settings"]["equal_time_budget_s"] is None
+    assert doc["settings"]["budget"] == 12.5
+    assert doc["settings"]["reference"] == 'a "quoted" path.pfm'
+    assert doc["engines"][0]["equal_time_spp"] == 96
+    assert not (tmp_path / "pathtracer.json.tmp").exists()
