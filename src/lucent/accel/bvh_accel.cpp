@@ -389,8 +389,8 @@ inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind
     return found;
 }
 
-// Whether the packet has a hit in (t_min, t_far]: its own any-hit test where it has one
-// (spheres), else the closest test's answer.
+// Whether the packet has a hit before t_far: its own any-hit test where it has one (spheres),
+// else the closest test's answer from a prim of 0.
 template <typename Packet>
 inline bool packet_occludes(const Packet& packet, const Ray& ray, float t_far) {
     if constexpr (requires { lucent::occludes(packet, ray, t_far); }) {
@@ -420,6 +420,18 @@ inline bool shape_leaf_any(const ShapeSet& shapes, const std::vector<PrimRef>& r
     }
     return false;
 }
+
+// A world ray and its ShearedRay as a mesh instance sees them: the same ones, where they lie, for
+// an instance placed as it is (the usual case), else made in its object space here.
+struct InstanceRay {
+    Ray placed;
+    ShearedRay placed_sheared;
+    const Ray& ray;
+    const ShearedRay& sheared;
+    InstanceRay(const MeshInstance& inst, const Ray& world, const ShearedRay& world_sheared)
+        : ray(object_ray(inst, world, &placed)),
+          sheared(inst.identity ? world_sheared : (placed_sheared = ShearedRay(ray))) {}
+};
 
 // Any hit among a mesh's triangle packets[offset, offset + count), in its object space.
 template <typename Packets>
@@ -512,13 +524,9 @@ LUCENT_FLATTEN bool BvhAccel::occluded_instance(uint32_t instance, const Ray& ra
         return packets_any(m_disk_bvh, m_disk_packets, ray, instance, blocked);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
-    Ray placed;
-    const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
-    ShearedRay placed_sheared;
-    const ShearedRay& object_sheared =
-        inst.identity ? sheared : (placed_sheared = ShearedRay(object_ray));
-    return traverse_any(tree.bvh, object_ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
-        return triangle_leaf_any(tree.packets, offset, count, object_sheared, object_ray, t_far) &&
+    const InstanceRay object(inst, ray, sheared);
+    return traverse_any(tree.bvh, object.ray, ray.t_max, [&](uint32_t offset, uint32_t count, float t_far) {
+        return triangle_leaf_any(tree.packets, offset, count, object.sheared, object.ray, t_far) &&
                remember(offset, count);
     });
 }
@@ -540,12 +548,8 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
     const MeshInstance& inst = m_shapes.instances[c.tree];
     const MeshTree& tree = m_meshes[inst.mesh];
     if (!within(tree.packets.size())) return false;
-    Ray placed;
-    const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
-    ShearedRay placed_sheared;
-    const ShearedRay& object_sheared =
-        inst.identity ? sheared : (placed_sheared = ShearedRay(object_ray));
-    return triangle_leaf_any(tree.packets, c.offset, c.count, object_sheared, object_ray,
+    const InstanceRay object(inst, ray, sheared);
+    return triangle_leaf_any(tree.packets, c.offset, c.count, object.sheared, object.ray,
                              ray.t_max);
 }
 

@@ -43,16 +43,8 @@ namespace {
     X(rtcSetGeometryUserPrimitiveCount) \
     X(rtcSetNewGeometryBuffer)
 
-struct EmbreeApi {
-    LUCENT_EMBREE_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
-};
-
-const EmbreeApi& embree_api() {
-    auto bind = [](EmbreeApi& api, void* library, const char* soname) {
-        LUCENT_EMBREE_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-    };
-    return library_functions<EmbreeApi>(LUCENT_EMBREE_SONAME, "libembree3-3", +bind);
-}
+LUCENT_LIBRARY_API(EmbreeApi, embree_api, LUCENT_EMBREE_FUNCTIONS,
+                   LUCENT_EMBREE_SONAME, "libembree3-3")
 
 // What an Embree geometry id stands for.
 struct GeometryInfo {

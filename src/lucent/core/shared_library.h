@@ -45,3 +45,18 @@ const Api& library_functions(const char* soname, const char* package,
 /// ...and binds it, where `api` is the table, `library` the open library and `soname` its name
 /// (the arguments of library_functions' bind).
 #define LUCENT_BIND_LIBRARY_FUNCTION(name) ::lucent::bind_symbol(api.name, library, soname, #name);
+
+/// The table and its accessor in one, for a library whose functions are all of an X-macro list
+/// LIST: struct API with a member for each, and `const API& ACCESSOR()`, which opens the library
+/// SONAME (from the Debian package PACKAGE, named when it is missing) and binds them on first
+/// use (library_functions).
+#define LUCENT_LIBRARY_API(API, ACCESSOR, LIST, SONAME, PACKAGE)                             \
+    struct API {                                                                             \
+        LIST(LUCENT_LIBRARY_FUNCTION)                                                        \
+    };                                                                                       \
+    const API& ACCESSOR() {                                                                  \
+        auto bind = [](API& api, void* library, const char* soname) {                        \
+            LIST(LUCENT_BIND_LIBRARY_FUNCTION)                                               \
+        };                                                                                   \
+        return ::lucent::library_functions<API>(SONAME, PACKAGE, +bind);                     \
+    }

@@ -3,8 +3,6 @@
 // 128-bit sum), and string attributes; the merge checks them against each other and adds them.
 #include "lucent/farm/parts.h"
 
-#include "lucent/core/parallel.h"
-
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -13,6 +11,7 @@
 
 #include "lucent/app/commands.h"
 #include "lucent/core/error.h"
+#include "lucent/core/parallel.h"
 #include "lucent/io/exr_io.h"
 #include "lucent/io/image_io.h"
 

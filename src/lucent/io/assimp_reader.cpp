@@ -50,16 +50,8 @@ namespace {
     X(aiGetMaterialFloatArray) \
     X(aiGetMaterialTexture)
 
-struct AssimpApi {
-    LUCENT_ASSIMP_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
-};
-
-const AssimpApi& assimp_api() {
-    auto bind = [](AssimpApi& api, void* library, const char* soname) {
-        LUCENT_ASSIMP_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-    };
-    return library_functions<AssimpApi>(LUCENT_ASSIMP_SONAME, "libassimp5", +bind);
-}
+LUCENT_LIBRARY_API(AssimpApi, assimp_api, LUCENT_ASSIMP_FUNCTIONS,
+                   LUCENT_ASSIMP_SONAME, "libassimp5")
 
 // A material's string, colour or number under an AI_MATKEY_* key (key, type, index); the
 // value is left alone where the material has none.

@@ -57,16 +57,8 @@ namespace {
     X(exr_encoding_run) \
     X(exr_encoding_destroy)
 
-struct ExrApi {
-    LUCENT_EXR_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
-};
-
-const ExrApi& exr() {
-    auto bind = [](ExrApi& api, void* library, const char* soname) {
-        LUCENT_EXR_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-    };
-    return library_functions<ExrApi>(LUCENT_OPENEXR_CORE_SONAME, "libopenexr-3-1-30", +bind);
-}
+LUCENT_LIBRARY_API(ExrApi, exr, LUCENT_EXR_FUNCTIONS,
+                   LUCENT_OPENEXR_CORE_SONAME, "libopenexr-3-1-30")
 
 // OpenEXR 3.1's Core cannot decompress DWAA and DWAB (3.2's can), and decodes some B44 and B44A
 // files otherwise than the C++ library (32-bit channels, the edges of tiles; exr_io_test finds
@@ -80,16 +72,8 @@ const ExrApi& exr() {
     X(ImfErrorMessage) \
     X(ImfHalfToFloat)
 
-struct ImfRgbaApi {
-    LUCENT_IMF_RGBA_FUNCTIONS(LUCENT_LIBRARY_FUNCTION)
-};
-
-const ImfRgbaApi& imf_rgba() {
-    auto bind = [](ImfRgbaApi& api, void* library, const char* soname) {
-        LUCENT_IMF_RGBA_FUNCTIONS(LUCENT_BIND_LIBRARY_FUNCTION)
-    };
-    return library_functions<ImfRgbaApi>(LUCENT_OPENEXR_SONAME, "libopenexr-3-1-30", +bind);
-}
+LUCENT_LIBRARY_API(ImfRgbaApi, imf_rgba, LUCENT_IMF_RGBA_FUNCTIONS,
+                   LUCENT_OPENEXR_SONAME, "libopenexr-3-1-30")
 
 // The library reports an error's details through a callback (by default to stderr); the last
 // one on this thread is kept for the Error that names the file.

@@ -10,6 +10,21 @@
 #endif
 
 namespace lucent {
+
+// With GFNI one affine transform over GF(2) reverses each byte's bits (the anti-diagonal matrix):
+// four instructions in all instead of fourteen. A Sobol point takes four to six reversals, and
+// they were a third of the sampler's time in the path tracer.
+uint32_t reverse_bits(uint32_t v) {
+#if defined(__GFNI__)
+    const __m128i bytes = _mm_cvtsi32_si128(static_cast<int>(v));
+    const __m128i reversed =
+        _mm_gf2p8affine_epi64_epi8(bytes, _mm_set1_epi64x(0x8040201008040201ll), 0);
+    return __builtin_bswap32(static_cast<uint32_t>(_mm_cvtsi128_si32(reversed)));
+#else
+    return reverse_bits_without_gfni(v);
+#endif
+}
+
 namespace {
 
 // The largest float below 1.
@@ -41,35 +56,6 @@ inline uint32_t hash32(uint32_t v) {
 
 // The top 24 bits as a float in [0, 1 - 2^-24]: exact, so never rounds up to 1.
 inline float bits_to_unit(uint32_t bits) { return float(bits >> 8) * 0x1p-24f; }
-
-// Bit reversal: a byte swap, then the bits within each byte (reverse_bits, below, is this where
-// the build has no GFNI; this one also runs at compile time, for kSobolTable).
-constexpr uint32_t reverse_bits_portable(uint32_t v) {
-    v = __builtin_bswap32(v);
-    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
-    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
-    return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
-}
-
-}  // namespace
-
-// With GFNI one affine transform over GF(2) reverses each byte's bits (the anti-diagonal matrix):
-// four instructions in all instead of fourteen. A Sobol point takes four to six reversals, and
-// they were a third of the sampler's time in the path tracer.
-uint32_t reverse_bits(uint32_t v) {
-#if defined(__GFNI__)
-    const __m128i bytes = _mm_cvtsi32_si128(static_cast<int>(v));
-    const __m128i reversed =
-        _mm_gf2p8affine_epi64_epi8(bytes, _mm_set1_epi64x(0x8040201008040201ll), 0);
-    return __builtin_bswap32(static_cast<uint32_t>(_mm_cvtsi128_si32(reversed)));
-#else
-    return reverse_bits_portable(v);
-#endif
-}
-
-uint32_t reverse_bits_without_gfni(uint32_t v) { return reverse_bits_portable(v); }
-
-namespace {
 
 // floor(v * n / 2^32): a value in [0, n) without a division (Lemire's multiply-shift).
 inline uint32_t reduce(uint32_t v, uint32_t n) { return uint32_t((uint64_t(v) * n) >> 32); }
@@ -140,7 +126,7 @@ constexpr SobolTable make_sobol_table() {
             for (int t = 0; t < 8; ++t) {
                 if ((b >> t) & 1u) value ^= directions[8 * j + t];
             }
-            table.bytes[j][b] = reverse_bits_portable(value);
+            table.bytes[j][b] = reverse_bits_without_gfni(value);
         }
     }
     return table;

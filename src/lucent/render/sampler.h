@@ -17,10 +17,17 @@ bool parse_sampler_kind(const std::string& name, SamplerKind* kind);
 /// The name parse_sampler_kind accepts for kind.
 const char* sampler_name(SamplerKind kind);
 
-/// The bits of v in reverse order, as the Sobol sampler reverses them: with GFNI where the build
-/// has it, else with shifts and masks (reverse_bits_without_gfni), the same value either way.
+/// The bits of v in reverse order with a byte swap and shifts and masks; also at compile time
+/// (the Sobol sampler's tables).
+constexpr uint32_t reverse_bits_without_gfni(uint32_t v) {
+    v = __builtin_bswap32(v);
+    v = ((v >> 1) & 0x55555555u) | ((v & 0x55555555u) << 1);
+    v = ((v >> 2) & 0x33333333u) | ((v & 0x33333333u) << 2);
+    return ((v >> 4) & 0x0f0f0f0fu) | ((v & 0x0f0f0f0fu) << 4);
+}
+
+/// The same value as the Sobol sampler computes it: with GFNI where the build has it.
 uint32_t reverse_bits(uint32_t v);
-uint32_t reverse_bits_without_gfni(uint32_t v);
 
 /// The random numbers of one pixel sample. Every value derives only from (pixel, sample index,
 /// dimension, seed), so images do not depend on thread count or tile order. Cheap to copy, no

@@ -150,7 +150,7 @@ private:
         j["error"] = p.error;
         j["integrator"] = m_shown.integrator;
         j["spp"] = m_shown.spp;
-        j["exposure"] = m_shown.exposure.value_or(0);
+        j["exposure"] = json_float(m_shown.exposure.value_or(0));
         j["tonemap"] = m_shown.tonemap;
         j["scene"] = m_args.render.scene;
         return json_line(j);  // one line: an event of the status stream
