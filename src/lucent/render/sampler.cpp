@@ -5,7 +5,7 @@
 #include <algorithm>
 #include <cmath>
 
-#if defined(__GFNI__)
+#if defined(__GFNI__) || defined(__AVX2__)
 #include <immintrin.h>
 #endif
 
@@ -201,6 +201,124 @@ uint64_t Sampler::dimension_key(uint32_t dimension) const {
     return m_keys[dimension];
 }
 
+uint32_t Sampler::block_slot(uint32_t dimension) const {
+    const uint32_t first = dimension & ~(kBlockDimensions - 1);
+    if (first != m_block) make_block(first);
+    return dimension - first;
+}
+
+// The keys of dimensions [first, first + 8), split into their 32-bit halves: kept from an
+// earlier sample of the pixel, or made all together (eight 64-bit lanes with AVX-512) and
+// kept. A render takes its samples in 16 passes over the image (distribution.cpp), so up to
+// 16 samples a pixel the keys are new for every sample, and their hashes were most of the
+// sampler's time.
+void Sampler::make_block_keys(uint32_t first, uint32_t* lo, uint32_t* hi) const {
+    constexpr uint64_t kAll = (uint64_t(1) << kBlockDimensions) - 1;
+    const bool cached = first + kBlockDimensions <= kCachedDimensions;
+    if (cached && ((m_key_valid >> first) & kAll) == kAll) {
+        for (uint32_t i = 0; i < kBlockDimensions; ++i) {
+            lo[i] = uint32_t(m_keys[first + i]);
+            hi[i] = uint32_t(m_keys[first + i] >> 32);
+        }
+        return;
+    }
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+    static_assert(kBlockDimensions == 8, "one AVX-512 register of 64-bit lanes");
+    // mix64(m_pixel_key + (d + 1) * kDimensionStep), lane i for d = first + i.
+    const uint64_t base = m_pixel_key + (uint64_t(first) + 1) * kDimensionStep;
+    __m512i v = _mm512_add_epi64(
+        _mm512_set1_epi64(static_cast<long long>(base)),
+        _mm512_mullo_epi64(_mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7),
+                           _mm512_set1_epi64(static_cast<long long>(kDimensionStep))));
+    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 30));
+    v = _mm512_mullo_epi64(v, _mm512_set1_epi64(static_cast<long long>(0xbf58476d1ce4e5b9ull)));
+    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 27));
+    v = _mm512_mullo_epi64(v, _mm512_set1_epi64(static_cast<long long>(0x94d049bb133111ebull)));
+    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 31));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(lo), _mm512_cvtepi64_epi32(v));
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hi),
+                        _mm512_cvtepi64_epi32(_mm512_srli_epi64(v, 32)));
+    if (cached) {
+        _mm512_storeu_si512(m_keys + first, v);
+        m_key_valid |= kAll << first;
+    }
+#else
+    for (uint32_t i = 0; i < kBlockDimensions; ++i) {
+        const uint64_t key = dimension_key(first + i);
+        lo[i] = uint32_t(key);
+        hi[i] = uint32_t(key >> 32);
+    }
+#endif
+}
+
+// For each dimension d of the block, with key = dimension_key(d): the shuffled index
+// s = reverse_bits(laine_karras(reverse_bits(index), key.lo)), the first coordinate
+// reverse_bits(laine_karras(s, key.hi)) and the second reverse_bits(laine_karras(
+// sobol_second_dimension_reversed(s), hash32(key.hi ^ key.lo ^ 0x9e3779b9))). Both versions do
+// the same integer operations lane by lane, so the values are bit for bit those of one
+// dimension at a time (sampler_test.cpp checks both).
+void Sampler::make_block(uint32_t first) const {
+    alignas(32) uint32_t lo[kBlockDimensions], hi[kBlockDimensions];
+    make_block_keys(first, lo, hi);
+#if defined(__AVX2__) && defined(__GFNI__)
+    static_assert(kBlockDimensions == 8, "one AVX2 register of 32-bit lanes");
+    const __m256i key_lo = _mm256_load_si256(reinterpret_cast<const __m256i*>(lo));
+    const __m256i key_hi = _mm256_load_si256(reinterpret_cast<const __m256i*>(hi));
+    auto multiply = [](__m256i v, uint32_t c) {
+        return _mm256_mullo_epi32(v, _mm256_set1_epi32(static_cast<int>(c)));
+    };
+    auto lk = [&](__m256i v, __m256i seed) {
+        v = _mm256_xor_si256(v, multiply(v, 0x3d20adeau));
+        v = _mm256_add_epi32(v, seed);
+        v = _mm256_mullo_epi32(
+            v, _mm256_or_si256(_mm256_srli_epi32(seed, 16), _mm256_set1_epi32(1)));
+        v = _mm256_xor_si256(v, multiply(v, 0x05526c56u));
+        return _mm256_xor_si256(v, multiply(v, 0x53a22864u));
+    };
+    // Each byte's bits reversed by one affine transform, then each lane's bytes swapped.
+    const __m256i byte_swap = _mm256_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13,
+                                               12, 3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14,
+                                               13, 12);
+    auto reverse = [&](__m256i v) {
+        v = _mm256_gf2p8affine_epi64_epi8(v, _mm256_set1_epi64x(0x8040201008040201ll), 0);
+        return _mm256_shuffle_epi8(v, byte_swap);
+    };
+    const __m256i index =
+        reverse(lk(_mm256_set1_epi32(static_cast<int>(m_reversed_index)), key_lo));
+    const __m256i x = reverse(lk(index, key_hi));
+    // bits_to_unit: the top 24 bits, converted exactly, times 2^-24.
+    _mm256_store_ps(m_block_x, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)),
+                                             _mm256_set1_ps(0x1p-24f)));
+    __m256i h = _mm256_xor_si256(_mm256_xor_si256(key_hi, key_lo),
+                                 _mm256_set1_epi32(static_cast<int>(0x9e3779b9u)));
+    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
+    h = multiply(h, 0x7feb352du);
+    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
+    h = multiply(h, 0x846ca68bu);
+    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
+    // The second coordinate: the shuffled index's second Sobol dimension from the byte tables
+    // (four gathers), scrambled with h.
+    const __m256i byte = _mm256_set1_epi32(0xff);
+    __m256i y = _mm256_setzero_si256();
+    for (int j = 0; j < 4; ++j) {
+        const __m256i b = _mm256_and_si256(_mm256_srli_epi32(index, 8 * j), byte);
+        y = _mm256_xor_si256(
+            y, _mm256_i32gather_epi32(reinterpret_cast<const int*>(kSobolTable.bytes[j]), b, 4));
+    }
+    y = reverse(lk(y, h));
+    _mm256_store_ps(m_block_y, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)),
+                                             _mm256_set1_ps(0x1p-24f)));
+#else
+    for (uint32_t i = 0; i < kBlockDimensions; ++i) {
+        const uint32_t index = reverse_bits(laine_karras(m_reversed_index, lo[i]));
+        m_block_x[i] = bits_to_unit(reverse_bits(laine_karras(index, hi[i])));
+        m_block_y[i] = bits_to_unit(reverse_bits(laine_karras(
+            sobol_second_dimension_reversed(index), hash32(hi[i] ^ lo[i] ^ 0x9e3779b9u))));
+    }
+#endif
+    m_block = first;
+}
+
 void Sampler::skip(int dimensions) { m_dimension += uint32_t(std::max(dimensions, 0)); }
 
 void Sampler::start_pixel_sample(int x, int y, int index) {
@@ -216,6 +334,7 @@ void Sampler::start_pixel_sample(int x, int y, int index) {
     }
     m_index = uint32_t(std::max(index, 0));
     m_dimension = 0;
+    m_block = kNoBlock;
     if (m_kind == SamplerKind::Sobol) {
         m_reversed_index = reverse_bits(m_index);  // shared by every dimension pair's shuffle
         return;
@@ -256,13 +375,10 @@ float Sampler::value_1d(uint32_t dimension) const {
             float jitter = bits_to_unit(uint32_t(mix64(m_sample_key + step) >> 32));
             return stratum_value(stratum, spp, m_inverse_spp, jitter);
         }
-        case SamplerKind::Sobol: {
-            // Owen-scrambled van der Corput of the shuffled index: the scramble of the reversed
-            // bits of reverse_bits(index) works on index itself.
-            uint64_t key = dimension_key(dimension);
-            uint32_t index = reverse_bits(laine_karras(m_reversed_index, uint32_t(key)));
-            return bits_to_unit(reverse_bits(laine_karras(index, uint32_t(key >> 32))));
-        }
+        case SamplerKind::Sobol:
+            // Owen-scrambled van der Corput of the shuffled index (the scramble of the reversed
+            // bits of reverse_bits(index) works on index itself): value_2d's first coordinate.
+            return m_block_x[block_slot(dimension)];
     }
     return bits_to_unit(uint32_t(mix64(m_sample_key + step) >> 32));
 }
@@ -288,19 +404,14 @@ Point2f Sampler::value_2d(uint32_t dimension) const {
         }
         case SamplerKind::Sobol: {
             // Burley 2020: one shuffle of the index per (pixel, dimension pair), shared by both
-            // coordinates so that the pair stays a net, and an independent scramble of each.
-            uint64_t key = dimension_key(dimension);
-            // A third seed from a 32-bit hash of the key; it is off the shuffle's critical path.
-            uint32_t scramble_y = hash32(uint32_t(key >> 32) ^ uint32_t(key) ^ 0x9e3779b9u);
-            // The index shuffle is an Owen scramble of the index: it maps every aligned block of
-            // 2^k indices onto another aligned block of 2^k (the bits above k are flipped by a
-            // function of the bits above k only), so the shuffled first 2^k samples of a pixel
-            // are still 2^k consecutive Sobol points.
-            uint32_t index = reverse_bits(laine_karras(m_reversed_index, uint32_t(key)));
-            uint32_t x = reverse_bits(laine_karras(index, uint32_t(key >> 32)));
-            uint32_t y =
-                reverse_bits(laine_karras(sobol_second_dimension_reversed(index), scramble_y));
-            return {bits_to_unit(x), bits_to_unit(y)};
+            // coordinates so that the pair stays a net, and an independent scramble of each
+            // (make_block: the shuffle and x with the key's halves, y's seed a 32-bit hash of
+            // both). The index shuffle is an Owen scramble of the index: it maps every aligned
+            // block of 2^k indices onto another aligned block of 2^k (the bits above k are
+            // flipped by a function of the bits above k only), so the shuffled first 2^k
+            // samples of a pixel are still 2^k consecutive Sobol points.
+            const uint32_t slot = block_slot(dimension);
+            return {m_block_x[slot], m_block_y[slot]};
         }
     }
     uint64_t bits = mix64(m_sample_key + step);

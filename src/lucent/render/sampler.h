@@ -86,6 +86,19 @@ private:
     mutable uint64_t m_keys[kCachedDimensions] = {};
     mutable uint64_t m_key_valid = 0;
     uint64_t dimension_key(uint32_t dimension) const;
+    // Sobol: the aligned block of eight dimensions that the last value came from, made all at
+    // once (eight lanes of SIMD where the build has AVX2 and GFNI): each dimension's 2D pair,
+    // whose first value is also the dimension's 1D value. A path vertex takes eight dimensions,
+    // so a vertex makes about one block instead of five chains of dependent hashes.
+    static constexpr uint32_t kBlockDimensions = 8;
+    static constexpr uint32_t kNoBlock = 0xffffffffu;
+    mutable uint32_t m_block = kNoBlock;  // the block's first dimension
+    alignas(32) mutable float m_block_x[kBlockDimensions] = {};
+    alignas(32) mutable float m_block_y[kBlockDimensions] = {};
+    // dimension's place in the current block, made first if it is another block's.
+    uint32_t block_slot(uint32_t dimension) const;
+    void make_block(uint32_t first) const;
+    void make_block_keys(uint32_t first, uint32_t* lo, uint32_t* hi) const;
     uint64_t m_sample_key = 0;      // hash of (pixel, index)
     uint64_t m_batch_key = 0;       // hash of (pixel, index / spp): stratified permutations
     uint32_t m_index = 0;           // sample index

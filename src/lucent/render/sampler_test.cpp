@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <functional>
 #include <vector>
 
@@ -281,6 +282,85 @@ TEST(SamplerSobol, OneDimensionalValuesAreStratified) {
             }
         }
     }
+}
+
+// A dimension's value is a function of (pixel, index, dimension, seed) alone, however it is
+// reached: the Sobol sampler makes eight dimensions at a time, and must give each the value it
+// would have on its own, after any other pixel or sample, in any order of calls.
+TEST(SamplerDeterminism, AValueDoesNotDependOnTheCallsBeforeIt) {
+    const int dims = 70;  // past the cached keys (64) and across many blocks of eight
+    for (SamplerKind kind : kAllKinds) {
+        Sampler alone(kind, 16, 9), sequential(kind, 16, 9), shuffled(kind, 16, 9);
+        for (int trial = 0; trial < 40; ++trial) {
+            const int x = (trial * 37) % 23, y = (trial * 11) % 7, index = (trial * 5) % 19;
+            // One at a time from a fresh start: skip to d, then one 1D and one 2D value.
+            std::vector<float> first(dims), pair_x(dims), pair_y(dims);
+            for (int d = 0; d < dims; ++d) {
+                alone.start_pixel_sample(x, y, index);
+                alone.skip(d);
+                first[d] = alone.get_1d();
+                alone.start_pixel_sample(x, y, index);
+                alone.skip(d);
+                Point2f p = alone.get_2d();
+                pair_x[d] = p.x;
+                pair_y[d] = p.y;
+            }
+            // In order, after another pixel's sample left its values behind.
+            sequential.start_pixel_sample(x + 1, y, index);
+            for (int d = 0; d < 9; ++d) sequential.get_1d();
+            sequential.start_pixel_sample(x, y, index);
+            for (int d = 0; d < dims; ++d)
+                ASSERT_EQ(sequential.get_1d(), first[d]) << sampler_name(kind) << " dim " << d;
+            // Backwards and by pairs, after another sample of the same pixel.
+            shuffled.start_pixel_sample(x, y, index + 1);
+            shuffled.get_2d();
+            for (int d = dims - 1; d >= 0; --d) {
+                shuffled.start_pixel_sample(x, y, index);
+                shuffled.skip(d);
+                Point2f p = shuffled.get_2d();
+                ASSERT_EQ(p.x, pair_x[d]) << sampler_name(kind) << " dim " << d;
+                ASSERT_EQ(p.y, pair_y[d]) << sampler_name(kind) << " dim " << d;
+                if (kind == SamplerKind::Sobol) {
+                    // The 2D pair's first value is the 1D value of its dimension.
+                    ASSERT_EQ(p.x, first[d]) << "dim " << d;
+                }
+            }
+        }
+    }
+}
+
+// Every image depends on these values, so a change to them must be deliberate. The hash is of
+// the values the sampler gave before its Sobol dimensions were made eight at a time, with the
+// same figure from builds with AVX-512 and GFNI, with AVX2 alone and with SSE4.2 alone, which
+// take different code (a regression check, not a proof of correctness: the tests above are).
+TEST(SamplerDeterminism, ValuesAreTheSameInEveryBuild) {
+    uint64_t hash = 1469598103934665603ull;  // FNV-1a over the values' bits
+    auto add = [&hash](float v) {
+        uint32_t bits;
+        std::memcpy(&bits, &v, sizeof bits);
+        hash = (hash ^ bits) * 1099511628211ull;
+    };
+    for (SamplerKind kind : {SamplerKind::Sobol, SamplerKind::Stratified,
+                             SamplerKind::Independent}) {
+        Sampler sampler(kind, 16, 7);
+        for (int y = 0; y < 20; ++y) {
+            for (int x = 0; x < 20; ++x) {
+                for (int i = 0; i < 16; ++i) {
+                    sampler.start_pixel_sample(x, y, i);
+                    Point2f p = sampler.get_pixel_2d();
+                    add(p.x);
+                    add(p.y);
+                    for (int d = 0; d < 30; ++d) {
+                        add(sampler.get_1d());
+                        Point2f q = sampler.get_2d();
+                        add(q.x);
+                        add(q.y);
+                    }
+                }
+            }
+        }
+    }
+    EXPECT_EQ(hash, 0xe948e0fc462b51f7ull);
 }
 
 TEST(SamplerCorrelation, DimensionsAreUncorrelated) {
