@@ -213,8 +213,9 @@ uint32_t Sampler::block_slot(uint32_t dimension) const {
 // 16 samples a pixel the keys are new for every sample, and their hashes were most of the
 // sampler's time.
 void Sampler::make_block_keys(uint32_t first, uint32_t* lo, uint32_t* hi) const {
+    static_assert(kCachedDimensions % kBlockDimensions == 0, "a block is cached whole or not");
     constexpr uint64_t kAll = (uint64_t(1) << kBlockDimensions) - 1;
-    const bool cached = first + kBlockDimensions <= kCachedDimensions;
+    const bool cached = first < kCachedDimensions;  // both multiples of the block
     if (cached && ((m_key_valid >> first) & kAll) == kAll) {
         for (uint32_t i = 0; i < kBlockDimensions; ++i) {
             lo[i] = uint32_t(m_keys[first + i]);
