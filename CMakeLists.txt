@@ -297,6 +297,7 @@ if(LUCENT_BUILD_TESTS)
         src/lucent/accel/motion_test.cpp
         src/lucent/accel/bvh_accel_test.cpp
         src/lucent/accel/bvh_build_test.cpp
+        src/lucent/accel/bvh_traverse_test.cpp
         src/lucent/accel/bvh_spatial_test.cpp
         src/lucent/accel/sphere_packet_test.cpp
         src/lucent/accel/cone4_test.cpp

@@ -145,7 +145,10 @@ inline void traverse_closest(const WideBvh& bvh, const Ray& ray, float& t_far, L
     stack[top++] = {bvh.root, ray.t_min};
     while (top > 0) {
         Entry e = stack[--top];
-        if (e.t > t_far) continue;
+        // With the slack of the box test that pushed it: a box entered where a primitive is
+        // hit, an ulp past its computed entry, must not be dropped once a hit at that t (a tie
+        // for the lower index) or an ulp further is found.
+        if (e.t > t_far * kBoxSlack) continue;
         NodeRef ref = e.ref;
         while (!is_leaf(ref)) {
             count_node(leaf);
