@@ -272,6 +272,57 @@ TEST_P(BvhSplitsTest, TrianglesHitAtTheSameTGoToTheLowerIndexAsInTheScan) {
     EXPECT_GT(ties, hits * 9 / 10);  // nearly every hit is a tie (a closer triangle aside)
 }
 
+// An n x n grid of quads over [-1, 1]^2, two triangles each, at z = height(x, y); vertex
+// (i, j) is positions[j * (n + 1) + i].
+template <typename Height>
+TriangleMesh grid_mesh(int n, Height height) {
+    TriangleMesh grid;
+    for (int j = 0; j <= n; ++j)
+        for (int i = 0; i <= n; ++i) {
+            float x = -1 + 2.0f * i / n, y = -1 + 2.0f * j / n;
+            grid.positions.emplace_back(x, y, height(x, y));
+        }
+    for (int j = 0; j < n; ++j)
+        for (int i = 0; i < n; ++i) {
+            uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
+            grid.indices.insert(grid.indices.end(), {a, b, c, a, c, d});
+        }
+    return grid;
+}
+
+// A flat grid in the plane z = 0: every leaf's box is flat, so a ray enters it where it hits
+// its triangles, and rays aimed at the grid's vertices and edges hit neighbours at the same t or
+// an ulp apart. The scan's answer (the closest t, the lower index at a tie) whatever the tree.
+// Before the traversal's pop took the box test's slack, 505 of 6,627 of these rays got another
+// triangle.
+TEST_P(BvhSplitsTest, TrianglesInAnAxisPlaneGiveTheScansHits) {
+    const int n = 48;
+    TriangleMesh grid = grid_mesh(n, [](float, float) { return 0.0f; });
+    ShapeSet shapes;
+    shapes.add_mesh(grid);
+    BvhAccel bvh(shapes, 0, GetParam());
+    LinearAccel brute(shapes);
+    std::mt19937 rng(23);
+    std::uniform_real_distribution<float> spread(-3, 3), height(0.5f, 4);
+    int rays = 0, wrong = 0;
+    for (int j = 1; j < n; ++j)
+        for (int i = 1; i < n; ++i) {
+            const Point3f& v = grid.positions[j * (n + 1) + i];
+            const Point3f& w = grid.positions[j * (n + 1) + i + 1];
+            const Point3f& up = grid.positions[(j + 1) * (n + 1) + i];
+            for (const Point3f& target :
+                 {v, Point3f(0.5f * (v.x + w.x), v.y, 0), Point3f(v.x, 0.5f * (v.y + up.y), 0)}) {
+                Point3f o(spread(rng), spread(rng), height(rng));
+                Ray ray{o, normalize(target - o)};
+                PrimHit x, y;
+                bool hx = bvh.intersect(ray, &x), hy = brute.intersect(ray, &y);
+                ++rays;
+                wrong += hx != hy || (hx && (x.t != y.t || x.prim.index != y.prim.index));
+            }
+        }
+    EXPECT_EQ(wrong, 0) << "of " << rays << " rays";
+}
+
 TEST(BvhAccel, RespectsTheRayInterval) {
     std::mt19937 rng(7);
     ShapeSet shapes = random_shapes(rng, 200);
@@ -290,18 +341,7 @@ TEST_P(BvhSplitsTest, NoRayFallsThroughASharedEdgeOfAMesh) {
     // A 64 x 64 grid of quads, two triangles each, bent into a bowl so that edges are not
     // axis-aligned; rays aimed exactly at vertices and edge midpoints must all hit.
     const int n = 64;
-    TriangleMesh grid;
-    auto height = [](float x, float y) { return 0.3f * (x * x + y * y); };
-    for (int j = 0; j <= n; ++j)
-        for (int i = 0; i <= n; ++i) {
-            float x = -1 + 2.0f * i / n, y = -1 + 2.0f * j / n;
-            grid.positions.emplace_back(x, y, height(x, y));
-        }
-    for (int j = 0; j < n; ++j)
-        for (int i = 0; i < n; ++i) {
-            uint32_t a = j * (n + 1) + i, b = a + 1, c = a + n + 2, d = a + n + 1;
-            grid.indices.insert(grid.indices.end(), {a, b, c, a, c, d});
-        }
+    TriangleMesh grid = grid_mesh(n, [](float x, float y) { return 0.3f * (x * x + y * y); });
     ShapeSet shapes;
     shapes.add_mesh(grid);
     BvhAccel bvh(shapes, 0, GetParam());
