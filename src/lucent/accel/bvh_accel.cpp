@@ -379,8 +379,8 @@ inline decltype(auto) maybe_counting(LeafFn&& leaf, uint32_t* nodes) {
 // packet's intersect.
 template <bool kCount, typename Packets>
 inline bool packets_closest(const WideBvh& bvh, const Packets& packets, PrimKind kind,
-                            const Ray& ray, PrimHit* hit, uint32_t* nodes) {
-    uint32_t prim = 0;
+                            const Ray& ray, PrimHit* hit, uint32_t* nodes, uint32_t tie_prim) {
+    uint32_t prim = tie_prim;
     bool found = false;
     traverse_closest(bvh, ray, hit->t, maybe_counting<kCount>([&](uint32_t offset, uint32_t count, float& t_far) {
         for (uint32_t i = 0; i < count; ++i) found |= lucent::intersect(packets[offset + i], ray, t_far, &prim);
@@ -458,32 +458,36 @@ inline bool packets_any(const WideBvh& bvh, const Packets& packets, const Ray& r
 
 // flatten: inline the traversal loop, the leaf lambda and the triangle packet test into one body.
 LUCENT_FLATTEN bool BvhAccel::intersect_instance(uint32_t instance, const Ray& ray,
-                                                LazyShearedRay& sheared, PrimHit* hit) const {
-    return intersect_instance_with<false>(instance, ray, sheared, hit, nullptr);
+                                                LazyShearedRay& sheared, PrimHit* hit,
+                                                uint32_t tie_prim) const {
+    return intersect_instance_with<false>(instance, ray, sheared, hit, nullptr, tie_prim);
 }
 
 template <bool kCount>
 inline bool BvhAccel::intersect_instance_with(uint32_t instance, const Ray& ray,
                                               LazyShearedRay& sheared, PrimHit* hit,
-                                              uint32_t* nodes) const {
+                                              uint32_t* nodes, uint32_t tie_prim) const {
     bool found = false;
     // The packet trees by name, not through with_packet_tree: through its lambdas GCC's flatten
     // stopped inlining the traversals (shadow rays 10% slower on SPD's balls).
     if (instance == kPolygonsInstance)
         return packets_closest<kCount>(m_polygon_bvh, m_polygon_packets, PrimKind::Polygon, ray,
-                                       hit, nodes);
+                                       hit, nodes, tie_prim);
     if (instance == kSpheresInstance)
-        return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit, nodes);
+        return packets_closest<kCount>(m_sphere_bvh, m_sphere_packets, PrimKind::Sphere, ray, hit,
+                                       nodes, tie_prim);
     if (instance == kMovingSpheresInstance)
         return packets_closest<kCount>(m_moving_sphere_bvh, m_moving_sphere_packets,
-                                       PrimKind::MovingSphere, ray, hit, nodes);
+                                       PrimKind::MovingSphere, ray, hit, nodes, tie_prim);
     if (instance == kConesInstance)
-        return packets_closest<kCount>(m_cone_bvh, m_cone_packets, PrimKind::Cone, ray, hit, nodes);
+        return packets_closest<kCount>(m_cone_bvh, m_cone_packets, PrimKind::Cone, ray, hit,
+                                       nodes, tie_prim);
     if (instance == kDisksInstance)
-        return packets_closest<kCount>(m_disk_bvh, m_disk_packets, PrimKind::Disk, ray, hit, nodes);
+        return packets_closest<kCount>(m_disk_bvh, m_disk_packets, PrimKind::Disk, ray, hit,
+                                       nodes, tie_prim);
     const MeshInstance& inst = m_shapes.instances[instance];
     const MeshTree& tree = m_meshes[inst.mesh];
-    uint32_t prim = 0;
+    uint32_t prim = tie_prim;
     float b1 = 0, b2 = 0;
     Ray placed;
     const Ray& object_ray = lucent::object_ray(inst, ray, &placed);
@@ -557,17 +561,38 @@ bool BvhAccel::cached_leaf_blocks(const ShadowCache& c, const Ray& ray,
 // SPD's balls (spheres, and the floor polygon) spent 14% of a render in a top-level node.
 constexpr size_t kFewInstances = 4;
 
+// The place of a shape of this kind (and mesh instance) in the linear scan's order.
+inline uint64_t scan_rank_of(PrimKind kind, uint32_t instance) {
+    return kind == PrimKind::Triangle ? uint64_t(PrimKind::Count) + instance : uint64_t(kind);
+}
+
+uint64_t BvhAccel::scan_rank(uint32_t instance) const {
+    switch (instance) {
+        case kPolygonsInstance: return scan_rank_of(PrimKind::Polygon, 0);
+        case kSpheresInstance: return scan_rank_of(PrimKind::Sphere, 0);
+        case kMovingSpheresInstance: return scan_rank_of(PrimKind::MovingSphere, 0);
+        case kConesInstance: return scan_rank_of(PrimKind::Cone, 0);
+        case kDisksInstance: return scan_rank_of(PrimKind::Disk, 0);
+        default: return scan_rank_of(PrimKind::Triangle, instance);
+    }
+}
+
 template <bool kCount>
 inline bool BvhAccel::intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const {
-    // The renderer's path calls the flattened intersect_instance; counting, its twin.
+    bool found = false;
+    // The renderer's path calls the flattened intersect_instance; counting, its twin. A hit at
+    // the same t as another tree's goes to the tree the scan tests first, whatever the order of
+    // the trees here: the images do not depend on the top level.
     auto instance_hit = [&](uint32_t instance, LazyShearedRay& sheared) {
+        const bool later =
+            found && scan_rank_of(kind_of(hit->prim), hit->instance) > scan_rank(instance);
+        const uint32_t ties = later ? kTiesWin : kNoTies;
         if constexpr (kCount)
-            return intersect_instance_with<true>(instance, ray, sheared, hit, nodes);
+            return intersect_instance_with<true>(instance, ray, sheared, hit, nodes, ties);
         else
-            return intersect_instance(instance, ray, sheared, hit);
+            return intersect_instance(instance, ray, sheared, hit, ties);
     };
     hit->t = ray.t_max;
-    bool found = false;
     for (PrimRef ref : m_unbounded) found |= m_shapes.intersect(ref, ray, hit);
     if (m_instances.empty()) return found;
     LazyShearedRay sheared(ray);

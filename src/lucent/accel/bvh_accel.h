@@ -102,15 +102,23 @@ private:
     static constexpr uint32_t kMovingSpheresInstance = 0xFFFFFFFAu;
     /// ShadowCache::tree of a plane (m_unbounded[offset]).
     static constexpr uint32_t kUnboundedTree = 0xFFFFFFFBu;
+    /// The tie rule's prim for a tree (take_closest_lane): no hit at t_far may win, or any may.
+    static constexpr uint32_t kNoTies = 0;
+    static constexpr uint32_t kTiesWin = 0xFFFFFFFFu;
 
+    /// The closest hit in one bottom-level tree before hit->t, or at hit->t where tie_prim is
+    /// kTiesWin (hit holds another tree's hit that the scan tests later), else kNoTies.
     bool intersect_instance(uint32_t instance, const Ray& ray, LazyShearedRay& sheared,
-                            PrimHit* hit) const;
+                            PrimHit* hit, uint32_t tie_prim) const;
     /// intersect and intersect_instance, counting nodes into *nodes when kCount is true.
     template <bool kCount>
     bool intersect_with(const Ray& ray, PrimHit* hit, uint32_t* nodes) const;
     template <bool kCount>
     bool intersect_instance_with(uint32_t instance, const Ray& ray, LazyShearedRay& sheared,
-                                 PrimHit* hit, uint32_t* nodes) const;
+                                 PrimHit* hit, uint32_t* nodes, uint32_t tie_prim) const;
+    /// Where a tree's shapes come in the linear scan's order (accel/linear_accel.cpp): kinds
+    /// in PrimKind's order, then mesh instances by index. A tie between trees goes to the first.
+    uint64_t scan_rank(uint32_t instance) const;
     /// Any hit in one bottom-level tree; the leaf that has it goes to *blocked (if not null).
     bool occluded_instance(uint32_t instance, const Ray& ray, const ShearedRay& sheared,
                            ShadowCache* blocked) const;

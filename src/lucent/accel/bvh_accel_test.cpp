@@ -323,6 +323,49 @@ TEST_P(BvhSplitsTest, TrianglesInAnAxisPlaneGiveTheScansHits) {
     EXPECT_EQ(wrong, 0) << "of " << rays << " rays";
 }
 
+// Copies of one mesh placed as it is: every hit is a tie between the copies, which the scan
+// gives to the first instance. So must the BVH, whether it tests the few trees one after the
+// other or through its top level, whose order of trees follows the ray (before the tie rule
+// between trees, every hit of six copies went to another instance than the scan's).
+TEST(BvhAccel, MeshCopiesHitAtTheSameTGoToTheFirstInstanceAsInTheScan) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<float> u(-1, 1);
+    TriangleMesh mesh;
+    for (uint32_t t = 0; t < 200; ++t) {
+        Point3f c(4 * u(rng), 4 * u(rng), 4 * u(rng));
+        mesh.positions.insert(mesh.positions.end(), {c, c + Vector3f(u(rng), u(rng), 0.2f),
+                                                     c + Vector3f(0.1f, u(rng), u(rng))});
+        mesh.indices.insert(mesh.indices.end(), {3 * t, 3 * t + 1, 3 * t + 2});
+    }
+    for (int copies : {2, 3, 6, 9}) {
+        ShapeSet shapes;
+        const uint32_t first = shapes.add_mesh(mesh);
+        for (int k = 1; k < copies; ++k) shapes.add_instance(first);
+        // A sphere and a disk too, so that other trees come between the copies.
+        shapes.spheres.push_back(Sphere{Point3f(0, 0, 0), 0.5f, 0, false});
+        Disk disk;
+        ASSERT_TRUE(make_disk(Point3f(2, 2, 2), Normal3f(0, 0, 1), 0.5f, 0.0f, 0, &disk));
+        shapes.disks.push_back(disk);
+        BvhAccel bvh(shapes);
+        LinearAccel brute(shapes);
+        int hits = 0, wrong = 0;
+        for (int i = 0; i < 5000; ++i) {
+            Ray ray{Point3f(8 * u(rng), 8 * u(rng), 8 * u(rng)),
+                    normalize(Vector3f(u(rng), u(rng), u(rng)))};
+            PrimHit a, b;
+            bool ha = bvh.intersect(ray, &a), hb = brute.intersect(ray, &b);
+            ASSERT_EQ(ha, hb) << copies << " copies, ray " << i;
+            if (!ha) continue;
+            ++hits;
+            wrong += a.t != b.t || a.prim.index != b.prim.index ||
+                     kind_of(a.prim) != kind_of(b.prim) ||
+                     (kind_of(a.prim) == PrimKind::Triangle && a.instance != b.instance);
+        }
+        EXPECT_GT(hits, 200) << copies << " copies";
+        EXPECT_EQ(wrong, 0) << "of " << hits << " hits, " << copies << " copies";
+    }
+}
+
 TEST(BvhAccel, RespectsTheRayInterval) {
     std::mt19937 rng(7);
     ShapeSet shapes = random_shapes(rng, 200);

@@ -27,7 +27,8 @@ inline constexpr uint32_t kInvalidPrim = 0xFFFFFFFFu;
 /// at exactly t_far wins too if its prim is below *prim, so that of primitives hit at the same t
 /// the lowest index wins, in whatever order the tree visits them (as the linear scan, which
 /// tests them in index order). *prim is the best so far: 0 where no tie may win (t_far is the
-/// ray's end, or another tree's).
+/// ray's end, or the hit of a tree that the scan tests first), 0xFFFFFFFF where any may (the
+/// hit of a tree that the scan tests later: BvhAccel::scan_rank).
 inline int take_closest_lane(int mask, const float* ts, const uint32_t* prims, float& t_far,
                              uint32_t* prim) {
     int best = -1;
