@@ -567,14 +567,9 @@ inline uint64_t scan_rank_of(PrimKind kind, uint32_t instance) {
 }
 
 uint64_t BvhAccel::scan_rank(uint32_t instance) const {
-    switch (instance) {
-        case kPolygonsInstance: return scan_rank_of(PrimKind::Polygon, 0);
-        case kSpheresInstance: return scan_rank_of(PrimKind::Sphere, 0);
-        case kMovingSpheresInstance: return scan_rank_of(PrimKind::MovingSphere, 0);
-        case kConesInstance: return scan_rank_of(PrimKind::Cone, 0);
-        case kDisksInstance: return scan_rank_of(PrimKind::Disk, 0);
-        default: return scan_rank_of(PrimKind::Triangle, instance);
-    }
+    return with_packet_tree(instance, [](const WideBvh&, const auto&, PrimKind kind) {
+               return scan_rank_of(kind, 0);
+           }).value_or(scan_rank_of(PrimKind::Triangle, instance));
 }
 
 template <bool kCount>

@@ -102,29 +102,18 @@ WideBvh collapse_to_wide(const std::vector<BinaryNode>& binary, const BuildSetti
         const int k = split[p.binary_index][0];
         expand(expand, b.first, k);
         expand(expand, b.right, kBvhWidth - k);
-        WideNode node;
-        for (int i = 0; i < kBvhWidth; ++i) {
-            node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
-            node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
-            node.child[i] = kEmptyRef;
-        }
+        WideNode node = empty_wide_node();
         for (int i = 0; i < n_children; ++i) {
             const uint32_t c = children[i];
-            const Bounds3f& box = binary[c].bounds;
-            node.lo_x[i] = box.min.x;
-            node.lo_y[i] = box.min.y;
-            node.lo_z[i] = box.min.z;
-            node.hi_x[i] = box.max.x;
-            node.hi_y[i] = box.max.y;
-            node.hi_z[i] = box.max.z;
+            NodeRef ref;
             if (leaf[c]) {
-                node.child[i] = make_leaf(first[c], count[c]);
+                ref = make_leaf(first[c], count[c]);
             } else {
-                auto index = static_cast<uint32_t>(wide.nodes.size());
+                ref = static_cast<uint32_t>(wide.nodes.size());
                 wide.nodes.emplace_back();
-                node.child[i] = index;
-                pending.push_back({c, index});
+                pending.push_back({c, ref});
             }
+            set_slot(node, i, binary[c].bounds, ref);
         }
         wide.nodes[p.wide_index] = node;
     }

@@ -36,6 +36,28 @@ struct alignas(64) WideNode {
     NodeRef child[kBvhWidth];
 };
 
+/// A node of eight empty slots.
+inline WideNode empty_wide_node() {
+    WideNode node;
+    for (int i = 0; i < kBvhWidth; ++i) {
+        node.lo_x[i] = node.lo_y[i] = node.lo_z[i] = kInfinity;
+        node.hi_x[i] = node.hi_y[i] = node.hi_z[i] = -kInfinity;
+        node.child[i] = kEmptyRef;
+    }
+    return node;
+}
+
+/// Slot i of node: the child `ref` in `box`.
+inline void set_slot(WideNode& node, int i, const Bounds3f& box, NodeRef ref) {
+    node.lo_x[i] = box.min.x;
+    node.lo_y[i] = box.min.y;
+    node.lo_z[i] = box.min.z;
+    node.hi_x[i] = box.max.x;
+    node.hi_y[i] = box.max.y;
+    node.hi_z[i] = box.max.z;
+    node.child[i] = ref;
+}
+
 struct WideBvh {
     std::vector<WideNode, HugePageAllocator<WideNode>> nodes;
     NodeRef root = kEmptyRef;  ///< An inner node index, a leaf (tiny inputs), or empty.

@@ -16,23 +16,11 @@ namespace {
 // One wide node over the triangles' boxes, each triangle a leaf of its own.
 WideBvh one_node(const Point3f (*tris)[3], int count) {
     WideBvh bvh;
-    bvh.nodes.resize(1);
-    WideNode& n = bvh.nodes[0];
-    for (int i = 0; i < kBvhWidth; ++i) {
-        n.lo_x[i] = n.lo_y[i] = n.lo_z[i] = kInfinity;
-        n.hi_x[i] = n.hi_y[i] = n.hi_z[i] = -kInfinity;
-        n.child[i] = kEmptyRef;
-    }
+    bvh.nodes.push_back(empty_wide_node());
     for (int c = 0; c < count; ++c) {
         Bounds3f b;
         for (int k = 0; k < 3; ++k) b.extend(tris[c][k]);
-        n.lo_x[c] = b.min.x;
-        n.lo_y[c] = b.min.y;
-        n.lo_z[c] = b.min.z;
-        n.hi_x[c] = b.max.x;
-        n.hi_y[c] = b.max.y;
-        n.hi_z[c] = b.max.z;
-        n.child[c] = make_leaf_ref(uint32_t(c), 1);
+        set_slot(bvh.nodes[0], c, b, make_leaf_ref(uint32_t(c), 1));
     }
     bvh.root = 0;
     return bvh;

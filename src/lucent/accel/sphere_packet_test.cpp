@@ -27,6 +27,30 @@ bool same_answer(bool hp, bool hs, float t_packet, float t_scalar, uint32_t p_pa
     return true;
 }
 
+// Round n's packet of random spheres, still or moving from c0 to c0 + 0.5 g; the lanes where
+// (n + i) % 7 == 3 are unused, as in a leaf's last packet.
+template <typename Packet>
+Packet random_packet(std::mt19937& rng, std::uniform_real_distribution<float>& pos,
+                     std::uniform_real_distribution<float>& radius,
+                     std::normal_distribution<float>& g, int n) {
+    Packet s{};
+    for (int i = 0; i < Packet::kLanes; ++i) {
+        const bool used = (n + i) % 7 != 3;
+        for (int k = 0; k < 3; ++k) {
+            const float c = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
+            if constexpr (requires { s.c[k][i]; }) {
+                s.c[k][i] = c;
+            } else {
+                s.c0[k][i] = c;
+                s.c1[k][i] = used ? c + 0.5f * g(rng) : c;
+            }
+        }
+        s.r[i] = used ? radius(rng) : 0;
+        s.prim[i] = used ? uint32_t(100 + i) : kInvalidPrim;
+    }
+    return s;
+}
+
 template <typename Packet>
 void check_against_scalar(uint32_t seed) {
     constexpr int W = Packet::kLanes;
@@ -35,14 +59,7 @@ void check_against_scalar(uint32_t seed) {
     std::normal_distribution<float> g;
     int hits = 0, inside = 0;
     for (int n = 0; n < 3000; ++n) {
-        Packet s{};
-        for (int i = 0; i < W; ++i) {
-            bool used = (n + i) % 7 != 3;  // some lanes unused, as in a leaf's last packet
-            for (int k = 0; k < 3; ++k)
-                s.c[k][i] = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
-            s.r[i] = used ? radius(rng) : 0;
-            s.prim[i] = used ? uint32_t(100 + i) : kInvalidPrim;
-        }
+        const Packet s = random_packet<Packet>(rng, pos, radius, g, n);
         for (int k = 0; k < 8; ++k) {
             Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
             Point3f o(pos(rng), pos(rng), pos(rng));
@@ -78,16 +95,7 @@ void check_moving_against_scalar(uint32_t seed) {
     std::normal_distribution<float> g;
     int hits = 0;
     for (int n = 0; n < 3000; ++n) {
-        Packet s{};
-        for (int i = 0; i < W; ++i) {
-            bool used = (n + i) % 7 != 3;
-            for (int k = 0; k < 3; ++k) {
-                s.c0[k][i] = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
-                s.c1[k][i] = used ? s.c0[k][i] + 0.5f * g(rng) : s.c0[k][i];
-            }
-            s.r[i] = used ? radius(rng) : 0;
-            s.prim[i] = used ? uint32_t(100 + i) : kInvalidPrim;
-        }
+        const Packet s = random_packet<Packet>(rng, pos, radius, g, n);
         for (int k = 0; k < 8; ++k) {
             Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
             Point3f o(pos(rng), pos(rng), pos(rng));
@@ -126,21 +134,7 @@ void check_occludes_against_closest(uint32_t seed) {
         return intersect(s, ray, t_far, &prim);
     };
     for (int n = 0; n < 3000; ++n) {
-        Packet s{};
-        for (int i = 0; i < W; ++i) {
-            bool used = (n + i) % 5 != 2;
-            for (int k = 0; k < 3; ++k) {
-                float c = used ? pos(rng) : std::numeric_limits<float>::quiet_NaN();
-                if constexpr (requires { s.c[k][i]; }) {
-                    s.c[k][i] = c;
-                } else {
-                    s.c0[k][i] = c;
-                    s.c1[k][i] = used ? c + 0.5f * pos(rng) : c;
-                }
-            }
-            s.r[i] = used ? radius(rng) : 0;
-            s.prim[i] = used ? uint32_t(10 + i) : kInvalidPrim;
-        }
+        const Packet s = random_packet<Packet>(rng, pos, radius, g, n);
         for (int k = 0; k < 8; ++k) {
             Vector3f d = normalize(Vector3f(g(rng), g(rng), g(rng)));
             Ray ray{Point3f(pos(rng), pos(rng), pos(rng)), d, 0.001f, 100.0f, u(rng)};

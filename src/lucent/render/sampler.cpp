@@ -11,14 +11,21 @@
 
 namespace lucent {
 
-// With GFNI one affine transform over GF(2) reverses each byte's bits (the anti-diagonal matrix):
-// four instructions in all instead of fourteen. A Sobol point takes four to six reversals, and
-// they were a third of the sampler's time in the path tracer.
+namespace {
+
+// The anti-diagonal 8x8 matrix over GF(2): GFNI's affine transform by it reverses a byte's bits.
+constexpr long long kReverseByteBits = 0x8040201008040201ll;
+
+}  // namespace
+
+// With GFNI one affine transform reverses each byte's bits: four instructions in all instead
+// of fourteen. A Sobol point takes four to six reversals, and they were a third of the
+// sampler's time in the path tracer.
 uint32_t reverse_bits(uint32_t v) {
 #if defined(__GFNI__)
     const __m128i bytes = _mm_cvtsi32_si128(static_cast<int>(v));
     const __m128i reversed =
-        _mm_gf2p8affine_epi64_epi8(bytes, _mm_set1_epi64x(0x8040201008040201ll), 0);
+        _mm_gf2p8affine_epi64_epi8(bytes, _mm_set1_epi64x(kReverseByteBits), 0);
     return __builtin_bswap32(static_cast<uint32_t>(_mm_cvtsi128_si32(reversed)));
 #else
     return reverse_bits_without_gfni(v);
@@ -27,15 +34,70 @@ uint32_t reverse_bits(uint32_t v) {
 
 namespace {
 
+#if defined(__AVX2__) && defined(__GFNI__)
+#define LUCENT_SAMPLER_BLOCK_SIMD 1
+// Eight 32-bit lanes with the operators that the hashes below use, so that the same hash code
+// serves one dimension (uint32_t) and a block of eight (Sampler::make_block).
+struct Lanes32 {
+    __m256i v;
+    static Lanes32 splat(uint32_t c) { return {_mm256_set1_epi32(static_cast<int>(c))}; }
+    friend Lanes32 operator^(Lanes32 a, Lanes32 b) { return {_mm256_xor_si256(a.v, b.v)}; }
+    friend Lanes32 operator|(Lanes32 a, Lanes32 b) { return {_mm256_or_si256(a.v, b.v)}; }
+    friend Lanes32 operator+(Lanes32 a, Lanes32 b) { return {_mm256_add_epi32(a.v, b.v)}; }
+    friend Lanes32 operator*(Lanes32 a, Lanes32 b) { return {_mm256_mullo_epi32(a.v, b.v)}; }
+    friend Lanes32 operator^(Lanes32 a, uint32_t c) { return a ^ splat(c); }
+    friend Lanes32 operator|(Lanes32 a, uint32_t c) { return a | splat(c); }
+    friend Lanes32 operator*(Lanes32 a, uint32_t c) { return a * splat(c); }
+    friend Lanes32 operator>>(Lanes32 a, int n) { return {_mm256_srli_epi32(a.v, n)}; }
+    Lanes32& operator^=(Lanes32 b) { return *this = *this ^ b; }
+    Lanes32& operator+=(Lanes32 b) { return *this = *this + b; }
+    Lanes32& operator*=(Lanes32 b) { return *this = *this * b; }
+    Lanes32& operator*=(uint32_t c) { return *this = *this * c; }
+};
+
+// reverse_bits lane by lane: each byte's bits by the affine transform, then each lane's bytes.
+inline Lanes32 reverse_bits(Lanes32 a) {
+    const __m256i byte_swap = _mm256_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13,
+                                               12, 3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14,
+                                               13, 12);
+    const __m256i bytes =
+        _mm256_gf2p8affine_epi64_epi8(a.v, _mm256_set1_epi64x(kReverseByteBits), 0);
+    return {_mm256_shuffle_epi8(bytes, byte_swap)};
+}
+#endif
+
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#define LUCENT_SAMPLER_KEYS_SIMD 1
+// Eight 64-bit lanes, for mix64 on a block's eight keys. The shift and the narrowing are the
+// zero-masked forms: GCC 12 warns that the unmasked ones read an uninitialised register.
+struct Lanes64 {
+    __m512i v;
+    static Lanes64 splat(uint64_t c) { return {_mm512_set1_epi64(static_cast<long long>(c))}; }
+    friend Lanes64 operator^(Lanes64 a, Lanes64 b) { return {_mm512_xor_si512(a.v, b.v)}; }
+    friend Lanes64 operator+(Lanes64 a, Lanes64 b) { return {_mm512_add_epi64(a.v, b.v)}; }
+    friend Lanes64 operator*(Lanes64 a, Lanes64 b) { return {_mm512_mullo_epi64(a.v, b.v)}; }
+    friend Lanes64 operator*(Lanes64 a, uint64_t c) { return a * splat(c); }
+    friend Lanes64 operator>>(Lanes64 a, int n) { return {_mm512_maskz_srli_epi64(0xff, a.v, n)}; }
+    /// The low 32 bits of each lane.
+    __m256i low_halves() const { return _mm512_maskz_cvtepi64_epi32(0xff, v); }
+    Lanes64& operator^=(Lanes64 b) { return *this = *this ^ b; }
+    Lanes64& operator*=(uint64_t c) { return *this = *this * c; }
+};
+#endif
+
 // The largest float below 1.
 constexpr float kOneMinusEpsilon = 0x1.fffffep-1f;
 // Odd multipliers that spread consecutive counters over the 64-bit hash input.
 constexpr uint64_t kDimensionStep = 0x9e3779b97f4a7c15ull;
 constexpr uint64_t kIndexStep = 0xd1b54a32d192ed03ull;
 constexpr uint64_t kBatchStep = 0x8cb92ba72f3d8dd7ull;
+// Mixed into a dimension's key for the seed of its second coordinate's scramble.
+constexpr uint32_t kSeedY = 0x9e3779b9u;
 
 // Stafford's "Mix13" 64-bit finaliser (the one splitmix64 uses): a bijection with full avalanche.
-inline uint64_t mix64(uint64_t v) {
+// U is uint64_t or Lanes64.
+template <typename U>
+inline U mix64(U v) {
     v ^= v >> 30;
     v *= 0xbf58476d1ce4e5b9ull;
     v ^= v >> 27;
@@ -44,8 +106,10 @@ inline uint64_t mix64(uint64_t v) {
     return v;
 }
 
-// Wellons' "lowbias32" integer hash: two multiplies, full avalanche on 32 bits.
-inline uint32_t hash32(uint32_t v) {
+// Wellons' "lowbias32" integer hash: two multiplies, full avalanche on 32 bits. U is uint32_t
+// or Lanes32.
+template <typename U>
+inline U hash32(U v) {
     v ^= v >> 16;
     v *= 0x7feb352du;
     v ^= v >> 15;
@@ -98,8 +162,9 @@ inline uint32_t permute(uint32_t i, uint32_t n, uint32_t seed) {
 // Burley's Laine-Karras-style hash with the constants of Vegdahl's improved variant ("Building a
 // Better LK Hash", 2021). Every bit of the result depends only on the same and lower bits of v, so
 // on bit-reversed values it is a nested uniform (Owen) scramble: each binary digit of the fraction
-// is flipped by a hash of the digits before it.
-inline uint32_t laine_karras(uint32_t v, uint32_t seed) {
+// is flipped by a hash of the digits before it. U is uint32_t or Lanes32.
+template <typename U>
+inline U laine_karras(U v, U seed) {
     v ^= v * 0x3d20adeau;
     v += seed;
     v *= (seed >> 16) | 1u;
@@ -138,6 +203,26 @@ inline uint32_t sobol_second_dimension_reversed(uint32_t index) {
     return kSobolTable.bytes[0][index & 0xffu] ^ kSobolTable.bytes[1][(index >> 8) & 0xffu] ^
            kSobolTable.bytes[2][(index >> 16) & 0xffu] ^ kSobolTable.bytes[3][index >> 24];
 }
+
+#if defined(LUCENT_SAMPLER_BLOCK_SIMD)
+// The same lane by lane: the four byte tables by gathers.
+inline Lanes32 sobol_second_dimension_reversed(Lanes32 index) {
+    const __m256i byte = _mm256_set1_epi32(0xff);
+    __m256i y = _mm256_setzero_si256();
+    for (int j = 0; j < 4; ++j) {
+        const __m256i b = _mm256_and_si256(_mm256_srli_epi32(index.v, 8 * j), byte);
+        y = _mm256_xor_si256(
+            y, _mm256_i32gather_epi32(reinterpret_cast<const int*>(kSobolTable.bytes[j]), b, 4));
+    }
+    return {y};
+}
+
+// bits_to_unit of each lane, stored: the top 24 bits, converted exactly, times 2^-24.
+inline void store_units(float* out, Lanes32 bits) {
+    const __m256 top = _mm256_cvtepi32_ps((bits >> 8).v);
+    _mm256_storeu_ps(out, _mm256_mul_ps(top, _mm256_set1_ps(0x1p-24f)));
+}
+#endif
 
 // A jittered value in stratum s of n equal strata of [0,1): (s + jitter) / n, kept inside
 // [s/n, (s+1)/n) despite rounding (the reciprocal and the conversion to float).
@@ -223,24 +308,16 @@ void Sampler::make_block_keys(uint32_t first, uint32_t* lo, uint32_t* hi) const 
         }
         return;
     }
-#if defined(__AVX512F__) && defined(__AVX512DQ__)
+#if defined(LUCENT_SAMPLER_KEYS_SIMD)
     static_assert(kBlockDimensions == 8, "one AVX-512 register of 64-bit lanes");
-    // mix64(m_pixel_key + (d + 1) * kDimensionStep), lane i for d = first + i.
+    // dimension_key's mix64(m_pixel_key + (d + 1) * kDimensionStep), lane i for d = first + i.
+    const Lanes64 steps = Lanes64{_mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7)} * kDimensionStep;
     const uint64_t base = m_pixel_key + (uint64_t(first) + 1) * kDimensionStep;
-    __m512i v = _mm512_add_epi64(
-        _mm512_set1_epi64(static_cast<long long>(base)),
-        _mm512_mullo_epi64(_mm512_setr_epi64(0, 1, 2, 3, 4, 5, 6, 7),
-                           _mm512_set1_epi64(static_cast<long long>(kDimensionStep))));
-    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 30));
-    v = _mm512_mullo_epi64(v, _mm512_set1_epi64(static_cast<long long>(0xbf58476d1ce4e5b9ull)));
-    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 27));
-    v = _mm512_mullo_epi64(v, _mm512_set1_epi64(static_cast<long long>(0x94d049bb133111ebull)));
-    v = _mm512_xor_si512(v, _mm512_srli_epi64(v, 31));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(lo), _mm512_cvtepi64_epi32(v));
-    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hi),
-                        _mm512_cvtepi64_epi32(_mm512_srli_epi64(v, 32)));
+    const Lanes64 keys = mix64(Lanes64::splat(base) + steps);
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(lo), keys.low_halves());
+    _mm256_storeu_si256(reinterpret_cast<__m256i*>(hi), (keys >> 32).low_halves());
     if (cached) {
-        _mm512_storeu_si512(m_keys + first, v);
+        _mm512_storeu_si512(m_keys + first, keys.v);
         m_key_valid |= kAll << first;
     }
 #else
@@ -255,66 +332,26 @@ void Sampler::make_block_keys(uint32_t first, uint32_t* lo, uint32_t* hi) const 
 // For each dimension d of the block, with key = dimension_key(d): the shuffled index
 // s = reverse_bits(laine_karras(reverse_bits(index), key.lo)), the first coordinate
 // reverse_bits(laine_karras(s, key.hi)) and the second reverse_bits(laine_karras(
-// sobol_second_dimension_reversed(s), hash32(key.hi ^ key.lo ^ 0x9e3779b9))). Both versions do
-// the same integer operations lane by lane, so the values are bit for bit those of one
+// sobol_second_dimension_reversed(s), hash32(key.hi ^ key.lo ^ kSeedY))). Both versions call
+// the same hashes, on eight lanes or on one, so the values are bit for bit those of one
 // dimension at a time (sampler_test.cpp checks both).
 void Sampler::make_block(uint32_t first) const {
     alignas(32) uint32_t lo[kBlockDimensions], hi[kBlockDimensions];
     make_block_keys(first, lo, hi);
-#if defined(__AVX2__) && defined(__GFNI__)
+#if defined(LUCENT_SAMPLER_BLOCK_SIMD)
     static_assert(kBlockDimensions == 8, "one AVX2 register of 32-bit lanes");
-    const __m256i key_lo = _mm256_load_si256(reinterpret_cast<const __m256i*>(lo));
-    const __m256i key_hi = _mm256_load_si256(reinterpret_cast<const __m256i*>(hi));
-    auto multiply = [](__m256i v, uint32_t c) {
-        return _mm256_mullo_epi32(v, _mm256_set1_epi32(static_cast<int>(c)));
-    };
-    auto lk = [&](__m256i v, __m256i seed) {
-        v = _mm256_xor_si256(v, multiply(v, 0x3d20adeau));
-        v = _mm256_add_epi32(v, seed);
-        v = _mm256_mullo_epi32(
-            v, _mm256_or_si256(_mm256_srli_epi32(seed, 16), _mm256_set1_epi32(1)));
-        v = _mm256_xor_si256(v, multiply(v, 0x05526c56u));
-        return _mm256_xor_si256(v, multiply(v, 0x53a22864u));
-    };
-    // Each byte's bits reversed by one affine transform, then each lane's bytes swapped.
-    const __m256i byte_swap = _mm256_setr_epi8(3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14, 13,
-                                               12, 3, 2, 1, 0, 7, 6, 5, 4, 11, 10, 9, 8, 15, 14,
-                                               13, 12);
-    auto reverse = [&](__m256i v) {
-        v = _mm256_gf2p8affine_epi64_epi8(v, _mm256_set1_epi64x(0x8040201008040201ll), 0);
-        return _mm256_shuffle_epi8(v, byte_swap);
-    };
-    const __m256i index =
-        reverse(lk(_mm256_set1_epi32(static_cast<int>(m_reversed_index)), key_lo));
-    const __m256i x = reverse(lk(index, key_hi));
-    // bits_to_unit: the top 24 bits, converted exactly, times 2^-24.
-    _mm256_store_ps(m_block_x, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(x, 8)),
-                                             _mm256_set1_ps(0x1p-24f)));
-    __m256i h = _mm256_xor_si256(_mm256_xor_si256(key_hi, key_lo),
-                                 _mm256_set1_epi32(static_cast<int>(0x9e3779b9u)));
-    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
-    h = multiply(h, 0x7feb352du);
-    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 15));
-    h = multiply(h, 0x846ca68bu);
-    h = _mm256_xor_si256(h, _mm256_srli_epi32(h, 16));
-    // The second coordinate: the shuffled index's second Sobol dimension from the byte tables
-    // (four gathers), scrambled with h.
-    const __m256i byte = _mm256_set1_epi32(0xff);
-    __m256i y = _mm256_setzero_si256();
-    for (int j = 0; j < 4; ++j) {
-        const __m256i b = _mm256_and_si256(_mm256_srli_epi32(index, 8 * j), byte);
-        y = _mm256_xor_si256(
-            y, _mm256_i32gather_epi32(reinterpret_cast<const int*>(kSobolTable.bytes[j]), b, 4));
-    }
-    y = reverse(lk(y, h));
-    _mm256_store_ps(m_block_y, _mm256_mul_ps(_mm256_cvtepi32_ps(_mm256_srli_epi32(y, 8)),
-                                             _mm256_set1_ps(0x1p-24f)));
+    const Lanes32 key_lo{_mm256_load_si256(reinterpret_cast<const __m256i*>(lo))};
+    const Lanes32 key_hi{_mm256_load_si256(reinterpret_cast<const __m256i*>(hi))};
+    const Lanes32 index = reverse_bits(laine_karras(Lanes32::splat(m_reversed_index), key_lo));
+    store_units(m_block_x, reverse_bits(laine_karras(index, key_hi)));
+    store_units(m_block_y, reverse_bits(laine_karras(sobol_second_dimension_reversed(index),
+                                                     hash32(key_hi ^ key_lo ^ kSeedY))));
 #else
     for (uint32_t i = 0; i < kBlockDimensions; ++i) {
         const uint32_t index = reverse_bits(laine_karras(m_reversed_index, lo[i]));
         m_block_x[i] = bits_to_unit(reverse_bits(laine_karras(index, hi[i])));
         m_block_y[i] = bits_to_unit(reverse_bits(laine_karras(
-            sobol_second_dimension_reversed(index), hash32(hi[i] ^ lo[i] ^ 0x9e3779b9u))));
+            sobol_second_dimension_reversed(index), hash32(hi[i] ^ lo[i] ^ kSeedY))));
     }
 #endif
     m_block = first;
