@@ -2,7 +2,8 @@
 # SPDX-License-Identifier: MIT
 # Writes a fractal mountain of 2 * 4^SIZE triangles and four glass spheres as NFF, laid out as
 # SPD's `mount -s SIZE` (the same view, light, materials and command order), for measuring the
-# reader and the memory of large NFF scenes. The heights are Lucent's own midpoint displacement.
+# reader and the memory of large NFF scenes at any size. The heights are Lucent's own midpoint
+# displacement: SPD's own (bench/spd_mount.py) are defined only up to size 7.
 # With --patches the triangles are smooth patches (pp) with normals from the height field.
 import math
 import sys

@@ -15,11 +15,11 @@ wall() { local t0 t1; t0=$(date +%s.%N); "$@" >/dev/null 2>&1; t1=$(date +%s.%N)
 printf '%-12s %10s %10s %8s\n' scene lucent_s povray_s speedup
 here=$(cd "$(dirname "$0")" && pwd)
 spd=$here/../scenes/spd  # these four and their POV-Ray twins ship
-# SPD's default sizes: balls-s4 ships; tetra-s6 (4,096 triangles) is SPD's own, and mount-s6
-# (8,192 triangles) SPD's layout with Lucent's heights (mount_nff.py). Their POV-Ray files take
-# the camera, lights and textures from the shipped size 2 (nff_to_pov.py).
+# SPD's default sizes: balls-s4 ships; tetra-s6 (4,096 triangles) and mount-s6 (8,192) are
+# written as SPD writes them (spd_tetra.py, spd_mount.py). Their POV-Ray files take the camera,
+# lights and textures from the shipped size 2 (nff_to_pov.py).
 python3 "$here/spd_tetra.py" 6 >"$tmp/tetra-s6.nff"
-python3 "$here/mount_nff.py" 6 >"$tmp/mount-s6.nff"
+python3 "$here/spd_mount.py" 6 >"$tmp/mount-s6.nff"
 for s in tetra mount; do
     python3 "$here/nff_to_pov.py" "$tmp/$s-s6.nff" "$spd/pov/$s-s2.pov" >"$tmp/$s-s6.pov"
 done

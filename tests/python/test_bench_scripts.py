@@ -1,8 +1,8 @@
 # SPDX-License-Identifier: MIT
-# The scene writers behind bench/scenes.sh's renders at SPD's default sizes: SPD's tetra
-# (bench/spd_tetra.py) and the POV-Ray twin of an NFF (bench/nff_to_pov.py), checked against the
-# files that SPD itself wrote and that ship in scenes/spd/; and the JSON of bench/pathtracer.sh's
-# report (bench/pathtracer_img.py).
+# The scene writers behind bench/scenes.sh's renders at SPD's default sizes: SPD's tetra and
+# mount (bench/spd_tetra.py, bench/spd_mount.py) and the POV-Ray twin of an NFF
+# (bench/nff_to_pov.py), checked against the files that SPD itself wrote and that ship in
+# scenes/spd/; and the JSON of bench/pathtracer.sh's report (bench/pathtracer_img.py).
 import itertools
 import math
 import pathlib
@@ -48,6 +48,34 @@ def test_tetra_at_the_default_size_is_sierpinskis_tetrahedron():
         for p in tri:
             for v in ((1, 1, 1), (-1, -1, 1), (-1, 1, -1), (1, -1, -1)):
                 assert -sum(a * b for a, b in zip(v, p)) <= 1 + 1e-9
+
+
+def test_mount_at_size_2_is_spds_own_file():
+    assert run("spd_mount.py", 2) == (SPD / "mount-s2.nff").read_text()
+
+
+def test_mount_at_the_default_size_is_a_closed_height_field():
+    tris = triangles(run("spd_mount.py", 6))
+    assert len(tris) == 2 * 4 ** 6
+    # Every corner lies on the 65 x 65 grid over [-1, 1]^2, with one height wherever it is met,
+    # so that neighbouring squares share their edges (no cracks).
+    heights = {}
+    for tri in tris:
+        for x, y, z in tri:
+            i, j = (x + 1) * 32, (y + 1) * 32
+            assert i == pytest.approx(round(i), abs=1e-4) and j == pytest.approx(round(j), abs=1e-4)
+            assert heights.setdefault((round(i), round(j)), z) == z
+    assert len(heights) == 65 * 65
+    # The border stays at the height of SPD's corners, 0, only at the four corners; the rest
+    # of the mountain rises and falls.
+    assert all(heights[c] == 0 for c in ((0, 0), (64, 0), (64, 64), (0, 64)))
+    assert len({z for z in heights.values()}) > 4000
+
+
+def test_mount_refuses_a_size_spd_does_not_define():
+    result = subprocess.run([sys.executable, str(ROOT / "bench" / "spd_mount.py"), "8"],
+                            capture_output=True, text=True)
+    assert result.returncode != 0 and "1 to 7" in result.stderr and result.stdout == ""
 
 
 @pytest.mark.parametrize("scene", ["tetra-s2", "mount-s2"])
