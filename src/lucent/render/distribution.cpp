@@ -76,7 +76,7 @@ SamplingPlan make_sampling_plan(const RenderSettings& s) {
 }
 
 Ray pixel_sample_ray(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
-                     int y, int index, Point2f* film_position) {
+                     int y, int index, Point2f* film_position, const Ray* centre) {
     sampler.start_pixel_sample(x, y, index);
     // The pixel position is always drawn first so that the later dimensions (lens, time,
     // lights, lobes) are the same ones at any sample count; one sample goes through the centre.
@@ -98,13 +98,13 @@ Ray pixel_sample_ray(const Scene& scene, const SamplingPlan& plan, Sampler& samp
     else
         sampler.skip(1);
     *film_position = film;
-    return scene.camera.generate_ray(film, lens, u_time);
+    return centre ? *centre : scene.camera.generate_ray(film, lens, u_time);
 }
 
 Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
                          int y, int index, Point2f* film_position, RayStats& stats,
-                         RayObserver* observer) {
-    Ray ray = pixel_sample_ray(scene, plan, sampler, x, y, index, film_position);
+                         RayObserver* observer, const Ray* centre) {
+    Ray ray = pixel_sample_ray(scene, plan, sampler, x, y, index, film_position, centre);
     ++stats.camera;
     if (observer) observer->begin_ray(RayKind::Camera, ray, 1, Color(1));
     Color L = plan.estimator->li(scene, ray, sampler, stats, observer);
@@ -120,17 +120,20 @@ namespace {
 // batch of spp, each finite one handed to splat(film_position, radiance) in order. At the end of
 // a batch the pixel is done unless it is adaptive, its samples disagree by more than the
 // threshold and max_spp leaves room for another batch. Broken samples (NaN, infinite) are
-// counted in stats with their pixel and dropped; negative ones are counted and kept.
+// counted in stats with their pixel and dropped; negative ones are counted and kept. `centre`
+// is the pixel's one eye ray where for_each_tile_pixel made it.
 template <typename Splat>
 void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_t sample_end,
                  Sampler& sampler, int x, int y, PixelProgress& pixel, PixelSpread* spread,
-                 RayStats& stats, Splat&& splat) {
+                 RayStats& stats, const Ray* centre, Splat&& splat) {
     if (pixel.done) return;
     int n = std::min(batch, plan.spp - pixel.taken % plan.spp);
     if (sample_end > 0) n = std::min(n, sample_end - pixel.taken);
     for (int i = 0; i < n; ++i) {
         Point2f p;
-        Color L = trace_pixel_sample(scene, plan, sampler, x, y, pixel.taken + i, &p, stats);
+        const int index = pixel.taken + i;
+        Color L = trace_pixel_sample(scene, plan, sampler, x, y, index, &p, stats, nullptr,
+                                     index == 0 ? centre : nullptr);
         if (!is_finite(L)) {
             bool nan = std::isnan(L.r) || std::isnan(L.g) || std::isnan(L.b);
             stats.note_sample_problem(nan ? SampleProblem::NaN : SampleProblem::Infinite, x, y);
@@ -148,17 +151,26 @@ void sample_pass(const Scene& scene, const SamplingPlan& plan, int batch, int32_
                        spread->relative_error() > plan.adaptive_threshold);
 }
 
-// Every pixel of the listed tiles, on `threads` threads: pixel(x, y, sampler, stats), with a
-// sampler for each tile and the stats of the thread; a tile ticks the progress when it is done.
+// Every pixel of the listed tiles, on `threads` threads: pixel(x, y, sampler, stats, centre),
+// with a sampler for each tile and the stats of the thread; a tile ticks the progress when it is
+// done. With one sample a pixel, `centre` is the pixel's eye ray, made with the rest of its row
+// of the tile where the camera allows (Camera::generate_centre_rays); otherwise null.
 template <typename PixelFn>
-void for_each_tile_pixel(const std::vector<int>& list, int tiles_x, int width, int height,
-                         const SamplingPlan& plan, int threads, std::vector<RayStats>& per_thread,
-                         ProgressBar& progress, PixelFn&& pixel) {
+void for_each_tile_pixel(const Scene& scene, const std::vector<int>& list, int tiles_x, int width,
+                         int height, const SamplingPlan& plan, int threads,
+                         std::vector<RayStats>& per_thread, ProgressBar& progress,
+                         PixelFn&& pixel) {
+    static_assert(kTileSize <= Camera::kCentreRays, "a tile's row of eye rays at once");
     parallel_for(int(list.size()), threads, [&](int item, int thread) {
         Sampler sampler(plan.sampler, plan.spp, plan.seed);
         TileRect t = tile_rect(list[size_t(item)], tiles_x, width, height);
-        for (int y = t.y0; y < t.y1; ++y)
-            for (int x = t.x0; x < t.x1; ++x) pixel(x, y, sampler, per_thread[thread]);
+        Ray row[Camera::kCentreRays];
+        for (int y = t.y0; y < t.y1; ++y) {
+            const bool centres = plan.max_spp == 1 &&
+                                 scene.camera.generate_centre_rays(t.x0, y, t.x1 - t.x0, row);
+            for (int x = t.x0; x < t.x1; ++x)
+                pixel(x, y, sampler, per_thread[thread], centres ? &row[x - t.x0] : nullptr);
+        }
         progress.tick();
     });
 }
@@ -230,7 +242,7 @@ void run_filtered_pass(const Scene& scene, const SamplingPlan& plan, const Filte
                     sample_pass(scene, plan, batch, sample_end, sampler, x, y,
                                 pixels[size_t(y) * width + x],
                                 spread.empty() ? nullptr : &spread[size_t(y) * width + x], local,
-                                splat);
+                                nullptr, splat);
             merge(b);
         }
         progress.tick();
@@ -273,7 +285,7 @@ Color render_one_pixel(const Scene& scene, int px, int py, RayStats& stats) {
             PixelSpread spread;
             while (!progress.done)
                 sample_pass(scene, plan, batch, 0, sampler, x, y, progress,
-                            plan.adaptive_threshold > 0 ? &spread : nullptr, stats,
+                            plan.adaptive_threshold > 0 ? &spread : nullptr, stats, nullptr,
                             [&](Point2f p, const Color& L) {
                                 add_sample(total, filter, px, py, p, L);
                             });
@@ -321,12 +333,12 @@ Film DistributionIntegrator::render_finished_pixels(const Scene& scene,
     std::vector<int> all(size_t(tiles), 0);
     std::iota(all.begin(), all.end(), 0);
     // The reach == 0 branch of render_passes, with the sums and progress in registers.
-    for_each_tile_pixel(all, tiles_x, width, height, plan, threads, per_thread, progress,
-                        [&](int x, int y, Sampler& sampler, RayStats& local) {
+    for_each_tile_pixel(scene, all, tiles_x, width, height, plan, threads, per_thread, progress,
+                        [&](int x, int y, Sampler& sampler, RayStats& local, const Ray* centre) {
                             PixelAccumulator sum;
                             PixelProgress pixel;
                             sample_pass(scene, plan, batch, 0, sampler, x, y, pixel, nullptr,
-                                        local, [&](Point2f p, const Color& L) {
+                                        local, centre, [&](Point2f p, const Color& L) {
                                             add_sample(sum, filter, x, y, p, L);
                                         });
                             image.at(x, y) = sum.value();
@@ -388,12 +400,13 @@ bool DistributionIntegrator::render_passes(const Scene& scene, RenderState& stat
             // A filter that stays inside the pixel (the box, and anything of radius <= 0.5): each
             // pixel sums its own samples in their order, straight into the film, so passes
             // change nothing in the sums.
-            for_each_tile_pixel(list, tiles_x, width, height, plan, threads, per_thread, progress,
-                                [&](int x, int y, Sampler& sampler, RayStats& local) {
+            for_each_tile_pixel(scene, list, tiles_x, width, height, plan, threads, per_thread,
+                                progress, [&](int x, int y, Sampler& sampler, RayStats& local,
+                                              const Ray* centre) {
                                     PixelSum& a = film.at(x, y);
                                     sample_pass(scene, plan, batch, state.sample_end, sampler, x,
                                                 y, progress_of(x, y), spread_of(x, y), local,
-                                                [&](Point2f p, const Color& L) {
+                                                centre, [&](Point2f p, const Color& L) {
                                                     add_sample(a, filter, x, y, p, L);
                                                 });
                                 });

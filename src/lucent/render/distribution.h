@@ -109,15 +109,18 @@ public:
 };
 
 /// The eye ray of sample `index` of pixel (x, y) and its image position (pixels); the sampler is
-/// restarted for it and left at the first dimension the estimator draws.
+/// restarted for it and left at the first dimension the estimator draws. `centre`, where given,
+/// is that ray already made: one sample a pixel (through its centre) and a camera with neither
+/// lens nor shutter (Camera::generate_centre_rays).
 Ray pixel_sample_ray(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
-                     int y, int index, Point2f* film_position);
+                     int y, int index, Point2f* film_position, const Ray* centre = nullptr);
 
 /// The image position (pixels) and radiance of sample `index` of pixel (x, y); the sampler is
-/// restarted for it. An observer, if given, hears the sample's whole ray tree.
+/// restarted for it. An observer, if given, hears the sample's whole ray tree; `centre` is as
+/// for pixel_sample_ray.
 Color trace_pixel_sample(const Scene& scene, const SamplingPlan& plan, Sampler& sampler, int x,
                          int y, int index, Point2f* film_position, RayStats& stats,
-                         RayObserver* observer = nullptr);
+                         RayObserver* observer = nullptr, const Ray* centre = nullptr);
 
 /// The value DistributionIntegrator::render gives pixel (x, y), bit for bit: the samples of
 /// every pixel within the filter's reach (the sums are exact, so their order does not matter).

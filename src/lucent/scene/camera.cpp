@@ -5,6 +5,10 @@
 #include <algorithm>
 #include <cmath>
 
+#if defined(__AVX512F__)
+#include <immintrin.h>
+#endif
+
 #include "lucent/core/sampling.h"
 
 namespace lucent {
@@ -70,6 +74,49 @@ Ray Camera::generate_ray(float x, float y) const {
     float len = length(d);
     // The hither plane is perpendicular to the view direction, so along d it lies at hither*len.
     return Ray{m_eye, d / len, m_hither * len, kInfinity, m_shutter_open};
+}
+
+bool Camera::generate_centre_rays(int x0, int y, int n, Ray* rays) const {
+    if (has_lens() || has_shutter()) return false;
+    n = std::clamp(n, 0, kCentreRays);
+#if defined(__AVX512F__)
+    static_assert(kCentreRays == 16, "one AVX-512 register of floats");
+    // generate_ray's operations lane by lane, in its order (no fused multiply-adds: the build
+    // has -ffp-contract=off, and these intrinsics round each step), so every bit is the same.
+    auto splat = [](float v) { return _mm512_set1_ps(v); };
+    const __m512 lanes = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+    // Pixel centres x0 + i + 0.5 are exact in float for any image Lucent makes.
+    const __m512 x = _mm512_add_ps(_mm512_add_ps(splat(float(x0)), lanes), splat(0.5f));
+    const __m512 sx =
+        _mm512_mul_ps(_mm512_sub_ps(_mm512_div_ps(_mm512_mul_ps(splat(2.0f), x),
+                                                  splat(float(m_width))),
+                                    splat(1.0f)),
+                      splat(m_half_w));
+    const float fy = float(y) + 0.5f;
+    const float sy = (1.0f - 2.0f * fy / m_height) * m_half_h;
+    auto axis = [&](float f, float r, float u) {
+        return _mm512_add_ps(_mm512_add_ps(splat(f), _mm512_mul_ps(splat(r), sx)),
+                             splat(u * sy));
+    };
+    const __m512 dx = axis(m_forward.x, m_right.x, m_up.x);
+    const __m512 dy = axis(m_forward.y, m_right.y, m_up.y);
+    const __m512 dz = axis(m_forward.z, m_right.z, m_up.z);
+    // The zero-masked square root: GCC 12 warns that the unmasked one reads an uninitialised
+    // register.
+    const __m512 len = _mm512_maskz_sqrt_ps(0xffff, _mm512_add_ps(
+        _mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz)));
+    const __m512 inv = _mm512_div_ps(splat(1.0f), len);
+    alignas(64) float ux[16], uy[16], uz[16], t_min[16];
+    _mm512_store_ps(ux, _mm512_mul_ps(dx, inv));
+    _mm512_store_ps(uy, _mm512_mul_ps(dy, inv));
+    _mm512_store_ps(uz, _mm512_mul_ps(dz, inv));
+    _mm512_store_ps(t_min, _mm512_mul_ps(splat(m_hither), len));
+    for (int i = 0; i < n; ++i)
+        rays[i] = Ray{m_eye, Vector3f(ux[i], uy[i], uz[i]), t_min[i], kInfinity, m_shutter_open};
+#else
+    for (int i = 0; i < n; ++i) rays[i] = generate_ray(x0 + i + 0.5f, y + 0.5f);
+#endif
+    return true;
 }
 
 Ray Camera::generate_ray(Point2f film, Point2f lens, float u_time) const {

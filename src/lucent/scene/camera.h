@@ -56,6 +56,13 @@ public:
     /// The ray through image position `film` (pixels) from the lens point chosen by `lens` and at
     /// the shutter time chosen by `u_time` (both uniform in [0, 1)).
     Ray generate_ray(Point2f film, Point2f lens, float u_time) const;
+    /// The rays of generate_ray(film, lens, 0) through the centres of pixels x0 .. x0 + n - 1 of
+    /// row y (n at most kCentreRays), bit for bit; false, with nothing written, where the camera
+    /// has a lens or a shutter, whose rays need samples. Sixteen are made at once where the
+    /// build has AVX-512: one ray at a time, the chain of two divisions, a square root and the
+    /// normalising division was most of the time of an eye ray that misses the scene.
+    bool generate_centre_rays(int x0, int y, int n, Ray* rays) const;
+    static constexpr int kCentreRays = 16;
 
     int width() const { return m_width; }
     int height() const { return m_height; }

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: MIT
 // The physical camera: the photographic exposure relation, the field of view and aperture of
-// a lens on a sensor, and natural vignetting, against their formulas.
+// a lens on a sensor, and natural vignetting, against their formulas. And the eye rays made a
+// row at a time, against those made one by one.
 #include "lucent/scene/camera.h"
 
 #include <gtest/gtest.h>
 
+#include <bit>
 #include <cmath>
+#include <random>
 
 #include "lucent/scene/build_scene.h"
 
@@ -86,6 +89,63 @@ TEST(PhysicalCamera, VignettingIsCosineToTheFourth) {
     for (auto [x, y] : {std::pair{100.0f, 50.0f}, {0.0f, 0.0f}, {200.0f, 30.0f}, {37.5f, 99.0f}}) {
         double cos_theta = dot(cam.generate_ray(x, y).d, cam.forward());
         EXPECT_NEAR(cam.response(x, y), std::pow(cos_theta, 4), 1e-5) << x << " " << y;
+    }
+}
+
+bool same_bits(float a, float b) {
+    return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
+}
+
+// Every pixel's ray from generate_centre_rays, a tile's row of 16 at a time and at other starts
+// and counts, has the bits of generate_ray through the pixel's centre: random views (some
+// looking along an axis, where the basis has zeros), odd sizes and the widest and tallest.
+TEST(CentreRays, AreTheRaysOfEachPixelsCentreBitForBit) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<float> u(-10, 10);
+    const int sizes[][2] = {{1024, 1024}, {37, 19}, {1, 1}, {4097, 3}, {3, 2049}, {640, 480}};
+    int rays = 0;
+    for (int view = 0; view < 24; ++view) {
+        Point3f from(u(rng), u(rng), u(rng));
+        Point3f at = view % 4 == 0 ? from + Vector3f(0, 0, -3) : Point3f(u(rng), u(rng), u(rng));
+        Vector3f up = view % 4 == 0 ? Vector3f(0, 1, 0) : Vector3f(u(rng), u(rng), u(rng));
+        const int* size = sizes[view % 6];
+        Camera c(from, at, up, 5 + 30 * (view % 5), view % 3 * 0.25f, size[0], size[1]);
+        const int starts[] = {0, 16, size[0] - 16, size[0] - 5, size[0] / 2 + 3};
+        for (int y = 0; y < size[1]; y += std::max(1, size[1] / 7)) {
+            for (int x0 : starts) {
+                if (x0 < 0) continue;
+                const int n = std::min(Camera::kCentreRays, size[0] - x0);
+                Ray row[Camera::kCentreRays];
+                ASSERT_TRUE(c.generate_centre_rays(x0, y, n, row));
+                for (int i = 0; i < n; ++i, ++rays) {
+                    Point2f centre(x0 + i + 0.5f, y + 0.5f);
+                    Ray r = c.generate_ray(centre, Point2f(0.5f, 0.5f), 0);
+                    for (int k = 0; k < 3; ++k) {
+                        ASSERT_TRUE(same_bits(row[i].o[k], r.o[k])) << view << " " << x0 + i;
+                        ASSERT_TRUE(same_bits(row[i].d[k], r.d[k]))
+                            << "view " << view << " pixel " << x0 + i << ", " << y << " axis " << k
+                            << ": " << row[i].d[k] << " against " << r.d[k];
+                    }
+                    ASSERT_TRUE(same_bits(row[i].t_min, r.t_min)) << view << " " << x0 + i;
+                    ASSERT_TRUE(same_bits(row[i].t_max, r.t_max));
+                    ASSERT_TRUE(same_bits(row[i].time, r.time));
+                }
+            }
+        }
+    }
+    EXPECT_GT(rays, 5000);
+}
+
+// A lens or a shutter needs samples for each ray: no row is made, and nothing is written.
+TEST(CentreRays, AreNotMadeForALensOrAShutter) {
+    for (int k = 0; k < 2; ++k) {
+        Camera c(Point3f(0, 0, 0), Point3f(0, 0, -1), Vector3f(0, 1, 0), 40, 0, 64, 64);
+        if (k == 0) c.set_lens(0.1f, 5);
+        if (k == 1) c.set_shutter(0, 1);
+        Ray row[Camera::kCentreRays];
+        row[0].t_min = 42;
+        EXPECT_FALSE(c.generate_centre_rays(0, 0, 16, row));
+        EXPECT_EQ(row[0].t_min, 42);
     }
 }
 
