@@ -186,14 +186,16 @@ BvhAccel::BvhAccel(const ShapeSet& shapes, int threads, BvhSplits splits) : m_sh
     settings.threads = threads > 0 ? threads : hardware_threads();
 
     const float nan = std::numeric_limits<float>::quiet_NaN();
-    // Bottom level, spheres: leaves of up to six sphere packets (Sphere8 with AVX), and a node
-    // costed as four packets. Measured with lucent-bench against leaves of two and a cost of
-    // one: on SPD's shells (5,761 spheres that overlap) camera rays 1.22x, shadow 1.05x and
-    // diffuse 1.18x faster; on balls (7,381 apart) the same, with 25% less memory. Since the
-    // least-cost collapse, a node cost of two: 1-3% faster on both (lucent-bench, three
-    // alternated rounds), for 23.6 bytes a sphere on balls instead of 22.7 (shells the same);
-    // moving spheres keep four (cost two was 3-4% slower on bench/bouncing_balls.py).
-    constexpr int kSphereLeafPackets = 6;
+    // Bottom level, spheres: leaves of up to 48 spheres (six Sphere8 with AVX, three Sphere16
+    // with AVX-512), and a node costed as four packets of eight. Measured with lucent-bench
+    // against leaves of 16 and a cost of one: on SPD's shells (5,761 spheres that overlap)
+    // camera rays 1.22x, shadow 1.05x and diffuse 1.18x faster; on balls (7,381 apart) the
+    // same, with 25% less memory. Since the least-cost collapse, a node cost of two: 1-3%
+    // faster on both (lucent-bench, three alternated rounds), for 23.6 bytes a sphere on balls
+    // instead of 22.7 (shells the same); moving spheres keep four (cost two was 3-4% slower on
+    // bench/bouncing_balls.py). With sixteen lanes, leaves of 32 and 64 spheres were within 3%
+    // of 48 on shells and balls.
+    constexpr int kSphereLeafPackets = 48 / kSphereLanes;
     BuildSettings sphere_settings = settings;
     sphere_settings.traversal_cost = 2;
     BuildSettings moving_sphere_settings = settings;

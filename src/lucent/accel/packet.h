@@ -65,10 +65,17 @@ struct VectorMasks {
     template <typename V> static V mne(V a, V b) { return L::ne(a, b); }
     template <typename V> static V mlt(V a, V b) { return L::lt(a, b); }
     template <typename V> static V mgt(V a, V b) { return L::gt(a, b); }
+    template <typename V> static V mle(V a, V b) { return L::le(a, b); }
+    template <typename V> static V mge(V a, V b) { return L::ge(a, b); }
     template <typename V> static V mor(V a, V b) { return L::bit_or(a, b); }
     template <typename V> static V mand(V a, V b) { return L::bit_and(a, b); }
     template <typename V> static V mandnot(V a, V b) { return L::and_not(a, b); }
     template <typename V> static int bits(V a) { return L::mask(a); }
+    /// a where m is set, else b; and a where m is set, else +0.
+    template <typename V> static V select(V m, V a, V b) {
+        return L::bit_or(L::bit_and(m, a), L::and_not(m, b));
+    }
+    template <typename V> static V keep(V m, V a) { return L::bit_and(m, a); }
 };
 
 template <>
@@ -145,9 +152,11 @@ struct Lanes<16> {
     static V bit_or(V a, V b) { return _mm512_or_ps(a, b); }
     static V bit_xor(V a, V b) { return _mm512_xor_ps(a, b); }
     static V and_not(V a, V b) { return _mm512_andnot_ps(a, b); }
-    static V min(V a, V b) { return _mm512_min_ps(a, b); }
-    static V max(V a, V b) { return _mm512_max_ps(a, b); }
-    static V sqrt(V a) { return _mm512_sqrt_ps(a); }
+    // The zero-masked forms, with every lane set: GCC 12 warns that the unmasked ones read an
+    // uninitialised register.
+    static V min(V a, V b) { return _mm512_maskz_min_ps(0xffff, a, b); }
+    static V max(V a, V b) { return _mm512_maskz_max_ps(0xffff, a, b); }
+    static V sqrt(V a) { return _mm512_maskz_sqrt_ps(0xffff, a); }
     static V eq(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_EQ_OQ)); }
     static V ne(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ)); }
     static V lt(V a, V b) { return from(_mm512_cmp_ps_mask(a, b, _CMP_LT_OS)); }
@@ -162,10 +171,14 @@ struct Lanes<16> {
     static M mne(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_NEQ_UQ); }
     static M mlt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LT_OS); }
     static M mgt(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GT_OS); }
+    static M mle(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_LE_OS); }
+    static M mge(V a, V b) { return _mm512_cmp_ps_mask(a, b, _CMP_GE_OS); }
     static M mor(M a, M b) { return M(a | b); }
     static M mand(M a, M b) { return M(a & b); }
     static M mandnot(M a, M b) { return M(~a & b); }
     static int bits(M a) { return static_cast<int>(a); }
+    static V select(M m, V a, V b) { return _mm512_mask_blend_ps(m, b, a); }
+    static V keep(M m, V a) { return _mm512_maskz_mov_ps(m, a); }
 };
 #endif
 #endif

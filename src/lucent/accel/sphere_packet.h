@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-// Four or eight spheres packed for SIMD (SSE, AVX), still or moving, tested with exactly the
-// scalar intersect(Sphere)'s (and sphere_at's) arithmetic, lane by lane, so that the BVH and a
-// brute-force scan agree to the bit.
+// Four, eight or sixteen spheres packed for SIMD (SSE, AVX, AVX-512), still or moving, tested
+// with exactly the scalar intersect(Sphere)'s (and sphere_at's) arithmetic, lane by lane, so that
+// the BVH and a brute-force scan agree to the bit.
 #pragma once
 
 #include <cmath>
@@ -28,10 +28,15 @@ struct alignas(4 * W) SpherePacket {
 };
 using Sphere4 = SpherePacket<4>;
 using Sphere8 = SpherePacket<8>;
+using Sphere16 = SpherePacket<16>;
 
-/// The packet of the spheres' tree: eight lanes with AVX (one test where Sphere4 takes two;
-/// measured on SPD's balls, docs/performance.md), else four.
-#if defined(__AVX__)
+/// The packet of the spheres' tree: sixteen lanes with AVX-512, eight with AVX (one test where
+/// Sphere4 takes two; measured on SPD's balls, docs/performance.md), else four. Sixteen lanes
+/// against eight, in leaves of 48 spheres (lucent-bench, two rounds): on SPD's shells camera rays
+/// 1.10x, shadow 1.42x and diffuse 1.35x as fast; on balls 1.00x to 1.03x.
+#if defined(__AVX512F__) && defined(__AVX512DQ__)
+inline constexpr int kSphereLanes = 16;
+#elif defined(__AVX__)
 inline constexpr int kSphereLanes = 8;
 #else
 inline constexpr int kSphereLanes = 4;
@@ -83,10 +88,11 @@ inline bool intersect_sphere_lane(const Packet& s, int i, const Ray& ray, float&
 #if defined(__SSE2__)
 /// The two roots of each lane's quadratic with the scalar intersect(Sphere)'s arithmetic: q,
 /// and c, whose quotient c / q is the other; valid marks the lanes whose discriminant is not
-/// negative.
+/// negative. Lane masks are M (mask registers at sixteen lanes).
 template <int W>
 struct SphereRoots {
-    typename Lanes<W>::V q, c, valid;
+    typename Lanes<W>::V q, c;
+    typename Lanes<W>::M valid;
 };
 
 /// SphereRoots of the centres (cx, cy, cz) and radii already in lanes; false where no lane's
@@ -113,8 +119,8 @@ LUCENT_ALWAYS_INLINE bool sphere_roots(typename Lanes<W>::V cx, typename Lanes<W
     V r2 = L::mul(radius, radius);
     V disc = L::sub(r2, dot(px, py, pz, px, py, pz));
     const V zero = L::zero();
-    roots->valid = L::ge(disc, zero);
-    if (L::mask(roots->valid) == 0) return false;
+    roots->valid = L::mge(disc, zero);
+    if (L::bits(roots->valid) == 0) return false;
     roots->c = L::sub(dot(fx, fy, fz, fx, fy, fz), r2);
     V root = L::sqrt(L::max(disc, zero));
     roots->q = L::add(b, L::bit_or(L::and_not(sign_mask, root), L::bit_and(b, sign_mask)));
@@ -125,15 +131,15 @@ LUCENT_ALWAYS_INLINE bool sphere_roots(typename Lanes<W>::V cx, typename Lanes<W
 template <int W>
 LUCENT_ALWAYS_INLINE typename Lanes<W>::V quotient_root(const SphereRoots<W>& roots) {
     using L = Lanes<W>;
-    return L::bit_and(L::div(roots.c, roots.q), L::ne(roots.q, L::zero()));
+    return L::keep(L::mne(roots.q, L::zero()), L::div(roots.c, roots.q));
 }
 
 /// Lanes whose t lies in (t_min, t_far], t_far inclusive as take_closest settles ties.
 template <int W>
-LUCENT_ALWAYS_INLINE typename Lanes<W>::V in_range(typename Lanes<W>::V t, float t_min,
+LUCENT_ALWAYS_INLINE typename Lanes<W>::M in_range(typename Lanes<W>::V t, float t_min,
                                                    float t_far) {
     using L = Lanes<W>;
-    return L::bit_and(L::gt(t, L::set1(t_min)), L::le(t, L::set1(t_far)));
+    return L::mand(L::mgt(t, L::set1(t_min)), L::mle(t, L::set1(t_far)));
 }
 
 /// The SIMD sphere test on centres (cx, cy, cz) and radii already in lanes: the scalar
@@ -146,16 +152,17 @@ LUCENT_ALWAYS_INLINE bool intersect_sphere_lanes(typename Lanes<W>::V cx, typena
                                                  float& t_far, uint32_t* prim) {
     using L = Lanes<W>;
     using V = typename L::V;
+    using M = typename L::M;
     SphereRoots<W> roots;
     if (!sphere_roots<W>(cx, cy, cz, radius, ray, &roots)) return false;
     V t0 = quotient_root(roots);
     V t1 = roots.q;
     V near = L::min(t0, t1), far = L::max(t0, t1);
     // Up to t_far inclusive: take_closest settles a root at exactly t_far (a tie).
-    V near_ok = in_range<W>(near, ray.t_min, t_far);
-    V far_ok = in_range<W>(far, ray.t_min, t_far);
-    V t = L::bit_or(L::bit_and(near_ok, near), L::and_not(near_ok, far));
-    int mask = L::mask(L::bit_and(roots.valid, L::bit_or(near_ok, far_ok)));
+    M near_ok = in_range<W>(near, ray.t_min, t_far);
+    M far_ok = in_range<W>(far, ray.t_min, t_far);
+    V t = L::select(near_ok, near, far);
+    int mask = L::bits(L::mand(roots.valid, L::mor(near_ok, far_ok)));
     if (mask == 0) return false;
     alignas(64) float ts[W];
     L::store(ts, t);
@@ -176,10 +183,10 @@ LUCENT_ALWAYS_INLINE bool sphere_lanes_occlude(typename Lanes<W>::V cx, typename
     SphereRoots<W> roots;
     if (!sphere_roots<W>(cx, cy, cz, radius, ray, &roots)) return false;
     auto inside = [&](V t) {
-        return L::bit_and(roots.valid, L::bit_and(L::gt(t, L::set1(ray.t_min)),
-                                                  L::lt(t, L::set1(t_far))));
+        return L::mand(roots.valid,
+                       L::mand(L::mgt(t, L::set1(ray.t_min)), L::mlt(t, L::set1(t_far))));
     };
-    return L::mask(inside(roots.q)) || L::mask(inside(quotient_root(roots)));
+    return L::bits(inside(roots.q)) || L::bits(inside(quotient_root(roots)));
 }
 
 /// The lanes' centres where they are at the ray's time, with sphere_at's arithmetic, (1 - t) a

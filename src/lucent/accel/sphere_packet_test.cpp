@@ -85,6 +85,12 @@ TEST(SpherePacket, FourLanesMatchTheScalarTestBitForBit) { check_against_scalar<
 
 TEST(SpherePacket, EightLanesMatchTheScalarTestBitForBit) { check_against_scalar<Sphere8>(2); }
 
+// AVX-512's lanes, with their masks in mask registers (the tree's packets where the build has
+// it; elsewhere the scalar test runs lane by lane).
+TEST(SpherePacket, SixteenLanesMatchTheScalarTestBitForBit) {
+    check_against_scalar<Sphere16>(9);
+}
+
 // Moving spheres at random times, some outside [0, 1] (clamped) and at its ends exactly.
 template <typename Packet>
 void check_moving_against_scalar(uint32_t seed) {
@@ -117,6 +123,7 @@ void check_moving_against_scalar(uint32_t seed) {
 TEST(SpherePacket, MovingSpheresMatchTheScalarTestBitForBit) {
     check_moving_against_scalar<MovingSpherePacket<4>>(3);
     check_moving_against_scalar<MovingSpherePacket<8>>(4);
+    check_moving_against_scalar<MovingSpherePacket<16>>(10);
 }
 
 // occludes() against the closest test asked from a prim of 0, as the any-hit traversal asked it
@@ -124,7 +131,6 @@ TEST(SpherePacket, MovingSpheresMatchTheScalarTestBitForBit) {
 // the tie rule takes no root at t_far from prim 0) or one float past it (a hit).
 template <typename Packet>
 void check_occludes_against_closest(uint32_t seed) {
-    constexpr int W = Packet::kLanes;
     std::mt19937 rng(seed);
     std::uniform_real_distribution<float> pos(-3, 3), radius(0.05f, 1.5f), u(0, 1);
     std::normal_distribution<float> g;
@@ -162,6 +168,8 @@ TEST(SpherePacket, AnyHitGivesTheClosestTestsAnswer) {
     check_occludes_against_closest<Sphere8>(6);
     check_occludes_against_closest<MovingSpherePacket<4>>(7);
     check_occludes_against_closest<MovingSpherePacket<8>>(8);
+    check_occludes_against_closest<Sphere16>(11);
+    check_occludes_against_closest<MovingSpherePacket<16>>(12);
 }
 
 }  // namespace
