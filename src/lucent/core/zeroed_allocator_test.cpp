@@ -27,9 +27,8 @@ bool is_zero_bits(const T& value) {
 // An object whose bytes are all zero, as the allocator hands them out.
 template <typename T>
 T zero_bits() {
-    alignas(T) unsigned char bytes[sizeof(T)] = {};
     T value;
-    std::memcpy(&value, bytes, sizeof(T));
+    std::memset(static_cast<void*>(&value), 0, sizeof(T));
     return value;
 }
 
