@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // Lucent's accelerator: a two-level BVH of 8-wide nodes. Each mesh has its own bottom-level tree
 // with packed triangle leaves (Triangle16 with AVX-512, Triangle8 with AVX, else Triangle4),
-// and the polygons, spheres, moving spheres, cones and disks one each with Polygon4, Sphere8
-// (Sphere4 without AVX), moving Sphere8, Cone4 and Disk4 leaves; a top-level tree over those
-// instances joins them (up to four are tested one after the other instead). Planes are
-// unbounded and tested on their own.
+// and the polygons, spheres, moving spheres, cones and disks one each with Polygon4, Sphere16
+// (Sphere8 with AVX alone, Sphere4 with SSE), moving spheres as wide, Cone4 and Disk4 leaves; a
+// top-level tree over those instances joins them (up to four are tested one after the other
+// instead). Planes are unbounded and tested on their own.
 #pragma once
 
 #include <algorithm>
