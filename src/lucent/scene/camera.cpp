@@ -13,6 +13,20 @@
 
 namespace lucent {
 
+namespace {
+
+// Image position (pixels, y down) to the view plane at distance 1 (x right, y up), whose half
+// extents are half_w and half_h: generate_ray's mapping, which the sensor's response and the
+// rows of centre rays repeat operation for operation.
+inline float view_x(float x, int width, float half_w) {
+    return (2.0f * x / width - 1.0f) * half_w;
+}
+inline float view_y(float y, int height, float half_h) {
+    return (1.0f - 2.0f * y / height) * half_h;
+}
+
+}  // namespace
+
 Camera::Camera(const Point3f& from, const Point3f& at, const Vector3f& up, float fov_degrees,
                float hither, int width, int height)
     : m_eye(from), m_hither(hither), m_width(width), m_height(height) {
@@ -47,8 +61,7 @@ float Camera::half_fov() const {
 
 float SensorResponse::at(float x, float y) const {
     if (!vignetting) return scale;
-    float sx = (2.0f * x / width - 1.0f) * half_w;
-    float sy = (1.0f - 2.0f * y / height) * half_h;
+    float sx = view_x(x, width, half_w), sy = view_y(y, height, half_h);
     // cos of the angle off the axis is 1 / |(1, sx, sy)|.
     float inv = 1 / (1 + sx * sx + sy * sy);
     return scale * inv * inv;
@@ -68,8 +81,7 @@ Film develop(const SampleFilm& sums, const SensorResponse& response) {
 }
 
 Ray Camera::generate_ray(float x, float y) const {
-    float sx = (2.0f * x / m_width - 1.0f) * m_half_w;
-    float sy = (1.0f - 2.0f * y / m_height) * m_half_h;
+    float sx = view_x(x, m_width, m_half_w), sy = view_y(y, m_height, m_half_h);
     Vector3f d = m_forward + m_right * sx + m_up * sy;
     float len = length(d);
     // The hither plane is perpendicular to the view direction, so along d it lies at hither*len.
@@ -85,15 +97,15 @@ bool Camera::generate_centre_rays(int x0, int y, int n, Ray* rays) const {
     // has -ffp-contract=off, and these intrinsics round each step), so every bit is the same.
     auto splat = [](float v) { return _mm512_set1_ps(v); };
     const __m512 lanes = _mm512_setr_ps(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
-    // Pixel centres x0 + i + 0.5 are exact in float for any image Lucent makes.
+    // Pixel centres x0 + i + 0.5 are exact in float for any image Lucent makes. view_x, lane
+    // by lane:
     const __m512 x = _mm512_add_ps(_mm512_add_ps(splat(float(x0)), lanes), splat(0.5f));
     const __m512 sx =
         _mm512_mul_ps(_mm512_sub_ps(_mm512_div_ps(_mm512_mul_ps(splat(2.0f), x),
                                                   splat(float(m_width))),
                                     splat(1.0f)),
                       splat(m_half_w));
-    const float fy = float(y) + 0.5f;
-    const float sy = (1.0f - 2.0f * fy / m_height) * m_half_h;
+    const float sy = view_y(y + 0.5f, m_height, m_half_h);
     auto axis = [&](float f, float r, float u) {
         return _mm512_add_ps(_mm512_add_ps(splat(f), _mm512_mul_ps(splat(r), sx)),
                              splat(u * sy));

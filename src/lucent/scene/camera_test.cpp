@@ -96,6 +96,26 @@ bool same_bits(float a, float b) {
     return std::bit_cast<uint32_t>(a) == std::bit_cast<uint32_t>(b);
 }
 
+// Pixels x0 .. x0 + n - 1 of row y from generate_centre_rays against generate_ray through each
+// centre, every field bit for bit; adds the rays compared to *rays.
+void expect_row_of_centre_rays(const Camera& c, int view, int x0, int y, int n, int* rays) {
+    Ray row[Camera::kCentreRays];
+    ASSERT_TRUE(c.generate_centre_rays(x0, y, n, row));
+    for (int i = 0; i < n; ++i, ++*rays) {
+        Point2f centre(x0 + i + 0.5f, y + 0.5f);
+        Ray r = c.generate_ray(centre, Point2f(0.5f, 0.5f), 0);
+        for (int k = 0; k < 3; ++k) {
+            ASSERT_TRUE(same_bits(row[i].o[k], r.o[k])) << view << " " << x0 + i;
+            ASSERT_TRUE(same_bits(row[i].d[k], r.d[k]))
+                << "view " << view << " pixel " << x0 + i << ", " << y << " axis " << k << ": "
+                << row[i].d[k] << " against " << r.d[k];
+        }
+        ASSERT_TRUE(same_bits(row[i].t_min, r.t_min)) << view << " " << x0 + i;
+        ASSERT_TRUE(same_bits(row[i].t_max, r.t_max));
+        ASSERT_TRUE(same_bits(row[i].time, r.time));
+    }
+}
+
 // Every pixel's ray from generate_centre_rays, a tile's row of 16 at a time and at other starts
 // and counts, has the bits of generate_ray through the pixel's centre: random views (some
 // looking along an axis, where the basis has zeros), odd sizes and the widest and tallest.
@@ -111,27 +131,13 @@ TEST(CentreRays, AreTheRaysOfEachPixelsCentreBitForBit) {
         const int* size = sizes[view % 6];
         Camera c(from, at, up, 5 + 30 * (view % 5), view % 3 * 0.25f, size[0], size[1]);
         const int starts[] = {0, 16, size[0] - 16, size[0] - 5, size[0] / 2 + 3};
-        for (int y = 0; y < size[1]; y += std::max(1, size[1] / 7)) {
+        for (int y = 0; y < size[1]; y += std::max(1, size[1] / 7))
             for (int x0 : starts) {
                 if (x0 < 0) continue;
                 const int n = std::min(Camera::kCentreRays, size[0] - x0);
-                Ray row[Camera::kCentreRays];
-                ASSERT_TRUE(c.generate_centre_rays(x0, y, n, row));
-                for (int i = 0; i < n; ++i, ++rays) {
-                    Point2f centre(x0 + i + 0.5f, y + 0.5f);
-                    Ray r = c.generate_ray(centre, Point2f(0.5f, 0.5f), 0);
-                    for (int k = 0; k < 3; ++k) {
-                        ASSERT_TRUE(same_bits(row[i].o[k], r.o[k])) << view << " " << x0 + i;
-                        ASSERT_TRUE(same_bits(row[i].d[k], r.d[k]))
-                            << "view " << view << " pixel " << x0 + i << ", " << y << " axis " << k
-                            << ": " << row[i].d[k] << " against " << r.d[k];
-                    }
-                    ASSERT_TRUE(same_bits(row[i].t_min, r.t_min)) << view << " " << x0 + i;
-                    ASSERT_TRUE(same_bits(row[i].t_max, r.t_max));
-                    ASSERT_TRUE(same_bits(row[i].time, r.time));
-                }
+                expect_row_of_centre_rays(c, view, x0, y, n, &rays);
+                if (HasFatalFailure()) return;
             }
-        }
     }
     EXPECT_GT(rays, 5000);
 }
