@@ -357,8 +357,6 @@ void Sampler::make_block(uint32_t first) const {
     m_block = first;
 }
 
-void Sampler::skip(int dimensions) { m_dimension += uint32_t(std::max(dimensions, 0)); }
-
 void Sampler::start_pixel_sample(int x, int y, int index) {
     // The pixel's key is kept while the samples of one pixel follow each other, the usual order.
     if (x != m_pixel_x || y != m_pixel_y || !m_has_pixel) {

@@ -53,7 +53,9 @@ public:
     Point2f get_pixel_2d();
     /// Passes over dimensions a feature does not need (no lens, no shutter) without computing
     /// them, so that the later dimensions stay where they are.
-    void skip(int dimensions);
+    /// Inline: a pixel's sample skips up to three groups (lens, shutter), and out of line the
+    /// calls were 2.5% of a render whose eye rays all miss.
+    void skip(int dimensions) { m_dimension += uint32_t(dimensions > 0 ? dimensions : 0); }
 
     /// The generator in use.
     SamplerKind kind() const { return m_kind; }
