@@ -12,7 +12,10 @@ machine (these machines drift by a fifth within minutes):
 
 * lucent-bench on each input (default: the Stanford bunny, SPD's balls-s4, 840 rings of
   cylinders and spheres, 3,000 polygons): Lucent's rays a second, camera, shadow, diffuse and
-  second-bounce rays, on one thread and on all;
+  second-bounce rays, on one thread and on all, and the same over Embree's on the same rays in
+  the same process (`vs_embree_*`): Embree's code does not change between the builds, so that
+  ratio takes out the machine's drift, and is the steadier figure where the rays a second of
+  both builds move together from round to round;
 * whole renders of the SPD scenes that ship in scenes/spd at --timed-size (render_s, wall_s),
   and the path tracer on the Cornell box (256 x 256, 16 samples a pixel);
 * the image hash of a set of small renders (SPD, Whitted, the path tracer, the gallery, a mesh).
@@ -109,8 +112,12 @@ def lucent_bench(build, path, runs, work):
     with open(out) as f:
         j = json.load(f)
     kinds = ("camera", "shadow", "diffuse", "bounce2")
-    return {f"mrays_{k}{t}": j[f"mrays_{k}{t}"] for k in kinds for t in ("_1t", "")
-            if f"mrays_{k}{t}" in j}
+    figures = {f"mrays_{k}{t}": j[f"mrays_{k}{t}"] for k in kinds for t in ("_1t", "")
+               if f"mrays_{k}{t}" in j}
+    # Lucent / Embree, measured in the same run (lucent-bench's "_ratio"), where Embree ran.
+    figures.update({f"vs_embree_{k}{t}": j[f"mrays_{k}{t}_ratio"] for k in kinds
+                    for t in ("_1t", "") if f"mrays_{k}{t}_ratio" in j})
+    return figures
 
 
 def render_stats(build, scene, flags, work):
@@ -181,7 +188,10 @@ def compare(builds, work, a):
 
     print(f"\n{'':18s} {'figure':24s} {'before':>10s} {'after':>10s} {'after/b':>8s} "
           f"{'rounds':>12s}")
-    rows(rays, "Mrays/s (higher is faster)")
+    rows({k: v for k, v in rays.items() if k[1].startswith("mrays_")},
+         "Mrays/s (higher is faster)")
+    rows({k: v for k, v in rays.items() if k[1].startswith("vs_embree_")},
+         "Lucent / Embree (higher is faster)")
     rows(times, "s (lower is faster)")
     print()
     differ = [n for n, h in hashes.items() if h["before"] != h["after"]]
