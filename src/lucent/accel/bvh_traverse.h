@@ -72,9 +72,9 @@ inline uint32_t intersect_children(const WideNode& node, const BoxRay& r, float 
     const float* nz = node_row(node, r.near_z);
     // A far row is its near row's partner, one row (32 bytes) off in a 64-byte-aligned node:
     // with kFarFromNear, the near row's address with bit 5 flipped, so that the closest-hit
-    // loop holds three of the ray's offsets in registers instead of six (camera rays on the
-    // bunny 1.035x as fast). The any-hit loop, with fewer values live, is faster with the six
-    // (0.94x with the flip).
+    // loop needs three of the ray's offsets instead of six (camera rays on the bunny 1.01x to
+    // 1.04x as fast). The any-hit loop, with fewer values live, is faster with the six (0.94x
+    // with the flip).
     auto far_row = [&](const float* near, uint32_t offset) {
         if constexpr (kFarFromNear)
             return reinterpret_cast<const float*>(reinterpret_cast<uintptr_t>(near) ^
