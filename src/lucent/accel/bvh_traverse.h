@@ -17,14 +17,19 @@
 
 namespace lucent {
 
+/// Bytes of one row of a WideNode's planes (lo_x, hi_x, lo_y, ...): lo and hi of an axis are
+/// neighbours, an even and an odd row.
+inline constexpr uint32_t kNodeRow = sizeof(float) * kBvhWidth;
+
 /// Per-ray constants of the slab test.
 struct BoxRay {
     float ox, oy, oz;
     float ix, iy, iz;  ///< 1 / direction, with zero components replaced by a tiny value.
     float t_min;
-    // Byte offsets within WideNode of the near and far planes on each axis, chosen once per ray
-    // by the sign of the direction (Embree's nearX/nearY/nearZ), so no per-node selection.
-    uint32_t near_x, near_y, near_z, far_x, far_y, far_z;
+    // Byte offsets within WideNode of the near planes on each axis, chosen once per ray by the
+    // sign of the direction (Embree's nearX/nearY/nearZ), so no per-node selection. Each far
+    // plane is the near one's partner row: offset ^ kNodeRow (far_row).
+    uint32_t near_x, near_y, near_z;
 
     // Always inlined: it runs once per ray per tree, and out of line it cost 5% of a render.
 #if defined(__GNUC__)
@@ -41,15 +46,9 @@ struct BoxRay {
         // By the direction's sign bit, which the inverse keeps (copysign for a zero): the node
         // loads then need not wait for the divisions (a camera ray that misses spent half its
         // tree's time in that wait).
-        constexpr uint32_t row = sizeof(float) * kBvhWidth;  // lo_x, hi_x, lo_y, ... are rows
-        const bool px = !std::signbit(ray.d.x), py = !std::signbit(ray.d.y);
-        const bool pz = !std::signbit(ray.d.z);
-        near_x = px ? 0 * row : 1 * row;
-        far_x = px ? 1 * row : 0 * row;
-        near_y = py ? 2 * row : 3 * row;
-        far_y = py ? 3 * row : 2 * row;
-        near_z = pz ? 4 * row : 5 * row;
-        far_z = pz ? 5 * row : 4 * row;
+        near_x = std::signbit(ray.d.x) ? 1 * kNodeRow : 0 * kNodeRow;
+        near_y = std::signbit(ray.d.y) ? 3 * kNodeRow : 2 * kNodeRow;
+        near_z = std::signbit(ray.d.z) ? 5 * kNodeRow : 4 * kNodeRow;
     }
 };
 
@@ -66,25 +65,24 @@ inline const float* node_row(const WideNode& node, uint32_t offset) {
 template <bool kFarFromNear = false>
 inline uint32_t intersect_children(const WideNode& node, const BoxRay& r, float t_far,
                                    float* t_near) {
-    static_assert(offsetof(WideNode, hi_x) == sizeof(float) * kBvhWidth, "SoA rows");
+    static_assert(offsetof(WideNode, hi_x) == kNodeRow, "SoA rows");
     const float* nx = node_row(node, r.near_x);
     const float* ny = node_row(node, r.near_y);
     const float* nz = node_row(node, r.near_z);
-    // A far row is its near row's partner, one row (32 bytes) off in a 64-byte-aligned node:
-    // with kFarFromNear, the near row's address with bit 5 flipped, so that the closest-hit
-    // loop needs three of the ray's offsets instead of six (camera rays on the bunny 1.01x to
-    // 1.04x as fast). The any-hit loop, with fewer values live, is faster with the six (0.94x
-    // with the flip).
-    auto far_row = [&](const float* near, uint32_t offset) {
+    // A far row is its near row's partner, one row off: with kFarFromNear, the near row's
+    // address with kNodeRow's bit flipped (the node is 64-byte aligned), so that the closest-hit
+    // loop needs three offsets instead of six (camera rays on the bunny 1.01x to 1.04x as fast);
+    // else the node plus the partner offset, which the any-hit loop, with fewer values live,
+    // keeps in registers (0.94x with the flip).
+    auto far_row = [&](const float* near, uint32_t near_offset) {
         if constexpr (kFarFromNear)
-            return reinterpret_cast<const float*>(reinterpret_cast<uintptr_t>(near) ^
-                                                  (sizeof(float) * kBvhWidth));
+            return reinterpret_cast<const float*>(reinterpret_cast<uintptr_t>(near) ^ kNodeRow);
         else
-            return node_row(node, offset);
+            return node_row(node, near_offset ^ kNodeRow);
     };
-    const float* fx = far_row(nx, r.far_x);
-    const float* fy = far_row(ny, r.far_y);
-    const float* fz = far_row(nz, r.far_z);
+    const float* fx = far_row(nx, r.near_x);
+    const float* fy = far_row(ny, r.near_y);
+    const float* fz = far_row(nz, r.near_z);
 #if defined(__AVX2__)
     __m256 ox = _mm256_set1_ps(r.ox), oy = _mm256_set1_ps(r.oy), oz = _mm256_set1_ps(r.oz);
     __m256 ix = _mm256_set1_ps(r.ix), iy = _mm256_set1_ps(r.iy), iz = _mm256_set1_ps(r.iz);

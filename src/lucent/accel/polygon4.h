@@ -96,13 +96,10 @@ LUCENT_ALWAYS_INLINE int outline_crossings(const Polygon4& p, const Ray& ray, __
     __m128 pz = _mm_add_ps(_mm_set1_ps(ray.o.z), _mm_mul_ps(_mm_set1_ps(ray.d.z), th));
     const __m128 drop_x = _mm_load_ps(reinterpret_cast<const float*>(p.drop[0]));
     const __m128 drop_y = _mm_load_ps(reinterpret_cast<const float*>(p.drop[1]));
-    // a where the mask is set, else b.
-    auto select = [](__m128 mask, __m128 a, __m128 b) {
-        return _mm_or_ps(_mm_and_ps(mask, a), _mm_andnot_ps(mask, b));
-    };
+    using L = Lanes<4>;  // L::select(mask, a, b): a where the mask is set, else b
     // The coordinate of each lane's polygon that drops x, y or z.
     auto pick = [&](__m128 if_x, __m128 if_y, __m128 if_z) {
-        return select(drop_x, if_x, select(drop_y, if_y, if_z));
+        return L::select(drop_x, if_x, L::select(drop_y, if_y, if_z));
     };
     const __m128 u = pick(py, pz, px), v = pick(pz, px, py);
     const float* corner = p.outline;
@@ -117,8 +114,8 @@ LUCENT_ALWAYS_INLINE int outline_crossings(const Polygon4& p, const Ray& ray, __
         if (_mm_movemask_ps(straddles) != 0) {
             // From the lower end, as contains_2d: (v - v0) * (u1 - u0) / (v1 - v0) + u0.
             __m128 swap = _mm_cmpgt_ps(vi, vj);
-            __m128 u0 = select(swap, uj, ui), v0 = select(swap, vj, vi);
-            __m128 u1 = select(swap, ui, uj), v1 = select(swap, vi, vj);
+            __m128 u0 = L::select(swap, uj, ui), v0 = L::select(swap, vj, vi);
+            __m128 u1 = L::select(swap, ui, uj), v1 = L::select(swap, vi, vj);
             __m128 cross_u = _mm_add_ps(
                 u0, _mm_div_ps(_mm_mul_ps(_mm_sub_ps(v, v0), _mm_sub_ps(u1, u0)),
                                _mm_sub_ps(v1, v0)));
