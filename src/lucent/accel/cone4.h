@@ -97,7 +97,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const Cone4& c, const Ray& ray, float& t_far
                               _mm_add_ps(b, _mm_or_ps(root, _mm_and_ps(b, sign_mask))));
         __m128 t0 = _mm_div_ps(q, a);
         __m128 q_zero = _mm_cmpeq_ps(q, zero);
-        __m128 t1 = _mm_or_ps(_mm_and_ps(q_zero, t0), _mm_andnot_ps(q_zero, _mm_div_ps(cc, q)));
+        __m128 t1 = Lanes<4>::select(q_zero, t0, _mm_div_ps(cc, q));
         __m128 near = _mm_min_ps(t1, t0), far = _mm_max_ps(t1, t0);
         const __m128 t_min = _mm_set1_ps(ray.t_min), t_max = _mm_set1_ps(t_far);
         __m128 height = _mm_load_ps(c.height);
@@ -111,7 +111,7 @@ LUCENT_ALWAYS_INLINE bool intersect(const Cone4& c, const Ray& ray, float& t_far
             return _mm_andnot_ps(outside, in_range);
         };
         __m128 near_ok = accepted(near), far_ok = accepted(far);
-        _mm_store_ps(ts, _mm_or_ps(_mm_and_ps(near_ok, near), _mm_andnot_ps(near_ok, far)));
+        _mm_store_ps(ts, Lanes<4>::select(near_ok, near, far));
         mask = _mm_movemask_ps(_mm_and_ps(valid, _mm_or_ps(near_ok, far_ok))) & ~linear;
     }
     bool found = take_closest(mask, ts, c.prim, t_far, prim);

@@ -2,6 +2,7 @@
 // Per-pixel sample streams: independent, stratified (jittered) and Owen-scrambled Sobol.
 #pragma once
 
+#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -55,7 +56,7 @@ public:
     /// them, so that the later dimensions stay where they are.
     /// Inline: a pixel's sample skips up to three groups (lens, shutter), and out of line the
     /// calls were 2.5% of a render whose eye rays all miss.
-    void skip(int dimensions) { m_dimension += uint32_t(dimensions > 0 ? dimensions : 0); }
+    void skip(int dimensions) { m_dimension += uint32_t(std::max(dimensions, 0)); }
 
     /// The generator in use.
     SamplerKind kind() const { return m_kind; }
