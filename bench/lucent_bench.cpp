@@ -234,6 +234,10 @@ int main(int argc, char** argv) {
                    "Lucent's mesh trees: auto (the default build), object (SAH object splits only) "
                    "or spatial (spatial splits for every mesh)")
         ->check(CLI::IsMember({"auto", "object", "spatial"}));
+    bool robust = false;
+    app.add_flag("--embree-robust", robust,
+                 "Build Embree's scenes with RTC_SCENE_FLAG_ROBUST (watertight triangles, as "
+                 "Lucent's are) instead of its default flags");
     CLI11_PARSE(app, argc, argv);
     const BvhSplits splits = splits_name == "object"    ? BvhSplits::Object
                              : splits_name == "spatial" ? BvhSplits::Spatial
@@ -249,6 +253,7 @@ int main(int argc, char** argv) {
     size_t triangles = w.shapes.triangle_count(), primitives = w.shapes.size();
     std::printf("lucent-bench %s: %zu primitives (%zu triangles), %dx%d camera, %d threads, median of %d runs\n",
                 input.c_str(), primitives, triangles, size, size, threads, runs);
+    if (robust) std::printf("Embree: RTC_SCENE_FLAG_ROBUST\n");
 
     // Build times (all threads) and memory.
     Figure build, bytes;
@@ -274,7 +279,7 @@ int main(int argc, char** argv) {
     for (int r = 0; r < runs; ++r) {
         embree.reset();
         auto t0 = Clock::now();
-        embree = std::make_unique<EmbreeAccel>(w.shapes, threads);
+        embree = std::make_unique<EmbreeAccel>(w.shapes, threads, robust);
         t.push_back(seconds(t0));
     }
     build.embree = median(t);
@@ -369,6 +374,7 @@ int main(int argc, char** argv) {
         j["triangles"] = triangles;
         j["threads"] = threads;
         j["runs"] = runs;
+        j["embree_robust"] = robust;
         add_figure("build_s", build);
         add_figure("bytes_per_tri", Figure{bytes.lucent / per, bytes.embree / per});
         for (const Row& row : rows) {

@@ -16,6 +16,9 @@ if [ ! -f "$bunny" ]; then
 fi
 "$build/lucent-bench" "$bunny" --json "$out/bunny.json"
 echo
+# The same against Embree's watertight mode (RTC_SCENE_FLAG_ROBUST), as Lucent's triangles are.
+"$build/lucent-bench" "$bunny" --embree-robust --json "$out/bunny-robust.json"
+echo
 "$build/lucent-bench" "$bunny" --copies 15 --json "$out/bunny-x15.json"
 echo
 # Reading OBJ: the bunny and a million triangles (15 copies), against tinyobjloader's LoadObj.

@@ -41,7 +41,8 @@ namespace {
     X(rtcSetGeometryTransform) \
     X(rtcSetGeometryUserData) \
     X(rtcSetGeometryUserPrimitiveCount) \
-    X(rtcSetNewGeometryBuffer)
+    X(rtcSetNewGeometryBuffer) \
+    X(rtcSetSceneFlags)
 
 LUCENT_LIBRARY_API(EmbreeApi, embree_api, LUCENT_EMBREE_FUNCTIONS,
                    LUCENT_EMBREE_SONAME, "libembree3-3")
@@ -131,14 +132,21 @@ struct EmbreeAccel::Impl {
     }
 };
 
-EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make_unique<Impl>(shapes)) {
+EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads, bool robust)
+    : m_impl(std::make_unique<Impl>(shapes)) {
     Impl& im = *m_impl;
     const EmbreeApi& api = im.api;
     std::string config = "threads=" + std::to_string(threads > 0 ? threads : hardware_threads());
     im.device = api.rtcNewDevice(config.c_str());
     if (!im.device) throw Error("cannot create an Embree device");
     api.rtcSetDeviceMemoryMonitorFunction(im.device, memory_monitor, &im.bytes);
-    im.scene = api.rtcNewScene(im.device);
+    // ROBUST: Embree's watertight triangle test and no shortcuts that lose accuracy.
+    auto new_scene = [&] {
+        RTCScene scene = api.rtcNewScene(im.device);
+        if (robust) api.rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);
+        return scene;
+    };
+    im.scene = new_scene();
 
     auto attach = [&](RTCGeometry g, GeometryInfo info) {
         api.rtcCommitGeometry(g);  // committing again is harmless
@@ -178,7 +186,7 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads) : m_impl(std::make
             continue;
         }
         if (!child[inst.mesh]) {
-            child[inst.mesh] = api.rtcNewScene(im.device);
+            child[inst.mesh] = new_scene();
             RTCGeometry g = make_mesh_geometry(mesh);
             api.rtcAttachGeometry(child[inst.mesh], g);
             api.rtcReleaseGeometry(g);

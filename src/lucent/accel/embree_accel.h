@@ -17,8 +17,9 @@ class EmbreeAccel final : public Accel {
 public:
     /// Meshes become Embree triangle meshes (moving ones instances with two time steps) and
     /// spheres Embree spheres; polygons, cones, disks and moving spheres are user geometry
-    /// calling Lucent's own tests. Planes are tested outside Embree.
-    explicit EmbreeAccel(const ShapeSet& shapes, int threads = 0);
+    /// calling Lucent's own tests. Planes are tested outside Embree. `robust` builds the
+    /// scenes with RTC_SCENE_FLAG_ROBUST, Embree's watertight mode (Lucent's tests always are).
+    explicit EmbreeAccel(const ShapeSet& shapes, int threads = 0, bool robust = false);
     ~EmbreeAccel() override;
     bool intersect(const Ray& ray, PrimHit* hit) const override;
     bool occluded(const Ray& ray) const override;
