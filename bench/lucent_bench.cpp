@@ -237,7 +237,7 @@ int main(int argc, char** argv) {
     bool robust = false;
     app.add_flag("--embree-robust", robust,
                  "Build Embree's scenes with RTC_SCENE_FLAG_ROBUST (watertight triangles, as "
-                 "Lucent's are) instead of its default flags");
+                 "triangle test, closer to Lucent's watertight one) instead of its default flags");
     CLI11_PARSE(app, argc, argv);
     const BvhSplits splits = splits_name == "object"    ? BvhSplits::Object
                              : splits_name == "spatial" ? BvhSplits::Spatial

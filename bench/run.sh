@@ -16,7 +16,7 @@ if [ ! -f "$bunny" ]; then
 fi
 "$build/lucent-bench" "$bunny" --json "$out/bunny.json"
 echo
-# The same against Embree's watertight mode (RTC_SCENE_FLAG_ROBUST), as Lucent's triangles are.
+# The same against Embree's robust mode (RTC_SCENE_FLAG_ROBUST), nearer Lucent's watertight test.
 "$build/lucent-bench" "$bunny" --embree-robust --json "$out/bunny-robust.json"
 echo
 "$build/lucent-bench" "$bunny" --copies 15 --json "$out/bunny-x15.json"

@@ -140,7 +140,8 @@ EmbreeAccel::EmbreeAccel(const ShapeSet& shapes, int threads, bool robust)
     im.device = api.rtcNewDevice(config.c_str());
     if (!im.device) throw Error("cannot create an Embree device");
     api.rtcSetDeviceMemoryMonitorFunction(im.device, memory_monitor, &im.bytes);
-    // ROBUST: Embree's watertight triangle test and no shortcuts that lose accuracy.
+    // ROBUST: Embree's robust triangle test (watertight on edges) and no shortcuts that lose
+    // accuracy.
     auto new_scene = [&] {
         RTCScene scene = api.rtcNewScene(im.device);
         if (robust) api.rtcSetSceneFlags(scene, RTC_SCENE_FLAG_ROBUST);

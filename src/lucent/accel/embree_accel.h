@@ -18,7 +18,8 @@ public:
     /// Meshes become Embree triangle meshes (moving ones instances with two time steps) and
     /// spheres Embree spheres; polygons, cones, disks and moving spheres are user geometry
     /// calling Lucent's own tests. Planes are tested outside Embree. `robust` builds the
-    /// scenes with RTC_SCENE_FLAG_ROBUST, Embree's watertight mode (Lucent's tests always are).
+    /// scenes with RTC_SCENE_FLAG_ROBUST, Embree's robust mode (Lucent's test is always
+    /// watertight).
     explicit EmbreeAccel(const ShapeSet& shapes, int threads = 0, bool robust = false);
     ~EmbreeAccel() override;
     bool intersect(const Ray& ray, PrimHit* hit) const override;
