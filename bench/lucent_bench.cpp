@@ -236,8 +236,8 @@ int main(int argc, char** argv) {
         ->check(CLI::IsMember({"auto", "object", "spatial"}));
     bool robust = false;
     app.add_flag("--embree-robust", robust,
-                 "Build Embree's scenes with RTC_SCENE_FLAG_ROBUST (watertight triangles, as "
-                 "triangle test, closer to Lucent's watertight one) instead of its default flags");
+                 "Build Embree's scenes with RTC_SCENE_FLAG_ROBUST (its robust triangle test, "
+                 "closer to Lucent's watertight one) instead of its default flags");
     CLI11_PARSE(app, argc, argv);
     const BvhSplits splits = splits_name == "object"    ? BvhSplits::Object
                              : splits_name == "spatial" ? BvhSplits::Spatial
