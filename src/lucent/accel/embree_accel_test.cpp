@@ -11,6 +11,7 @@
 
 #include "lucent/accel/bvh_accel.h"
 #include "lucent/app/compare.h"
+#include "lucent/core/math.h"
 #include "lucent/io/mesh_reader.h"
 #include "lucent/io/nff_reader.h"
 #include "lucent/io/yaml_reader.h"
@@ -97,9 +98,9 @@ TEST(EmbreeAccel, RobustModeIsWatertightOnAClosedMesh) {
     std::uniform_real_distribution<float> jitter(0.9f, 1.1f);
     mesh.positions.push_back(Point3f(0.1f, 0.2f, 3.0f));
     for (int i = 1; i < rings; ++i) {
-        float theta = 3.14159265f * float(i) / float(rings);
+        float theta = kPi * float(i) / float(rings);
         for (int j = 0; j < segments; ++j) {
-            float phi = 6.28318531f * (float(j) + 0.37f * float(i % 3)) / float(segments);
+            float phi = 2 * kPi * (float(j) + 0.37f * float(i % 3)) / float(segments);
             float r = 3.0f * jitter(rng);
             float sin_theta = std::sin(theta);
             mesh.positions.push_back(Point3f(r * sin_theta * std::cos(phi),
